@@ -1,0 +1,23 @@
+#pragma once
+// Typed exceptions for misuse and bad input at the edges (files, CLI, parameters). The message
+// names the file, field or value; apps/ turns it into one line on stderr and exit code 2.
+// Expected outcomes (no path, time ran out) are values, never these.
+
+#include <stdexcept>
+#include <string>
+
+namespace swarmplan {
+
+/// Bad input: a malformed file, an invalid polygon, an impossible parameter.
+class InputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A name that is not in a registry (strategy, preset, distribution, method).
+class UnknownNameError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
+}  // namespace swarmplan

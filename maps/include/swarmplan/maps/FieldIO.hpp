@@ -1,0 +1,35 @@
+#pragma once
+// Reading and writing fields. Formats (docs/FORMATS.md):
+// - GeoJSON in local field-frame metres: a Polygon geometry, a Feature with one, or a
+//   FeatureCollection whose first Polygon feature is the field; first ring outer, the rest
+//   holes; rings must be closed (first == last). An optional Feature property
+//   "zone": {"centre": [x, y], "side": s} sets the collection zone (default: 1 m at the origin).
+// - YAML: a mapping with `preset`, or `geojson: FILE`, or `outer`, `holes`, `zone`.
+// Every error is an InputError that names the source and the offending key or ring.
+
+#include <cstdint>
+#include <string>
+
+#include "swarmplan/maps/Field.hpp"
+
+namespace swarmplan {
+
+/// Parses GeoJSON text; `source` is named in errors.
+[[nodiscard]] Field parseGeoJsonField(const std::string& text, const std::string& source);
+/// Parses a YAML field mapping (the document's root is the mapping). Relative `geojson:` paths
+/// are taken from `baseDir`; presets are built with `seed`.
+[[nodiscard]] Field parseYamlField(const std::string& text, const std::string& source,
+                                   const std::string& baseDir, std::uint64_t seed);
+/// Reads a field file by extension: .geojson/.json (GeoJSON), .yaml/.yml (YAML).
+[[nodiscard]] Field readFieldFile(const std::string& path, std::uint64_t seed = 1);
+/// A preset name (see arenaPresets()) or a field file path.
+[[nodiscard]] Field loadField(const std::string& presetOrPath, std::uint64_t seed = 1);
+/// The field as a GeoJSON Feature (local metres, outer ring counter-clockwise, closed rings).
+[[nodiscard]] std::string fieldToGeoJson(const Field& field);
+
+/// Reads a whole file; throws InputError naming the path when it cannot be read.
+[[nodiscard]] std::string readTextFile(const std::string& path);
+/// Writes `content` to a temporary beside `path`, then renames: all or nothing.
+void writeFileAtomic(const std::string& path, const std::string& content);
+
+}  // namespace swarmplan

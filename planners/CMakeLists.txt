@@ -1,0 +1,21 @@
+find_package(CGAL REQUIRED)
+
+# CGAL lives only in the .cpp files listed in SWARMPLAN_CGAL_SOURCES (kept few: they are slow
+# to compile).
+set(SWARMPLAN_CGAL_SOURCES
+  src/partition/Partition.cpp
+  src/coverage/Coverage.cpp
+)
+
+add_library(swarmplan_planners
+  src/RandomWalkStrategy.cpp
+  src/StrategyRegistry.cpp
+  src/partition/Hungarian.cpp
+  src/plan/Plan.cpp
+  ${SWARMPLAN_CGAL_SOURCES}
+)
+add_library(swarmplan::planners ALIAS swarmplan_planners)
+target_include_directories(swarmplan_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarmplan_planners PUBLIC swarmplan::maps
+                      PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
+swarmplan_target_options(swarmplan_planners)

@@ -1,0 +1,40 @@
+#pragma once
+// Plan: a partition plan with a coverage path per part: what `swarmplan partition` writes as
+// plan.json (docs/PLAN_FORMAT.md) and what the simulator, the exporters and the rover driver
+// read. Local field-frame metres.
+
+#include <string>
+#include <vector>
+
+#include "swarmplan/maps/Field.hpp"
+#include "swarmplan/planners/coverage/Coverage.hpp"
+#include "swarmplan/planners/partition/Partition.hpp"
+
+namespace swarmplan {
+
+struct RoverRoute {
+  int rover = 0;
+  int part = 0;
+  std::vector<Vec2> waypoints;
+};
+
+struct Plan {
+  std::string fieldName;
+  PolygonWithHoles fieldRegion;
+  CollectionZone zone;
+  PartitionPlan partition;
+  CoverageOptions coverage;
+  std::vector<CoveragePath> paths;  ///< one per part, same order as partition.parts
+  std::vector<RoverRoute> routes;   ///< one per rover, sorted by rover
+};
+
+[[nodiscard]] Plan makePlan(const Field& field, int rovers, const PartitionOptions& partition,
+                            const CoverageOptions& coverage);
+[[nodiscard]] std::string planToJson(const Plan& plan);
+/// Reads plan.json; throws InputError naming the source and key.
+[[nodiscard]] Plan planFromJson(const std::string& text, const std::string& source);
+/// The plan as one GeoJSON FeatureCollection in local metres: a Feature per part (Polygon,
+/// kind "part") and per path (LineString, kind "path"), each with properties.rover.
+[[nodiscard]] std::string planToGeoJson(const Plan& plan);
+
+}  // namespace swarmplan

@@ -1,0 +1,35 @@
+#include "swarmplan/planners/StrategyRegistry.hpp"
+
+#include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/planners/RandomWalkStrategy.hpp"
+
+namespace swarmplan {
+
+void StrategyRegistry::add(std::unique_ptr<StrategyEntry> entry) {
+  entries_.push_back(std::move(entry));
+}
+
+StrategyEntry& StrategyRegistry::get(const std::string& name) const {
+  for (const auto& e : entries_)
+    if (e->name() == name) return *e;
+  std::string known;
+  for (const auto& e : entries_) known += (known.empty() ? "" : ", ") + e->name();
+  throw UnknownNameError("unknown strategy '" + name + "' (known: " + known + ")");
+}
+
+std::vector<std::string> StrategyRegistry::names() const {
+  std::vector<std::string> out;
+  for (const auto& e : entries_) out.push_back(e->name());
+  return out;
+}
+
+StrategyRegistry builtinStrategies() {
+  StrategyRegistry r;
+  r.add(std::make_unique<TypedStrategyEntry<RandomWalkStrategy, RandomWalkParams>>(
+      "random-walk",
+      "reference base code: correlated random walk of 0.5 m steps, heading ~ N(theta, 0.785 rad), "
+      "with site fidelity"));
+  return r;
+}
+
+}  // namespace swarmplan

@@ -1,0 +1,12 @@
+add_library(swarmplan_sim
+  src/WorldParams.cpp
+  src/CubeLayout.cpp
+  src/Scenario.cpp
+  src/World.cpp
+  src/Simulation.cpp
+)
+add_library(swarmplan::sim ALIAS swarmplan_sim)
+target_include_directories(swarmplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarmplan_sim PUBLIC swarmplan::swarm swarmplan::planners swarmplan::maps
+                      PRIVATE yaml-cpp)
+swarmplan_target_options(swarmplan_sim)

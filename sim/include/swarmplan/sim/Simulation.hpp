@@ -1,0 +1,53 @@
+#pragma once
+// runSimulation: builds the field, cubes, world and one BehaviourController per rover from a
+// Scenario and a strategy registry, runs to the end of the round, and returns what the CLI,
+// the sweep runner and the tests need. A pure function of its inputs.
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/sim/World.hpp"
+
+namespace swarmplan {
+
+struct RoverStats {
+  int id = 0;
+  double distance = 0.0;
+  int pickups = 0;
+  int failedGrabs = 0;
+  int dropoffs = 0;
+  std::string finalState;
+};
+
+struct RunOptions {
+  bool recordTrace = true;     ///< fill RunResult::trace (CSV text)
+  bool recordTracks = true;    ///< fill RunResult::tracks (for pictures)
+  double trackInterval = 1.0;  ///< s between track samples
+  double scoreInterval = 10.0; ///< s between collected_over_time samples
+};
+
+struct RunResult {
+  std::string scenario, strategy, distribution, noise;
+  int rovers = 0;
+  std::uint64_t seed = 0;
+  double simSeconds = 0.0;
+  int cubesTotal = 0;
+  int collected = 0;
+  std::vector<std::pair<double, int>> collectedOverTime;
+  std::vector<RoverStats> roverStats;
+  ContactCounts contacts;
+  std::optional<Field> field;
+  std::vector<Vec2> initialCubes;
+  std::vector<CubeTruth> finalCubes;
+  std::vector<std::vector<Vec2>> tracks;  ///< per rover, true positions sampled over time
+  std::string trace;                      ///< trace.csv (docs/FORMATS.md)
+};
+
+[[nodiscard]] RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strategies,
+                                      const RunOptions& options = {});
+
+}  // namespace swarmplan

@@ -1,0 +1,91 @@
+#pragma once
+// World: the kinematic simulator's ground truth. Walls and rocks from the Field, cubes, rovers
+// with skid-steer kinematics and their sensors. One tick (WorldParams::tick, 0.1 s) is
+//   sense -> control -> act -> integrate -> resolve contacts -> score
+// and a run is a pure function of (field, parameters, start poses, cubes, controllers, seed).
+// Contacts are resolved so that no rover overlaps a wall, a rock or another rover; each
+// contact is counted by kind. Spatial hashing keeps a rover-step's cost flat from 3 to 3,000
+// rovers. Not thread-safe; independent Worlds may run in parallel.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "swarmplan/maps/Field.hpp"
+#include "swarmplan/maps/RoverId.hpp"
+#include "swarmplan/maps/SimTime.hpp"
+#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/swarm/Controller.hpp"
+
+namespace swarmplan {
+
+enum class CubeState { Field, Carried, Collected };
+
+struct CubeTruth {
+  Vec2 position;
+  CubeState state = CubeState::Field;  ///< Collected: centre inside the zone, not carried
+  int carrier = -1;                    ///< rover index while carried
+};
+
+struct RoverTruth {
+  Pose2 pose;
+  double linearVelocity = 0.0;
+  double angularVelocity = 0.0;
+  int carriedCube = -1;
+  double distance = 0.0;  ///< m driven
+  int pickups = 0;        ///< successful grabs
+  int failedGrabs = 0;
+  int dropoffs = 0;       ///< cubes released inside the zone
+};
+
+struct ContactCounts {
+  long wall = 0;  ///< rover-tick pairs in contact with a wall
+  long rock = 0;
+  long rover = 0; ///< rover-rover pairs in contact per tick
+};
+
+/// Receives every tick's state; the trace recorder and the picture's track sampler use it.
+class WorldObserver {
+ public:
+  virtual ~WorldObserver() = default;
+  virtual void afterTick(const class World& world) = 0;
+};
+
+class World {
+ public:
+  World(Field field, const WorldParams& params, std::vector<Pose2> startPoses,
+        std::vector<Vec2> cubes, std::uint64_t seed);
+  ~World();
+  World(World&&) noexcept;
+  World& operator=(World&&) noexcept;
+
+  /// One controller per rover, in rover-id order; must be called before the first tick.
+  void setControllers(std::vector<std::unique_ptr<Controller>> controllers);
+  void addObserver(WorldObserver* observer);
+
+  /// Advances one tick.
+  void tick();
+  /// Ticks until now() >= until.
+  void runUntil(SimTime until);
+
+  [[nodiscard]] SimTime now() const;
+  [[nodiscard]] long tickCount() const;
+  [[nodiscard]] const Field& field() const;
+  [[nodiscard]] const WorldParams& params() const;
+  [[nodiscard]] int roverCount() const;
+  [[nodiscard]] const std::vector<RoverTruth>& rovers() const;
+  [[nodiscard]] const std::vector<CubeTruth>& cubes() const;
+  [[nodiscard]] const Controller& controller(RoverId id) const;
+  /// Cubes whose centre is inside the zone and not carried (the score).
+  [[nodiscard]] int collected() const;
+  [[nodiscard]] int carried() const;
+  [[nodiscard]] int inField() const;
+  [[nodiscard]] const ContactCounts& contacts() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarmplan

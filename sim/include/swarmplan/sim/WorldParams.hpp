@@ -1,0 +1,126 @@
+#pragma once
+// Every number of the simulated competition world, with the spec's values as defaults
+// (../shared/spec/SWARMATHON.md). Units: m, s, rad, Hz. `applyNoiseProfile` switches the
+// sensor noise between `swarmathon` (default) and `ideal` (noise-free, drift-free).
+
+#include <string>
+
+#include "swarmplan/maps/Geometry.hpp"
+#include "swarmplan/maps/Parameters.hpp"
+
+namespace swarmplan {
+
+struct RoverBodyParams {
+  double length = 0.26;        ///< m
+  double width = 0.34;         ///< m, wheels included
+  double wheelbase = 0.278;    ///< m, track width of the skid-steer
+  double contactRadius = 0.2;  ///< m, the disc used for contacts
+  double maxSpeed = 0.46;      ///< m/s
+  double maxTurnRate = 3.3;    ///< rad/s
+  double gripperReach = 0.2;   ///< m ahead of the centre: where a held cube sits
+  double graspRadius = 0.08;   ///< m around the gripper point in which a cube can be grabbed
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct SonarParams {
+  double sideAngle = 25.0 * kPi / 180.0;  ///< rad, left/right sonar aim (+-)
+  double halfCone = 27.0 * kPi / 180.0;   ///< rad, half-angle of each cone
+  double minRange = 0.01;                 ///< m
+  double maxRange = 3.0;                  ///< m
+  double noiseSigma = 0.005;              ///< m
+  double rate = 5.0;                      ///< Hz
+  double mountOffset = 0.13;              ///< m ahead of the centre
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct CameraParams {
+  double horizontalFov = 58.0 * kPi / 180.0;  ///< rad
+  double nearRange = 0.11;                    ///< m ahead of the centre: nearest ground seen
+  double farRange = 0.74;                     ///< m: farthest ground seen
+  double latency = 0.6;                       ///< s from capture to delivery
+  double rate = 10.0;                         ///< Hz, frames captured
+  double zoneTagSpacing = 0.25;               ///< m between the zone's edge tags
+  /// Width of the ground footprint at mid-range: the default lawnmower swath.
+  [[nodiscard]] double footprintWidth() const;
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct GripperParams {
+  double closeTime = 1.5;           ///< s for the fingers to close
+  double liftTime = 0.5;            ///< s after closing for the wrist to lift (2 s in all)
+  double openTime = 0.3;            ///< s to release
+  double successProbability = 0.85; ///< of a grab on a cube inside the grasp area
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct GpsParams {
+  double rate = 5.0;         ///< Hz
+  double noiseSigma = 0.45;  ///< m, white noise per fix and axis
+  double driftSigma = 0.3;   ///< m, stationary std. deviation of the slow drift per axis
+  double driftTau = 60.0;    ///< s, correlation time of the drift
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct ImuParams {
+  double rate = 10.0;          ///< Hz
+  double yawNoiseSigma = 0.01; ///< rad, white noise per reading
+  double yawDriftRate = 0.0002;///< rad/s^(1/2), random-walk drift of the heading
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct OdometryParams {
+  double linearNoise = 0.02;   ///< fraction of distance, per-tick wheel slip std. deviation
+  double angularNoise = 0.02;  ///< fraction of turn, per-tick std. deviation
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct CubeLayoutParams {
+  int count = 256;                  ///< cubes (power-law always places 256)
+  double size = 0.05;               ///< m, side of a cube
+  double placementMargin = 0.6;     ///< m, cube centres in [-(L/2 - margin), L/2 - margin]
+  double cubeClearance = 0.1;       ///< m, clearance radius of a cube when placing
+  double roverClearance = 0.4;      ///< m, clearance radius of a start pose
+  double zoneClearance = 0.5;       ///< m, clearance radius around the zone
+  double wallExclusion = 0.5;       ///< m, no cube within this of a wall (or rock)
+  int clusters = 4;                 ///< clustered layout: number of piles
+  double pilePitch = 0.1;           ///< m, grid pitch inside a pile
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct BusParams {
+  double latency = 0.0;      ///< s
+  double lossProbability = 0.0;
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct WorldParams {
+  double tick = 0.1;  ///< s, control and integration period (10 Hz)
+  bool pushCubes = true;  ///< rover bodies push loose cubes out of the way
+  double traceInterval = 1.0;  ///< s between trace rows per rover (0: every tick)
+  RoverBodyParams body;
+  SonarParams sonar;
+  CameraParams camera;
+  GripperParams gripper;
+  GpsParams gps;
+  ImuParams imu;
+  OdometryParams odometry;
+  CubeLayoutParams cubes;
+  BusParams bus;
+
+  void describe(ParameterTable& t, const std::string& prefix = "");
+};
+
+/// "swarmathon" (the defaults) or "ideal" (every noise and drift set to zero, grabs always
+/// succeed). Throws UnknownNameError for other names.
+void applyNoiseProfile(WorldParams& params, const std::string& profile);
+
+}  // namespace swarmplan

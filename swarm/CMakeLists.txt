@@ -1,0 +1,8 @@
+add_library(swarmplan_swarm
+  src/BehaviourParams.cpp
+  src/BehaviourController.cpp
+)
+add_library(swarmplan::swarm ALIAS swarmplan_swarm)
+target_include_directories(swarmplan_swarm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(swarmplan_swarm PUBLIC swarmplan::planners swarmplan::maps)
+swarmplan_target_options(swarmplan_swarm)

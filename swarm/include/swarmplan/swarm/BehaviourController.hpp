@@ -1,0 +1,47 @@
+#pragma once
+// BehaviourController: the competition rovers' behaviour state machine around a SearchStrategy.
+//
+//   search --(cube seen)--> approach --(close)--> pickup --(holding)--> return --(at zone)-->
+//   dropoff --(released, backed out)--> resume --(at resume target / none)--> search
+//
+// Sonar avoidance (turn in place until clear, then a waypoint ahead) pre-empts driving in
+// search, return and resume. The pose estimate fuses odometry, IMU and GPS, re-anchoring when
+// odometry and averaged GPS disagree by more than a threshold; the zone seen by the camera
+// re-estimates home. Sees only its RoverIO. Not thread-safe.
+
+#include <memory>
+#include <optional>
+#include <string_view>
+
+#include "swarmplan/planners/SearchStrategy.hpp"
+#include "swarmplan/swarm/BehaviourParams.hpp"
+#include "swarmplan/swarm/Controller.hpp"
+
+namespace swarmplan {
+
+enum class BehaviourState { Search, Approach, Pickup, Return, Dropoff, Resume, Avoid };
+
+[[nodiscard]] std::string_view toString(BehaviourState s);
+
+class BehaviourController final : public Controller {
+ public:
+  /// `start` is the rover's known start pose (the rules tell each rover where it starts).
+  BehaviourController(std::unique_ptr<SearchStrategy> strategy, const BehaviourParams& params,
+                      const Pose2& start);
+  ~BehaviourController() override;
+
+  void step(SimTime now, RoverIO& io) override;
+  [[nodiscard]] std::string_view stateName() const override;
+
+  [[nodiscard]] BehaviourState state() const;
+  /// The current pose estimate and home estimate (field frame).
+  [[nodiscard]] Pose2 poseEstimate() const;
+  [[nodiscard]] Vec2 homeEstimate() const;
+  [[nodiscard]] const SearchStrategy& strategy() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace swarmplan

@@ -1,0 +1,76 @@
+#pragma once
+// Parameters of the behaviour state machine, with the competition rovers' values as defaults
+// (../shared/spec/SWARMATHON.md). Units: m, s, rad, m/s, rad/s.
+
+#include <string>
+
+#include "swarmplan/maps/Geometry.hpp"
+#include "swarmplan/maps/Parameters.hpp"
+
+namespace swarmplan {
+
+struct DriveParams {
+  double cruiseSpeed = 0.35;          ///< m/s, waypoint driving
+  double maxSpeed = 0.46;             ///< m/s
+  double maxTurnRate = 3.3;           ///< rad/s
+  double turnGain = 2.0;              ///< 1/s, turn rate per rad of heading error
+  double headingTolerance = 0.05;     ///< rad, turn in place until the error is under this
+  double reTurnThreshold = kPi / 2;   ///< rad, stop and turn again when the error exceeds this
+  double waypointTolerance = 0.15;    ///< m
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct PickupParams {
+  double approachSpeed = 0.15;  ///< m/s, driving at a seen cube
+  double creepDistance = 0.15;  ///< m, closer than this: creep in
+  double creepSpeed = 0.18;     ///< m/s
+  double backOffSpeed = 0.2;    ///< m/s, backing off after the wrist lifts
+  double backOffTime = 0.5;     ///< s after the wrist lifts (the lift itself is at 2 s)
+  double giveUpTime = 4.8;      ///< s, a grab not done by then is abandoned
+  int maxRetries = 2;           ///< failed grabs retried before giving up on a cube
+  double lostTimeout = 1.5;     ///< s without seeing the cube before giving up the approach
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct DropoffParams {
+  double zoneReachedDistance = 0.2;  ///< m, "at home" when within this of the estimated home
+  double spiralStepAngle = kPi / 4;  ///< rad, home-search spiral step
+  double spiralGrowth = 0.0625;      ///< m per step
+  double driveInDistance = 0.3;      ///< m, driven past the zone edge before opening
+  double backOutSpeed = 0.3;         ///< m/s
+  double backOutTime = 5.0;          ///< s (the reference: about 5 s)
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct AvoidanceParams {
+  double triggerRange = 0.8;  ///< m, any sonar under this starts avoidance
+  double turnRate = 1.0;      ///< rad/s, turning in place
+  double clearTime = 0.5;     ///< s the sonars must stay clear
+  double escapeDistance = 0.5;  ///< m, waypoint set ahead once clear
+  double cubeIgnoreRange = 0.3; ///< m, while approaching a cube, ignore the centre sonar under this
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct LocalisationParams {
+  double reanchorDistance = 0.5;  ///< m, re-anchor odometry when it disagrees with GPS by more
+  int gpsAverageCount = 10;       ///< fixes averaged before a re-anchor
+  double poseBroadcastPeriod = 1.0;  ///< s, PoseMessage period
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
+struct BehaviourParams {
+  DriveParams drive;
+  PickupParams pickup;
+  DropoffParams dropoff;
+  AvoidanceParams avoidance;
+  LocalisationParams localisation;
+
+  void describe(ParameterTable& t, const std::string& prefix = "");
+};
+
+}  // namespace swarmplan

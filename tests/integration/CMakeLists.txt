@@ -1,0 +1,9 @@
+# End-to-end tests of the `swarmplan` CLI: each *.sh is run with the binary's path and a scratch
+# directory, and must exit 0.
+file(GLOB scripts CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.sh)
+foreach(script ${scripts})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME integration.${name}
+           COMMAND bash ${script} $<TARGET_FILE:swarmplan> ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(integration.${name} PROPERTIES LABELS integration TIMEOUT 300)
+endforeach()

@@ -1,0 +1,12 @@
+# One gtest executable per module; every *.cpp in tests/unit/<module>/ belongs to it.
+foreach(module maps planners swarm sim render)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  if(sources)
+    if(module STREQUAL "render")
+      set(SWARMPLAN_TEST_LIBS swarmplan::render)
+    else()
+      set(SWARMPLAN_TEST_LIBS swarmplan::${module})
+    endif()
+    swarmplan_test(test_${module} ${sources})
+  endif()
+endforeach()
