@@ -2,6 +2,7 @@
 add_library(swarmplan_render
   render/src/Canvas.cpp
   render/src/RunPicture.cpp
+  render/src/PlanPicture.cpp
 )
 add_library(swarmplan::render ALIAS swarmplan_render)
 target_include_directories(swarmplan_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render/include)
