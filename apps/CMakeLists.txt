@@ -20,6 +20,8 @@ add_library(swarmplan_cli STATIC
 target_include_directories(swarmplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/swarmplan)
 target_link_libraries(swarmplan_cli PUBLIC swarmplan::render swarmplan::sim swarmplan::planners
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
+# summary.json and --version report the project's version.
+target_compile_definitions(swarmplan_cli PUBLIC SWARMPLAN_VERSION="${PROJECT_VERSION}")
 swarmplan_target_options(swarmplan_cli)
 
 add_executable(swarmplan swarmplan/main.cpp)

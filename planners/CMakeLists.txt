@@ -11,8 +11,15 @@ add_library(swarmplan_planners
   src/RandomWalkStrategy.cpp
   src/StrategyRegistry.cpp
   src/partition/Hungarian.cpp
+  src/partition/PartitionCuts.cpp
   src/plan/Plan.cpp
   ${SWARMPLAN_CGAL_SOURCES}
+  src/coverage/InsetSkeleton.cpp
+  src/coverage/CoverageRegion.cpp
+  src/coverage/VisibilityRouter.cpp
+  src/coverage/Boustrophedon.cpp
+  src/coverage/Spiral.cpp
+  src/coverage/CoverageCertificate.cpp
 )
 add_library(swarmplan::planners ALIAS swarmplan_planners)
 target_include_directories(swarmplan_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -3,6 +3,11 @@ add_library(swarmplan_sim
   src/CubeLayout.cpp
   src/Scenario.cpp
   src/World.cpp
+  src/StaticEdgeGrid.cpp
+  src/SensorModels.cpp
+  src/SimBus.cpp
+  src/SimRoverIO.cpp
+  src/TraceRecorder.cpp
   src/Simulation.cpp
 )
 add_library(swarmplan::sim ALIAS swarmplan_sim)

@@ -1,6 +1,9 @@
 add_library(swarmplan_swarm
   src/BehaviourParams.cpp
   src/BehaviourController.cpp
+  src/HomeEstimator.cpp
+  src/PoseEstimator.cpp
+  src/WaypointDriver.cpp
 )
 add_library(swarmplan::swarm ALIAS swarmplan_swarm)
 target_include_directories(swarmplan_swarm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,1 +1,70 @@
-// placeholder: being written
+// `swarmplan scenarios`: the scenario presets; with --parameters, every scenario parameter that
+// scenario files and `swarmplan sim --param` may set.
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "Commands.hpp"
+#include "swarmplan/maps/Arena.hpp"
+#include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/sim/Scenario.hpp"
+
+namespace swarmplan::cli {
+
+namespace {
+
+struct ScenariosOptions {
+  bool parameters = false;
+  std::string scenario = "swarmathon-prelim";
+};
+
+void printPresets() {
+  for (const ArenaPreset& p : arenaPresets()) {
+    std::cout << p.name << "\n  " << p.description << "\n  " << p.arena.side << " m x "
+              << p.arena.side << " m, " << p.rovers << " rovers, " << p.minutes << " min";
+    if (p.arena.rocks > 0) std::cout << ", " << p.arena.rocks << " rocks";
+    std::cout << "\n\n";
+  }
+  std::cout << "Use a preset with `swarmplan sim --scenario NAME`, or write a scenario file\n"
+               "(docs/SCENARIOS.md) and pass its path.\n";
+}
+
+void printParameters(const std::string& presetOrPath) {
+  Scenario scenario = loadScenario(presetOrPath);
+  ParameterTable table;
+  scenario.describe(table);
+  std::size_t width = 0;
+  for (const auto& e : table.entries()) width = std::max(width, e.name.size());
+  std::cout << "parameters of scenario '" << presetOrPath << "' (name, value, unit, help):\n";
+  for (const auto& e : table.entries()) {
+    std::cout << "  " << std::left << std::setw(static_cast<int>(width)) << e.name << "  "
+              << table.get(e.name) << (e.unit.empty() ? "" : " " + e.unit) << "  " << e.help
+              << "\n";
+  }
+}
+
+}  // namespace
+
+void addScenariosCommand(CLI::App& app) {
+  auto options = std::make_shared<ScenariosOptions>();
+  CLI::App* cmd =
+      app.add_subcommand("scenarios", "List the scenario presets with their descriptions.");
+  cmd->add_flag("--parameters", options->parameters,
+                "list every scenario parameter (name, value, unit, help) instead");
+  cmd->add_option("--scenario", options->scenario,
+                  "with --parameters: the preset or scenario file whose values to show")
+      ->capture_default_str();
+  cmd->callback([options] {
+    if (options->parameters) {
+      printParameters(options->scenario);
+    } else {
+      printPresets();
+    }
+  });
+}
+
+}  // namespace swarmplan::cli

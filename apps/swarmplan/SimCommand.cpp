@@ -1,1 +1,276 @@
-// placeholder: being written
+// `swarmplan sim`: load a scenario, apply the command line on top, run one round, and write
+// summary.json, trace.csv and (with --picture) run.png into an output directory, all or nothing.
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <chrono>
+#include <cstdint>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "Commands.hpp"
+#include "OutputDir.hpp"
+#include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/render/RunPicture.hpp"
+#include "swarmplan/sim/CubeLayout.hpp"
+#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/sim/Simulation.hpp"
+#include "swarmplan/sim/WorldParams.hpp"
+
+#ifndef SWARMPLAN_VERSION
+#define SWARMPLAN_VERSION "unknown"
+#endif
+
+namespace swarmplan::cli {
+
+namespace {
+
+constexpr const char* kStrategyPrefix = "strategy.";
+
+// What the command line says. Options that were not given (count() == 0) keep the scenario's
+// values, so every option is read through its CLI::Option.
+struct SimOptions {
+  std::string scenario = "swarmathon-prelim";
+  std::string strategy;
+  std::string distribution;
+  std::string noise;
+  int rovers = 0;
+  double minutes = 0.0;
+  std::string seed;
+  std::string out;
+  bool picture = false;
+  std::vector<std::string> params;
+
+  CLI::Option* strategyOpt = nullptr;
+  CLI::Option* distributionOpt = nullptr;
+  CLI::Option* noiseOpt = nullptr;
+  CLI::Option* roversOpt = nullptr;
+  CLI::Option* minutesOpt = nullptr;
+  CLI::Option* seedOpt = nullptr;
+};
+
+bool given(const CLI::Option* opt) {
+  return opt != nullptr && opt->count() > 0;
+}
+
+std::string formatNumber(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+// Seeds are unsigned 64-bit; "-1" must be an error, not a wrap-around.
+std::uint64_t parseSeed(const std::string& text) {
+  std::uint64_t value = 0;
+  const char* first = text.data();
+  const char* last = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(first, last, value);
+  if (text.empty() || text.front() == '-' || text.front() == '+' || ec != std::errc() ||
+      ptr != last)
+    throw InputError("--seed '" + text + "': the seed must be an integer in [0, 2^64)");
+  return value;
+}
+
+// The strategy's parameters, bound under "strategy." to the registry entry that runs.
+ParameterTable strategyTable(StrategyEntry& entry) {
+  ParameterTable table;
+  entry.describe(table, kStrategyPrefix);
+  return table;
+}
+
+void setParameter(ParameterTable& table, const std::string& name, const std::string& value,
+                  const std::string& origin) {
+  try {
+    table.set(name, value);
+  } catch (const InputError& e) {
+    throw InputError(origin + " '" + name + "=" + value + "': " + e.what());
+  }
+}
+
+// Applies the command line on top of the loaded scenario: named options first, then the noise
+// profile, then --param (so that --param can change a single noise figure of the profile).
+void applyCommandLine(Scenario& scenario, StrategyRegistry& strategies, const SimOptions& o) {
+  if (given(o.strategyOpt)) scenario.strategy = o.strategy;
+  if (given(o.distributionOpt)) scenario.distribution = o.distribution;
+  if (given(o.roversOpt)) {
+    if (o.rovers < 1)
+      throw InputError("--rovers " + std::to_string(o.rovers) + ": at least 1 rover is needed");
+    scenario.rovers = o.rovers;
+  }
+  if (given(o.minutesOpt)) {
+    if (!(o.minutes > 0.0))
+      throw InputError("--minutes " + formatNumber(o.minutes) + ": must be more than 0");
+    scenario.minutes = o.minutes;
+  }
+  if (given(o.seedOpt)) scenario.seed = parseSeed(o.seed);
+
+  // Names are checked here, before anything runs, so that errors name the option.
+  StrategyEntry& entry = strategies.get(scenario.strategy);
+  (void)parseDistribution(scenario.distribution);
+  if (given(o.noiseOpt)) {
+    applyNoiseProfile(scenario.world, o.noise);
+    scenario.noise = o.noise;
+  }
+
+  // The scenario file's own strategy parameters first, then the command line's.
+  ParameterTable strategyParams = strategyTable(entry);
+  for (const auto& [name, value] : scenario.strategyParams)
+    setParameter(strategyParams, name, value, "scenario '" + o.scenario + "': strategy parameter");
+  ParameterTable scenarioParams;
+  scenario.describe(scenarioParams);
+  for (const std::string& assignment : o.params) {
+    std::pair<std::string, std::string> split;
+    try {
+      split = splitAssignment(assignment);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--param: ") + e.what());
+    }
+    const auto& [name, value] = split;
+    if (name.rfind(kStrategyPrefix, 0) == 0) {
+      setParameter(strategyParams, name, value, "--param");
+      scenario.strategyParams.emplace_back(name, value);
+    } else {
+      setParameter(scenarioParams, name, value, "--param");
+    }
+  }
+  scenario.validate();
+}
+
+nlohmann::ordered_json parameterValues(const ParameterTable& table) {
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const ParameterTable::Entry& e : table.entries()) {
+    std::visit([&](auto* p) { out[e.name] = *p; }, e.value);
+  }
+  return out;
+}
+
+nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenario,
+                                   StrategyEntry& entry, double wallSeconds) {
+  nlohmann::ordered_json j;
+  j["scenario"] = run.scenario.empty() ? scenario.name : run.scenario;
+  j["strategy"] = scenario.strategy;
+  j["distribution"] = scenario.distribution;
+  j["noise"] = scenario.noise;
+  j["rovers"] = scenario.rovers;
+  j["seed"] = scenario.seed;
+  j["minutes"] = scenario.minutes;
+  j["sim_seconds"] = run.simSeconds;
+  j["wall_seconds"] = wallSeconds;
+  j["cubes_total"] = run.cubesTotal;
+  j["collected"] = run.collected;
+  nlohmann::ordered_json over = nlohmann::ordered_json::array();
+  for (const auto& [seconds, count] : run.collectedOverTime) over.push_back({seconds, count});
+  j["collected_over_time"] = over;
+  nlohmann::ordered_json stats = nlohmann::ordered_json::array();
+  for (const RoverStats& s : run.roverStats) {
+    stats.push_back({{"id", s.id},
+                     {"distance_m", s.distance},
+                     {"pickups", s.pickups},
+                     {"failed_grabs", s.failedGrabs},
+                     {"dropoffs", s.dropoffs},
+                     {"final_state", s.finalState}});
+  }
+  j["rovers_stats"] = stats;
+  j["contacts"] = {
+      {"wall", run.contacts.wall}, {"rover", run.contacts.rover}, {"rock", run.contacts.rock}};
+  // Every parameter the run was a function of: the scenario's table and the strategy's.
+  Scenario copy = scenario;
+  ParameterTable table;
+  copy.describe(table);
+  nlohmann::ordered_json params = parameterValues(table);
+  const nlohmann::ordered_json strategyValues = parameterValues(strategyTable(entry));
+  for (const auto& item : strategyValues.items()) params[item.key()] = item.value();
+  j["parameters"] = params;
+  j["version"] = SWARMPLAN_VERSION;
+  return j;
+}
+
+void runSimCommand(const SimOptions& o) {
+  Scenario scenario = loadScenario(o.scenario);
+  StrategyRegistry strategies = builtinStrategies();
+  applyCommandLine(scenario, strategies, o);
+  StrategyEntry& entry = strategies.get(scenario.strategy);
+
+  // Created before the run so that an unusable --out fails fast; removed again on any error.
+  OutputDir out(o.out);
+
+  RunOptions runOptions;
+  runOptions.recordTrace = true;
+  runOptions.recordTracks = o.picture;
+  // The only clock read in swarmplan: how long the run took, for summary.json.
+  const auto started = std::chrono::steady_clock::now();
+  const RunResult run = runSimulation(scenario, strategies, runOptions);
+  const double wallSeconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  out.write("summary.json", summaryJson(run, scenario, entry, wallSeconds).dump(2) + "\n");
+  out.write("trace.csv", run.trace);
+  if (o.picture) {
+    RunPictureOptions pictureOptions;
+    pictureOptions.startPoses = scenario.resolvedStartPoses();
+    pictureOptions.cubeSide = scenario.world.cubes.size;
+    RunPicture(pictureOptions).save(run, out.file("run.png").string());
+  }
+  out.commit();
+
+  std::cout << "swarmplan sim: " << scenario.name << ", " << scenario.strategy << ", "
+            << scenario.rovers << " rovers, " << scenario.minutes << " min, seed " << scenario.seed
+            << ": collected " << run.collected << "/" << run.cubesTotal << " cubes (" << wallSeconds
+            << " s wall)\n"
+            << "results in " << out.target().string() << "/ (summary.json, trace.csv"
+            << (o.picture ? ", run.png" : "") << ")\n";
+}
+
+}  // namespace
+
+void addSimCommand(CLI::App& app) {
+  auto options = std::make_shared<SimOptions>();
+  CLI::App* sim = app.add_subcommand(
+      "sim", "Simulate one round: a swarm of rovers searching for cubes and bringing them home.");
+  sim->footer(
+      "Options that are not given keep the scenario's values. Parameter names for --param:\n"
+      "`swarmplan scenarios --parameters` (world, behaviour, arena) and `swarmplan strategies`\n"
+      "(strategy.*). Writes DIR/summary.json, DIR/trace.csv and, with --picture, DIR/run.png;\n"
+      "on any error nothing is written and an existing DIR is left as it was.");
+  SimOptions& o = *options;
+  sim->add_option("--scenario", o.scenario,
+                  "a preset name (see `swarmplan scenarios`) or a YAML scenario file")
+      ->type_name("NAME|FILE")
+      ->capture_default_str();
+  o.strategyOpt = sim->add_option("--strategy", o.strategy,
+                                  "search strategy by name (see `swarmplan strategies`)")
+                      ->type_name("NAME");
+  o.distributionOpt = sim->add_option("--distribution", o.distribution,
+                                      "cube layout: uniform, clustered or power-law")
+                          ->type_name("NAME");
+  o.roversOpt =
+      sim->add_option("--rovers", o.rovers, "number of rovers (at least 1)")->type_name("N");
+  o.minutesOpt = sim->add_option("--minutes", o.minutes, "length of the round in minutes (> 0)")
+                     ->type_name("M");
+  o.seedOpt = sim->add_option("--seed", o.seed,
+                              "run seed, an integer >= 0; the same seed gives the same trace")
+                  ->type_name("S");
+  o.noiseOpt = sim->add_option("--noise", o.noise,
+                               "sensor noise profile: swarmathon (the rovers' noise) or ideal")
+                   ->type_name("NAME");
+  sim->add_option("--out", o.out, "output directory (replaced only when the run succeeds)")
+      ->type_name("DIR")
+      ->required();
+  sim->add_flag("--picture", o.picture, "also draw the round into DIR/run.png");
+  sim->add_option("--param", o.params,
+                  "name=value, repeatable: set any scenario parameter, or strategy.NAME=VALUE "
+                  "for the strategy's own")
+      ->type_name("NAME=VALUE");
+  // A repeated option takes its last value, so that a script can append overrides.
+  for (CLI::Option* opt :
+       {o.strategyOpt, o.distributionOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.noiseOpt})
+    opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  sim->callback([options] { runSimCommand(*options); });
+}
+
+}  // namespace swarmplan::cli

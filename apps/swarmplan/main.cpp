@@ -3,9 +3,23 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include "Commands.hpp"
 #include "swarmplan/maps/Errors.hpp"
+
+#ifndef SWARMPLAN_VERSION
+#define SWARMPLAN_VERSION "unknown"
+#endif
+
+namespace {
+// Errors are reported on exactly one line, whatever the thrower put into the message.
+std::string oneLine(std::string message) {
+  for (char& c : message)
+    if (c == '\n' || c == '\r') c = ' ';
+  return message;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -13,7 +27,7 @@ int main(int argc, char** argv) {
       "Run `swarmplan COMMAND --help` for the options of a command."};
   app.name("swarmplan");
   app.require_subcommand(1, 1);
-  app.set_version_flag("--version", "swarmplan 0.1.0");
+  app.set_version_flag("--version", "swarmplan " SWARMPLAN_VERSION);
   swarmplan::cli::addSimCommand(app);
   swarmplan::cli::addStrategiesCommand(app);
   swarmplan::cli::addScenariosCommand(app);
@@ -27,13 +41,13 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "swarmplan: error: " << e.what() << "\n";
+    std::cerr << "swarmplan: error: " << oneLine(e.what()) << "\n";
     return 2;
   } catch (const swarmplan::InputError& e) {
-    std::cerr << "swarmplan: error: " << e.what() << "\n";
+    std::cerr << "swarmplan: error: " << oneLine(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "swarmplan: internal error: " << e.what() << "\n";
+    std::cerr << "swarmplan: internal error: " << oneLine(e.what()) << "\n";
     return 1;
   }
   return 0;

@@ -12,22 +12,26 @@ void removeRepeatedVertices(Ring& ring, double tolerance) {
   Ring out;
   out.reserve(ring.size());
   for (const Vec2& p : ring)
-    if (out.empty() || (p - out.back()).norm() > tolerance) out.push_back(p);
+    // Written so that a NaN vertex is kept (every comparison with NaN is false) for the check.
+    if (out.empty() || !((p - out.back()).norm() <= tolerance)) out.push_back(p);
   while (out.size() > 1 && (out.front() - out.back()).norm() <= tolerance) out.pop_back();
   ring = std::move(out);
 }
 
 namespace {
 
-std::string where(const std::string& source) { return source.empty() ? "field" : source; }
+std::string where(const std::string& source) {
+  return source.empty() ? "field" : source;
+}
 
 void checkRing(Ring& ring, const std::string& what, const std::string& source) {
-  removeRepeatedVertices(ring);
-  if (ring.size() < 3)
-    throw InputError(where(source) + ": " + what + " has fewer than 3 distinct vertices");
+  // Checked before the repair, which must never be what hides a NaN vertex.
   for (const Vec2& p : ring)
     if (!std::isfinite(p.x()) || !std::isfinite(p.y()))
       throw InputError(where(source) + ": " + what + " has a non-finite coordinate");
+  removeRepeatedVertices(ring);
+  if (ring.size() < 3)
+    throw InputError(where(source) + ": " + what + " has fewer than 3 distinct vertices");
   if (!isSimple(ring)) throw InputError(where(source) + ": " + what + " is self-intersecting");
   if (std::abs(signedArea(ring)) <= 1e-12)
     throw InputError(where(source) + ": " + what + " has zero area");
@@ -71,8 +75,7 @@ Field Field::create(std::string name, PolygonWithHoles region, CollectionZone zo
     const Ring& hole = region.holes[i];
     if (ringsIntersect(zoneRing, hole) || swarmplan::contains(hole, zone.centre) ||
         swarmplan::contains(zoneRing, hole.front()))
-      throw InputError(where(source) + ": collection zone overlaps hole " +
-                       std::to_string(i + 1));
+      throw InputError(where(source) + ": collection zone overlaps hole " + std::to_string(i + 1));
   }
 
   Field f;

@@ -21,8 +21,7 @@ SearchProposal RandomWalkStrategy::nextWaypoint(const SearchContext& ctx) {
   for (int attempt = 0; attempt < 32; ++attempt) {
     const double heading = rng_.normal(ctx.pose.yaw, params_.headingSigma);
     const Vec2 to = from + params_.stepLength * Vec2(std::cos(heading), std::sin(heading));
-    if (field_ == nullptr ||
-        (field_->contains(to) && field_->clearance(to) >= params_.wallMargin))
+    if (field_ == nullptr || (field_->contains(to) && field_->clearance(to) >= params_.wallMargin))
       return {to, false};
   }
   // Boxed in near a wall: head back towards home.

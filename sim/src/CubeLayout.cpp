@@ -1,1 +1,188 @@
-// placeholder: being written
+#include "swarmplan/sim/CubeLayout.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/Random.hpp"
+
+namespace swarmplan {
+
+CubeDistribution parseDistribution(const std::string& name) {
+  if (name == "uniform") return CubeDistribution::Uniform;
+  if (name == "clustered") return CubeDistribution::Clustered;
+  if (name == "power-law") return CubeDistribution::PowerLaw;
+  throw UnknownNameError("unknown cube distribution '" + name +
+                         "' (known: uniform, clustered, power-law)");
+}
+
+std::string toString(CubeDistribution d) {
+  switch (d) {
+    case CubeDistribution::Uniform:
+      return "uniform";
+    case CubeDistribution::Clustered:
+      return "clustered";
+    case CubeDistribution::PowerLaw:
+      return "power-law";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// Draws per pile before the layout is declared too crowded. A 15 m arena with 256 uniform
+// cubes needs a handful per cube; this only stops impossible requests.
+constexpr int kAttemptsPerPile = 20000;
+
+struct PileShape {
+  int rows = 1;
+  int cols = 1;
+  int count = 1;
+};
+
+/// A near-square grid holding n cubes: the factorisation rows x cols with cols the largest
+/// divisor up to sqrt(n) (64 -> 8x8, 32 -> 8x4, 16 -> 4x4), unless that is more than twice as
+/// long as wide (primes); then a ceil(sqrt(n)) wide grid with a partly filled last row.
+PileShape nearSquare(int n) {
+  int cols = 1;
+  for (int c = 1; c * c <= n; ++c)
+    if (n % c == 0) cols = c;
+  int rows = n / cols;
+  if (rows > 2 * cols) {
+    cols = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n))));
+    rows = (n + cols - 1) / cols;
+  }
+  return {rows, cols, n};
+}
+
+/// Offsets of a pile's cubes from its centre, row-major from the south-west corner.
+std::vector<Vec2> pileOffsets(const PileShape& s, double pitch) {
+  std::vector<Vec2> out;
+  out.reserve(static_cast<std::size_t>(s.count));
+  for (int r = 0; r < s.rows; ++r)
+    for (int c = 0; c < s.cols && static_cast<int>(out.size()) < s.count; ++c)
+      out.emplace_back((c - 0.5 * (s.cols - 1)) * pitch, (r - 0.5 * (s.rows - 1)) * pitch);
+  return out;
+}
+
+struct PlacedPile {
+  Vec2 centre;
+  double radius;  ///< clearance radius covering the pile's extent
+};
+
+class PilePlacer {
+ public:
+  PilePlacer(const Field& field, const CubeLayoutParams& params,
+             const std::vector<Pose2>& startPoses, std::uint64_t seed)
+      : field_(field), params_(params), starts_(startPoses), seed_(seed) {
+    const Box2& b = field.bounds();
+    const Vec2 margin(params.placementMargin, params.placementMargin);
+    lo_ = b.min + margin;
+    hi_ = b.max - margin;
+  }
+
+  void place(const PileShape& shape, int total, CubeLayout& layout) {
+    const std::vector<Vec2> offsets = pileOffsets(shape, params_.pilePitch);
+    const double extent = 0.5 * params_.pilePitch * std::hypot(shape.cols - 1.0, shape.rows - 1.0);
+    const double radius = extent + params_.cubeClearance;
+    const std::uint64_t index = layout.piles.size();
+    Rng rng(seed_, RngCategory::Layout, index);
+    if (lo_.x() < hi_.x() && lo_.y() < hi_.y()) {
+      for (int attempt = 0; attempt < kAttemptsPerPile; ++attempt) {
+        const Vec2 c(rng.uniform(lo_.x(), hi_.x()), rng.uniform(lo_.y(), hi_.y()));
+        if (!clearOfPiles(c, radius) || !cubesFree(c, offsets)) continue;
+        placed_.push_back({c, radius});
+        CubePile pile{c, shape.rows, shape.cols, shape.count};
+        layout.piles.push_back(pile);
+        for (const Vec2& o : offsets) layout.cubes.push_back(c + o);
+        return;
+      }
+    }
+    throw InputError("cannot place " + std::to_string(total) + " cubes in field " + field_.name() +
+                     ": too crowded (pile " + std::to_string(index + 1) + ", " +
+                     std::to_string(shape.rows) + "x" + std::to_string(shape.cols) +
+                     ", found no free spot in " + std::to_string(kAttemptsPerPile) + " draws)");
+  }
+
+ private:
+  bool clearOfPiles(const Vec2& c, double radius) const {
+    return std::none_of(placed_.begin(), placed_.end(), [&](const PlacedPile& p) {
+      return (p.centre - c).norm() < p.radius + radius;
+    });
+  }
+
+  /// Every cube of the pile must satisfy the exclusions on its own: free area, wall and rock
+  /// gap, outside the zone and its clearance disc, clear of the start poses.
+  bool cubesFree(const Vec2& c, const std::vector<Vec2>& offsets) const {
+    const CollectionZone& zone = field_.zone();
+    const double zoneHalf = 0.5 * zone.side + 0.5 * params_.size;
+    const double zoneGap = params_.zoneClearance + params_.cubeClearance;
+    const double startGap = params_.roverClearance + params_.cubeClearance;
+    for (const Vec2& o : offsets) {
+      const Vec2 q = c + o;
+      const Vec2 d = q - zone.centre;
+      if (d.norm() < zoneGap) return false;
+      if (std::abs(d.x()) <= zoneHalf && std::abs(d.y()) <= zoneHalf) return false;
+      for (const Pose2& s : starts_)
+        if ((s.position - q).norm() < startGap) return false;
+      if (!field_.contains(q) || field_.clearance(q) < params_.wallExclusion) return false;
+    }
+    return true;
+  }
+
+  const Field& field_;
+  const CubeLayoutParams& params_;
+  const std::vector<Pose2>& starts_;
+  std::uint64_t seed_;
+  Vec2 lo_, hi_;
+  std::vector<PlacedPile> placed_;
+};
+
+std::vector<PileShape> pileShapes(CubeDistribution distribution, const CubeLayoutParams& p) {
+  std::vector<PileShape> shapes;
+  switch (distribution) {
+    case CubeDistribution::Uniform:
+      shapes.assign(static_cast<std::size_t>(std::max(0, p.count)), PileShape{});
+      break;
+    case CubeDistribution::Clustered: {
+      if (p.clusters < 1) throw InputError("cubes.clusters must be at least 1");
+      const int base = std::max(0, p.count) / p.clusters;
+      const int extra = std::max(0, p.count) % p.clusters;
+      // Bigger piles (the remainder) first: they are the hardest to fit.
+      for (int k = 0; k < p.clusters; ++k) {
+        const int n = base + (k < extra ? 1 : 0);
+        if (n > 0) shapes.push_back(nearSquare(n));
+      }
+      break;
+    }
+    case CubeDistribution::PowerLaw: {
+      // The competition's fixed 256: 1 x 64, 4 x 16, 16 x 4, 64 singles, biggest first.
+      const struct { int piles, side; } tiers[] = {{1, 8}, {4, 4}, {16, 2}, {64, 1}};
+      for (const auto& tier : tiers)
+        for (int k = 0; k < tier.piles; ++k)
+          shapes.push_back({tier.side, tier.side, tier.side * tier.side});
+      break;
+    }
+  }
+  return shapes;
+}
+
+}  // namespace
+
+CubeLayout placeCubes(const Field& field, CubeDistribution distribution,
+                      const CubeLayoutParams& params, const std::vector<Pose2>& startPoses,
+                      std::uint64_t seed) {
+  if (!(params.pilePitch > 0.0)) throw InputError("cubes.pile_pitch must be positive");
+  const std::vector<PileShape> shapes = pileShapes(distribution, params);
+  int total = 0;
+  for (const PileShape& s : shapes) total += s.count;
+
+  CubeLayout layout;
+  layout.cubes.reserve(static_cast<std::size_t>(total));
+  layout.piles.reserve(shapes.size());
+  PilePlacer placer(field, params, startPoses, seed);
+  for (const PileShape& s : shapes) placer.place(s, total, layout);
+  return layout;
+}
+
+}  // namespace swarmplan

@@ -1,1 +1,254 @@
-// placeholder: being written
+#include "swarmplan/sim/Scenario.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <set>
+
+#include <yaml-cpp/yaml.h>
+
+#include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/FieldIO.hpp"
+
+namespace swarmplan {
+
+void Scenario::describe(ParameterTable& table) {
+  world.describe(table, "");
+  behaviour.describe(table, "");
+  arena.describe(table, "arena.");
+  table.add("rovers", &rovers, "", "rovers in the swarm", 1, 100000);
+  table.add("minutes", &minutes, "min", "length of the round", 1e-6, 1e6);
+}
+
+Field Scenario::buildField() const {
+  if (customField) return *customField;
+  ArenaParams a = arena;
+  a.startPoseCount = rovers;  // keep rocks clear of every rover that will start here
+  return buildArena(a, seed, name);
+}
+
+std::vector<Pose2> Scenario::resolvedStartPoses() const {
+  if (!startPoses.empty()) return startPoses;
+  return swarmathonStartPoses(rovers, arena.start);
+}
+
+void Scenario::validate() const {
+  const std::string who = "scenario " + name;
+  if (rovers < 1) throw InputError(who + ": rovers = " + std::to_string(rovers) + ", needs >= 1");
+  if (!(minutes > 0.0) || !std::isfinite(minutes))
+    throw InputError(who + ": minutes = " + std::to_string(minutes) + ", needs > 0");
+  if (!startPoses.empty() && static_cast<int>(startPoses.size()) != rovers)
+    throw InputError(who + ": start_poses has " + std::to_string(startPoses.size()) +
+                     " poses for " + std::to_string(rovers) + " rovers");
+  if (strategy.empty()) throw InputError(who + ": strategy is empty");
+  (void)parseDistribution(distribution);
+  WorldParams probe;
+  applyNoiseProfile(probe, noise);
+
+  const Field field = buildField();
+  const std::vector<Pose2> poses = resolvedStartPoses();
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Vec2& p = poses[i].position;
+    if (!field.contains(p))
+      throw InputError(who + ": start pose " + std::to_string(i + 1) + " (" +
+                       std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                       ") is outside the field " + field.name());
+  }
+}
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const ArenaPreset* findPreset(const std::string& name) {
+  for (const ArenaPreset& p : arenaPresets())
+    if (p.name == name) return &p;
+  return nullptr;
+}
+
+Scenario fromPreset(const ArenaPreset& preset) {
+  Scenario s;
+  s.name = preset.name;
+  s.arena = preset.arena;
+  s.rovers = preset.rovers;
+  s.minutes = preset.minutes;
+  return s;
+}
+
+/// Reads a scenario YAML file; `file` names every error.
+class ScenarioReader {
+ public:
+  explicit ScenarioReader(std::string file) : file_(std::move(file)) {}
+
+  Scenario read(const std::string& text) {
+    YAML::Node root;
+    try {
+      root = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      fail(std::string("malformed YAML: ") + e.what());
+    }
+    if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) fail("a scenario must be a YAML mapping");
+
+    static const std::set<std::string> known = {
+        "preset",       "name",  "rovers", "minutes", "seed",   "strategy",
+        "distribution", "noise", "arena",  "field",   "params", "start_poses"};
+    for (const auto& kv : root) {
+      const std::string key = kv.first.as<std::string>();
+      if (!known.count(key)) fail("unknown key '" + key + "'");
+    }
+
+    // The preset is the base everything else overrides.
+    const std::string presetName =
+        root["preset"].IsDefined() ? scalar(root["preset"], "preset") : "swarmathon-prelim";
+    const ArenaPreset* preset = nullptr;
+    rethrow("preset", [&] { preset = &arenaPreset(presetName); });
+    Scenario s = fromPreset(*preset);
+    s.name =
+        root["name"].IsDefined() ? scalar(root["name"], "name") : fs::path(file_).stem().string();
+
+    ParameterTable table;
+    s.describe(table);
+    if (root["seed"].IsDefined()) s.seed = parseSeed(scalar(root["seed"], "seed"));
+    if (root["rovers"].IsDefined())
+      set(table, "rovers", scalar(root["rovers"], "rovers"), "rovers");
+    if (root["minutes"].IsDefined())
+      set(table, "minutes", scalar(root["minutes"], "minutes"), "minutes");
+    if (root["strategy"].IsDefined()) s.strategy = scalar(root["strategy"], "strategy");
+    if (root["distribution"].IsDefined()) {
+      s.distribution = scalar(root["distribution"], "distribution");
+      rethrow("distribution", [&] { (void)parseDistribution(s.distribution); });
+    }
+    if (root["noise"].IsDefined()) s.noise = scalar(root["noise"], "noise");
+    // The profile comes first, so that `params:` can override single noise values.
+    rethrow("noise", [&] { applyNoiseProfile(s.world, s.noise); });
+
+    if (root["arena"].IsDefined()) {
+      if (!root["arena"].IsMap()) fail("arena must be a mapping of arena parameters");
+      for (const auto& [key, value] : flatten(root["arena"], "arena.")) set(table, key, value, key);
+    }
+    if (root["params"].IsDefined()) {
+      if (!root["params"].IsMap()) fail("params must be a mapping of parameter names to values");
+      for (const auto& [key, value] : flatten(root["params"], "")) {
+        if (key.rfind("strategy.", 0) == 0) {
+          s.strategyParams.emplace_back(key, value);
+        } else {
+          set(table, key, value, "params." + key);
+        }
+      }
+    }
+    if (root["field"].IsDefined()) {
+      const YAML::Node field = root["field"];
+      if (!field.IsMap()) fail("field must be a mapping (preset, geojson or outer)");
+      YAML::Emitter out;
+      out << field;
+      const std::string dir = fs::path(file_).parent_path().string();
+      s.customField = parseYamlField(out.c_str(), file_ + ": field", dir, s.seed);
+    }
+    if (root["start_poses"].IsDefined()) s.startPoses = poses(root["start_poses"]);
+    rethrow("scenario", [&] { s.validate(); });
+    return s;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(file_ + ": " + what); }
+
+  template <class F>
+  void rethrow(const std::string& key, F&& f) const {
+    try {
+      f();
+    } catch (const UnknownNameError& e) {
+      throw UnknownNameError(file_ + ": " + key + ": " + e.what());
+    } catch (const InputError& e) {
+      throw InputError(file_ + ": " + key + ": " + e.what());
+    }
+  }
+
+  std::string scalar(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) fail("key '" + key + "' must be a single value");
+    return n.Scalar();
+  }
+
+  void set(ParameterTable& table, const std::string& name, const std::string& value,
+           const std::string& key) const {
+    if (!table.has(name)) throw UnknownNameError(file_ + ": unknown key '" + key + "'");
+    rethrow(key, [&] { table.set(name, value); });
+  }
+
+  std::uint64_t parseSeed(const std::string& text) const {
+    std::uint64_t v = 0;
+    const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+    if (ec != std::errc() || ptr != text.data() + text.size())
+      fail("seed '" + text + "' is not a non-negative integer");
+    return v;
+  }
+
+  std::vector<std::pair<std::string, std::string>> flatten(const YAML::Node& n,
+                                                           const std::string& prefix) const {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& kv : n) {
+      const std::string name = prefix + kv.first.as<std::string>();
+      if (kv.second.IsMap()) {
+        auto inner = flatten(kv.second, name + ".");
+        out.insert(out.end(), inner.begin(), inner.end());
+      } else if (kv.second.IsScalar()) {
+        out.emplace_back(name, kv.second.Scalar());
+      } else {
+        fail("key '" + name + "' must be a value or a mapping");
+      }
+    }
+    return out;
+  }
+
+  double number(const YAML::Node& n, const std::string& what) const {
+    if (!n.IsScalar()) fail(what + " is not a number");
+    double v = 0.0;
+    const std::string& t = n.Scalar();
+    const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+    if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(v))
+      fail(what + " '" + t + "' is not a number");
+    return v;
+  }
+
+  std::vector<Pose2> poses(const YAML::Node& n) const {
+    if (!n.IsSequence()) fail("start_poses must be a list of [x, y] or [x, y, yaw]");
+    std::vector<Pose2> out;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string what = "start_poses[" + std::to_string(i) + "]";
+      const YAML::Node p = n[i];
+      if (!p.IsSequence() || p.size() < 2 || p.size() > 3)
+        fail(what + " must be [x, y] or [x, y, yaw]");
+      Pose2 pose;
+      pose.position = Vec2(number(p[0], what + " x"), number(p[1], what + " y"));
+      // Without a yaw the rover faces the centre, as the rules' start poses do.
+      pose.yaw = p.size() == 3 ? number(p[2], what + " yaw")
+                               : wrapAngle(std::atan2(-pose.position.y(), -pose.position.x()));
+      out.push_back(pose);
+    }
+    return out;
+  }
+
+  std::string file_;
+};
+
+}  // namespace
+
+Scenario loadScenario(const std::string& presetOrPath) {
+  if (const ArenaPreset* preset = findPreset(presetOrPath)) return fromPreset(*preset);
+  std::error_code ec;
+  if (!fs::is_regular_file(presetOrPath, ec)) {
+    std::string names;
+    for (const ArenaPreset& p : arenaPresets()) names += (names.empty() ? "" : ", ") + p.name;
+    throw UnknownNameError("'" + presetOrPath + "' is neither a scenario preset (" + names +
+                           ") nor a scenario file");
+  }
+  const std::string text = readTextFile(presetOrPath);
+  try {
+    return ScenarioReader(presetOrPath).read(text);
+  } catch (const YAML::Exception& e) {
+    // Anything yaml-cpp throws past the checks above (a mapping used as a key, ...).
+    throw InputError(presetOrPath + ": " + e.what());
+  }
+}
+
+}  // namespace swarmplan

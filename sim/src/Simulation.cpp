@@ -1,1 +1,168 @@
-// placeholder: being written
+#include "swarmplan/sim/Simulation.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/sim/CubeLayout.hpp"
+#include "swarmplan/sim/TraceRecorder.hpp"
+#include "swarmplan/swarm/BehaviourController.hpp"
+
+namespace swarmplan {
+
+namespace {
+
+/// Samples on a fixed grid of simulated time: k * interval, k = 0, 1, ...
+class IntervalSampler {
+ public:
+  explicit IntervalSampler(double interval) : interval_(interval) {}
+  bool due(double t) {
+    if (interval_ <= 0.0) return true;
+    if (t + 1e-9 < static_cast<double>(k_) * interval_) return false;
+    while (static_cast<double>(k_) * interval_ <= t + 1e-9) ++k_;
+    return true;
+  }
+
+ private:
+  double interval_;
+  long k_ = 0;
+};
+
+/// Collects the score curve and the true tracks for the run's picture.
+class RunSampler final : public WorldObserver {
+ public:
+  RunSampler(RunResult& result, const RunOptions& options)
+      : result_(result),
+        score_(options.scoreInterval),
+        track_(options.trackInterval),
+        recordTracks_(options.recordTracks) {}
+
+  void afterTick(const World& world) override { sample(world, false); }
+
+  void sample(const World& world, bool force) {
+    const double t = world.now().seconds;
+    const bool scoreDue = score_.due(t);
+    if (scoreDue || (force && (result_.collectedOverTime.empty() ||
+                               result_.collectedOverTime.back().first < t - 1e-9)))
+      result_.collectedOverTime.emplace_back(t, world.collected());
+    if (recordTracks_ && track_.due(t)) {
+      const auto& rovers = world.rovers();
+      for (std::size_t i = 0; i < rovers.size(); ++i)
+        result_.tracks[i].push_back(rovers[i].pose.position);
+    }
+  }
+
+ private:
+  RunResult& result_;
+  IntervalSampler score_;
+  IntervalSampler track_;
+  bool recordTracks_;
+};
+
+/// Sets the scenario's strategy parameters on the registry entry and restores the previous
+/// values when it goes out of scope, so that a run never leaks its parameters into the next.
+class StrategyParameterScope {
+ public:
+  StrategyParameterScope(StrategyEntry& entry,
+                         const std::vector<std::pair<std::string, std::string>>& assignments) {
+    entry.describe(table_, "strategy.");
+    for (const auto& [name, value] : assignments) {
+      const std::string full = name.rfind("strategy.", 0) == 0 ? name : "strategy." + name;
+      if (!table_.has(full))
+        throw UnknownNameError("strategy parameter '" + name + "' is not a parameter of '" +
+                               entry.name() + "'");
+      saved_.emplace_back(full, table_.get(full));
+      table_.set(full, value);
+    }
+  }
+  ~StrategyParameterScope() {
+    for (auto it = saved_.rbegin(); it != saved_.rend(); ++it) {
+      try {
+        table_.set(it->first, it->second);
+      } catch (...) {  // a value that was accepted before is accepted again; never throw here
+      }
+    }
+  }
+  StrategyParameterScope(const StrategyParameterScope&) = delete;
+  StrategyParameterScope& operator=(const StrategyParameterScope&) = delete;
+
+ private:
+  ParameterTable table_;
+  std::vector<std::pair<std::string, std::string>> saved_;
+};
+
+}  // namespace
+
+RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strategies,
+                        const RunOptions& options) {
+  if (!(scenario.minutes > 0.0) || !std::isfinite(scenario.minutes))
+    throw InputError("scenario '" + scenario.name + "': minutes must be > 0");
+  Field field = scenario.buildField();
+  const std::vector<Pose2> starts = scenario.resolvedStartPoses();
+  const CubeLayout layout = placeCubes(field, parseDistribution(scenario.distribution),
+                                       scenario.world.cubes, starts, scenario.seed);
+
+  RunResult result;
+  result.scenario = scenario.name;
+  result.strategy = scenario.strategy;
+  result.distribution = scenario.distribution;
+  result.noise = scenario.noise;
+  result.rovers = static_cast<int>(starts.size());
+  result.seed = scenario.seed;
+  result.cubesTotal = static_cast<int>(layout.cubes.size());
+  result.field = field;
+  result.initialCubes = layout.cubes;
+
+  // The scenario loader has already applied the noise profile to scenario.world.
+  World world(std::move(field), scenario.world, starts, layout.cubes, scenario.seed);
+
+  StrategyEntry& entry = strategies.get(scenario.strategy);
+  {
+    StrategyParameterScope scope(entry, scenario.strategyParams);
+    std::vector<std::unique_ptr<Controller>> controllers;
+    controllers.reserve(starts.size());
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      StrategySetup setup;
+      setup.id = RoverId{static_cast<int>(i)};
+      setup.swarmSize = static_cast<int>(starts.size());
+      setup.seed = scenario.seed;
+      setup.field = &world.field();  // owned by the world, which outlives the controllers
+      setup.start = starts[i];
+      controllers.push_back(
+          std::make_unique<BehaviourController>(entry.make(setup), scenario.behaviour, starts[i]));
+    }
+    world.setControllers(std::move(controllers));
+  }
+
+  result.tracks.assign(starts.size(), {});
+  RunSampler sampler(result, options);
+  TraceRecorder trace(scenario.world.traceInterval);
+  world.addObserver(&sampler);
+  if (options.recordTrace) world.addObserver(&trace);
+  sampler.sample(world, true);
+  if (options.recordTrace) trace.record(world);
+
+  world.runUntil(SimTime{scenario.minutes * 60.0});
+  sampler.sample(world, true);  // the end, if it is not on the interval grid
+
+  result.simSeconds = world.now().seconds;
+  result.collected = world.collected();
+  result.contacts = world.contacts();
+  result.finalCubes = world.cubes();
+  const auto& rovers = world.rovers();
+  for (std::size_t i = 0; i < rovers.size(); ++i) {
+    RoverStats s;
+    s.id = static_cast<int>(i);
+    s.distance = rovers[i].distance;
+    s.pickups = rovers[i].pickups;
+    s.failedGrabs = rovers[i].failedGrabs;
+    s.dropoffs = rovers[i].dropoffs;
+    s.finalState = std::string(world.controller(RoverId{s.id}).stateName());
+    result.roverStats.push_back(std::move(s));
+  }
+  if (options.recordTrace) result.trace = trace.take();
+  return result;
+}
+
+}  // namespace swarmplan

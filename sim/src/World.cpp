@@ -1,1 +1,818 @@
-// placeholder: being written
+#include "swarmplan/sim/World.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+#include "LinkedBins.hpp"
+#include "PointBins.hpp"
+#include "SensorModels.hpp"
+#include "StaticEdgeGrid.hpp"
+#include "UniformGrid.hpp"
+#include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/Random.hpp"
+#include "swarmplan/sim/SimBus.hpp"
+#include "swarmplan/sim/SimRoverIO.hpp"
+
+namespace swarmplan {
+
+namespace {
+
+using detail::EdgeKind;
+
+// Tolerances: time comparisons absorb the rounding of k * tick; geometric ones absorb the
+// rounding of a push-out so that "touching" is not counted as a new contact.
+constexpr double kTimeEps = 1e-9;
+constexpr double kContactEps = 1e-9;
+constexpr int kContactIterations = 8;
+constexpr int kStaticPasses = 4;
+
+Vec2 heading(double yaw) { return Vec2(std::cos(yaw), std::sin(yaw)); }
+/// A pose's frame with its cosine and sine computed once, for many points.
+struct RoverFrame {
+  Vec2 origin;
+  double c, s;
+  explicit RoverFrame(const Pose2& pose)
+      : origin(pose.position), c(std::cos(pose.yaw)), s(std::sin(pose.yaw)) {}
+  [[nodiscard]] Vec2 toLocal(const Vec2& p) const {
+    const Vec2 d = p - origin;
+    return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+  }
+};
+Vec2 toRoverFrame(const Pose2& pose, const Vec2& p) { return RoverFrame(pose).toLocal(p); }
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
+
+void requireNonNegative(double v, const char* name) {
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw InputError(std::string("world.") + name + ": must be a finite value >= 0, got " + fmt(v));
+}
+void requirePositive(double v, const char* name) {
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw InputError(std::string("world.") + name + ": must be a finite value > 0, got " + fmt(v));
+}
+
+void validate(const WorldParams& p) {
+  requirePositive(p.tick, "tick");
+  requireNonNegative(p.traceInterval, "trace_interval");
+  requirePositive(p.body.length, "rover.length");
+  requirePositive(p.body.width, "rover.width");
+  requirePositive(p.body.wheelbase, "rover.wheelbase");
+  requirePositive(p.body.contactRadius, "rover.contact_radius");
+  requireNonNegative(p.body.maxSpeed, "rover.max_speed");
+  requireNonNegative(p.body.maxTurnRate, "rover.max_turn_rate");
+  requireNonNegative(p.body.gripperReach, "rover.gripper_reach");
+  requireNonNegative(p.body.graspRadius, "rover.grasp_radius");
+  requireNonNegative(p.sonar.minRange, "sonar.min_range");
+  requirePositive(p.sonar.maxRange, "sonar.max_range");
+  if (p.sonar.minRange > p.sonar.maxRange)
+    throw InputError("world.sonar.min_range: must not exceed sonar.max_range (" +
+                     fmt(p.sonar.minRange) + " > " + fmt(p.sonar.maxRange) + ")");
+  if (!(p.sonar.halfCone > 0.0 && p.sonar.halfCone < 0.5 * kPi))
+    throw InputError("world.sonar.half_cone: must be in (0, pi/2), got " + fmt(p.sonar.halfCone));
+  requireNonNegative(p.sonar.noiseSigma, "sonar.noise_sigma");
+  requireNonNegative(p.sonar.rate, "sonar.rate");
+  requireNonNegative(p.camera.rate, "camera.rate");
+  requireNonNegative(p.camera.latency, "camera.latency");
+  requireNonNegative(p.camera.nearRange, "camera.near_range");
+  if (p.camera.farRange < p.camera.nearRange)
+    throw InputError("world.camera.far_range: must not be below camera.near_range, got " +
+                     fmt(p.camera.farRange));
+  if (!(p.camera.horizontalFov > 0.0 && p.camera.horizontalFov < kPi))
+    throw InputError("world.camera.horizontal_fov: must be in (0, pi), got " +
+                     fmt(p.camera.horizontalFov));
+  requirePositive(p.camera.zoneTagSpacing, "camera.zone_tag_spacing");
+  requireNonNegative(p.gripper.closeTime, "gripper.close_time");
+  requireNonNegative(p.gripper.liftTime, "gripper.lift_time");
+  requireNonNegative(p.gripper.openTime, "gripper.open_time");
+  if (!(p.gripper.successProbability >= 0.0 && p.gripper.successProbability <= 1.0))
+    throw InputError("world.gripper.success_probability: must be in [0, 1], got " +
+                     fmt(p.gripper.successProbability));
+  requireNonNegative(p.gps.rate, "gps.rate");
+  requireNonNegative(p.gps.noiseSigma, "gps.noise_sigma");
+  requireNonNegative(p.gps.driftSigma, "gps.drift_sigma");
+  requireNonNegative(p.gps.driftTau, "gps.drift_tau");
+  requireNonNegative(p.imu.rate, "imu.rate");
+  requireNonNegative(p.imu.yawNoiseSigma, "imu.yaw_noise_sigma");
+  requireNonNegative(p.imu.yawDriftRate, "imu.yaw_drift_rate");
+  requireNonNegative(p.odometry.linearNoise, "odometry.linear_noise");
+  requireNonNegative(p.odometry.angularNoise, "odometry.angular_noise");
+  requirePositive(p.cubes.size, "cubes.size");
+}
+
+const BusParams& validatedBus(const WorldParams& p) {
+  validate(p);
+  return p.bus;
+}
+
+/// A sensor that fires at `rate` Hz from t = 0; rate 0 never fires.
+struct Schedule {
+  double period = 0.0;
+  double next = 0.0;
+  explicit Schedule(double rate = 0.0)
+      : period(rate > 0.0 ? 1.0 / rate : 0.0),
+        next(rate > 0.0 ? 0.0 : std::numeric_limits<double>::infinity()) {}
+  bool due(double now) {
+    if (now + kTimeEps < next) return false;
+    next += period;
+    if (next <= now + kTimeEps) next = now + period;  // never fall behind by more than a period
+    return true;
+  }
+};
+
+/// The simulator-side state of one rover besides its truth and its RoverIO.
+struct RoverSim {
+  Rng sensorRng;
+  Rng gripperRng;
+  Schedule sonar, camera, gps, imu;
+  detail::GpsDrift gpsDrift;
+  detail::ImuBias imuBias;
+  Pose2 odometryPose;
+  Pose2 previous;  ///< pose at the start of this tick's integration
+  // Camera frames captured and not yet delivered: a ring reused frame after frame.
+  std::vector<CameraFrame> pending;
+  std::size_t pendingHead = 0, pendingCount = 0;
+  // Gripper.
+  GripperState gripper = GripperState::Open;
+  double gripperSince = 0.0;
+  bool grabDecided = false;
+
+  RoverSim(std::uint64_t seed, int index, const WorldParams& p)
+      : sensorRng(seed, RngCategory::Sensors, static_cast<std::uint64_t>(index)),
+        gripperRng(seed, RngCategory::Gripper, static_cast<std::uint64_t>(index)),
+        sonar(p.sonar.rate),
+        camera(p.camera.rate),
+        gps(p.gps.rate),
+        imu(p.imu.rate) {}
+};
+
+}  // namespace
+
+struct World::Impl {
+  Field field;
+  WorldParams params;
+  std::uint64_t seed;
+  std::vector<RoverTruth> truth;
+  std::vector<CubeTruth> cubes;
+  std::vector<RoverSim> sim;
+  SimBus bus;
+  std::vector<SimRoverIO> io;
+  std::vector<std::unique_ptr<Controller>> controllers;
+  std::vector<WorldObserver*> observers;
+
+  detail::UniformGrid staticGrid;
+  detail::StaticEdgeGrid edges;
+  detail::PointBins roverBins;
+  detail::LinkedBins cubeBins;
+  std::vector<Vec2> zoneTags;
+
+  long ticks = 0;
+  int collected = 0;
+  int carried = 0;
+  ContactCounts contacts;
+
+  // Scratch buffers reused every tick (no allocation once warm).
+  std::vector<std::pair<int, int>> pairs;
+  std::vector<int> scratchCubes;
+  std::vector<std::uint8_t> touchedWall, touchedRock;
+
+  Impl(Field f, const WorldParams& p, std::vector<Pose2> starts, std::vector<Vec2> cubePositions,
+       std::uint64_t s);
+
+  [[nodiscard]] double now() const { return static_cast<double>(ticks) * params.tick; }
+  [[nodiscard]] Vec2 gripperPoint(int i) const {
+    const Pose2& pose = truth[i].pose;
+    return pose.position + params.body.gripperReach * heading(pose.yaw);
+  }
+
+  void tick();
+  void sense(double t);
+  void senseSonar(int i, double t);
+  void captureFrame(int i, double t);
+  void control(double t);
+  void act(double t, double tEnd);
+  void decideGrab(int i);
+  void release(int i);
+  void integrate(double dt);
+  void resolveContacts();
+  bool resolveStatic(Vec2& p, bool& wall, bool& rock);
+  bool clearOfStatic(const Vec2& p, double radius);
+  bool freeSegment(const Vec2& from, const Vec2& to, double radius);
+  void pushCubes();
+  void moveGroundCube(int c, const Vec2& p);
+  void updateOdometryAndCarried();
+  void setCubeOnGround(int c, const Vec2& p);
+};
+
+World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
+                  std::vector<Vec2> cubePositions, std::uint64_t s)
+    : field(std::move(f)),
+      params(p),
+      seed(s),
+      bus(validatedBus(p), s, static_cast<int>(starts.size())) {
+  const int n = static_cast<int>(starts.size());
+  const Box2 box{field.bounds().min - Vec2(1.0, 1.0), field.bounds().max + Vec2(1.0, 1.0)};
+  // Static edges and cubes: 1 m cells (a contact touches <= 4, the camera footprint <= 4).
+  // Rovers: cells of at least 4 contact radii so a contact query spans at most 2 x 2 cells
+  // and the per-tick rebuild stays cheap at low density.
+  staticGrid = detail::UniformGrid(box, 1.0);
+  edges = detail::StaticEdgeGrid(field, staticGrid);
+  roverBins = detail::PointBins(
+      detail::UniformGrid(box, std::max(2.0, 4.0 * params.body.contactRadius)));
+  cubeBins = detail::LinkedBins(staticGrid, static_cast<int>(cubePositions.size()));
+
+  truth.resize(static_cast<std::size_t>(n));
+  sim.reserve(static_cast<std::size_t>(n));
+  io.reserve(static_cast<std::size_t>(n));
+  const std::size_t ring =
+      static_cast<std::size_t>(std::ceil(params.camera.latency * params.camera.rate)) + 2;
+  for (int i = 0; i < n; ++i) {
+    const Pose2& start = starts[static_cast<std::size_t>(i)];
+    if (!field.contains(start.position) ||
+        !clearOfStatic(start.position, params.body.contactRadius - kContactEps))
+      throw InputError("world: start pose " + std::to_string(i) + " (" + fmt(start.position.x()) +
+                       ", " + fmt(start.position.y()) + ") overlaps a wall or rock or is outside");
+    truth[i].pose = Pose2{start.position, wrapAngle(start.yaw)};
+    sim.emplace_back(seed, i, params);
+    RoverSim& r = sim.back();
+    r.odometryPose = truth[i].pose;
+    r.previous = truth[i].pose;
+    r.pending.resize(ring);
+    r.gpsDrift.start(r.sensorRng, params.gps.driftSigma);
+    io.emplace_back(RoverId{i}, n, &bus);
+  }
+  touchedWall.assign(static_cast<std::size_t>(n), 0);
+  touchedRock.assign(static_cast<std::size_t>(n), 0);
+
+  cubes.resize(cubePositions.size());
+  for (std::size_t c = 0; c < cubePositions.size(); ++c) {
+    if (!field.contains(cubePositions[c]))
+      throw InputError("world: cube " + std::to_string(c) + " (" + fmt(cubePositions[c].x()) +
+                       ", " + fmt(cubePositions[c].y()) + ") is outside the free area");
+    setCubeOnGround(static_cast<int>(c), cubePositions[c]);
+  }
+
+  // Zone tags every zoneTagSpacing along the zone's four edges, starting at each corner.
+  const Ring zoneRing = field.zone().ring();
+  for (std::size_t k = 0; k < zoneRing.size(); ++k) {
+    const Vec2& a = zoneRing[k];
+    const Vec2& b = zoneRing[(k + 1) % zoneRing.size()];
+    const double len = (b - a).norm();
+    for (double s = 0.0; s < len - 1e-9; s += params.camera.zoneTagSpacing)
+      zoneTags.push_back(a + (s / len) * (b - a));
+  }
+  roverBins.rebuild(n, [&](int i) { return truth[i].pose.position; });
+}
+
+void World::Impl::setCubeOnGround(int c, const Vec2& p) {
+  CubeTruth& cube = cubes[c];
+  if (cube.state == CubeState::Collected) --collected;
+  if (cube.state == CubeState::Carried && cube.carrier >= 0) --carried;
+  cube.position = p;
+  cube.carrier = -1;
+  cube.state = field.zone().contains(p) ? CubeState::Collected : CubeState::Field;
+  if (cube.state == CubeState::Collected) ++collected;
+  if (cubeBins.contains(c)) cubeBins.move(c, p);
+  else cubeBins.insert(c, p);
+}
+
+void World::Impl::tick() {
+  if (controllers.size() != truth.size())
+    throw InputError("world: setControllers() must give one controller per rover (" +
+                     std::to_string(truth.size()) + ") before the first tick");
+  const double t = now();
+  const double dt = params.tick;
+  sense(t);
+  control(t);
+  act(t, t + dt);
+  integrate(dt);
+  resolveContacts();
+  if (params.pushCubes) pushCubes();
+  updateOdometryAndCarried();
+  ++ticks;
+  roverBins.rebuild(static_cast<int>(truth.size()), [&](int i) { return truth[i].pose.position; });
+}
+
+// ---------------------------------------------------------------------------------- sense
+
+void World::Impl::sense(double t) {
+  const int n = static_cast<int>(truth.size());
+  for (int i = 0; i < n; ++i) {
+    RoverSim& r = sim[i];
+    SimRoverIO& rio = io[i];
+    const RoverTruth& rt = truth[i];
+    rio.setNow(SimTime{t});
+
+    OdometryReading& odo = rio.odometryReading();
+    odo.pose = r.odometryPose;
+    odo.stamp = SimTime{t};
+
+    if (r.imu.due(t)) {
+      r.imuBias.advance(r.sensorRng, r.imu.period, params.imu.yawDriftRate);
+      ImuReading& imu = rio.imuReading();
+      imu.yaw = wrapAngle(rt.pose.yaw + r.imuBias.value +
+                          (params.imu.yawNoiseSigma > 0.0
+                               ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma)
+                               : 0.0));
+      imu.yawRate = rt.angularVelocity;
+      imu.stamp = SimTime{t};
+    }
+    if (r.gps.due(t)) {
+      if (t > 0.0) r.gpsDrift.advance(r.sensorRng, r.gps.period, params.gps.driftSigma,
+                                      params.gps.driftTau);
+      const double s = params.gps.noiseSigma;
+      const Vec2 noise = s > 0.0 ? Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s))
+                                 : Vec2(0.0, 0.0);
+      rio.setGps(GpsFix{rt.pose.position + r.gpsDrift.value + noise, SimTime{t}});
+    }
+    if (r.sonar.due(t)) senseSonar(i, t);
+    if (r.camera.due(t)) captureFrame(i, t);
+    // Deliver the frames whose latency has passed, oldest first.
+    while (r.pendingCount > 0) {
+      CameraFrame& f = r.pending[r.pendingHead];
+      if (f.captured.seconds + params.camera.latency > t + kTimeEps) break;
+      rio.cameraFrame().captured = f.captured;
+      rio.cameraFrame().tags.assign(f.tags.begin(), f.tags.end());
+      r.pendingHead = (r.pendingHead + 1) % r.pending.size();
+      --r.pendingCount;
+    }
+    rio.setGripper(r.gripper);
+    rio.inboxBuffer().clear();
+    bus.collect(RoverId{i}, SimTime{t}, rio.inboxBuffer());
+  }
+}
+
+void World::Impl::senseSonar(int i, double t) {
+  const SonarParams& sp = params.sonar;
+  const Pose2& pose = truth[i].pose;
+  const Vec2 apex = pose.position + sp.mountOffset * heading(pose.yaw);
+  const double aims[3] = {pose.yaw + sp.sideAngle, pose.yaw, pose.yaw - sp.sideAngle};
+  detail::SonarCone cones[3];
+  for (int k = 0; k < 3; ++k) cones[k] = detail::makeCone(apex, aims[k], sp.halfCone);
+
+  // Bounding box of the three sectors: the apex plus points sampled along the arc, inflated by
+  // the arc's sagitta between samples and by a rover body (others are seen as discs).
+  const double lowAngle = std::min({aims[0], aims[1], aims[2]}) - sp.halfCone;
+  const double highAngle = std::max({aims[0], aims[1], aims[2]}) + sp.halfCone;
+  constexpr int kSamples = 8;
+  const double step = (highAngle - lowAngle) / kSamples;
+  Vec2 lo = apex, hi = apex;
+  for (int k = 0; k <= kSamples; ++k) {
+    const Vec2 q = apex + sp.maxRange * heading(lowAngle + k * step);
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  const double r = params.body.contactRadius;
+  const double pad = sp.maxRange * (1.0 - std::cos(0.5 * step)) + r + 1e-6;
+  lo -= Vec2(pad, pad);
+  hi += Vec2(pad, pad);
+
+  double best[3] = {detail::kNoHit, detail::kNoHit, detail::kNoHit};
+  edges.forEach(lo, hi, [&](const detail::Edge& e) {
+    for (int k = 0; k < 3; ++k) best[k] = std::min(best[k], detail::coneSegmentDistance(cones[k], e.a, e.b));
+  });
+  roverBins.forEach(lo, hi, [&](int j) {
+    if (j == i) return;
+    for (int k = 0; k < 3; ++k)
+      best[k] = std::min(best[k], detail::coneDiscDistance(cones[k], truth[j].pose.position, r));
+  });
+  SonarReadings& out = io[i].sonarReadings();
+  for (int k = 0; k < 3; ++k) {
+    if (best[k] > sp.maxRange) {
+      out.range[k] = sp.maxRange;  // nothing in the cone
+      continue;
+    }
+    const double noisy =
+        best[k] + (sp.noiseSigma > 0.0 ? sim[i].sensorRng.normal(0.0, sp.noiseSigma) : 0.0);
+    out.range[k] = std::clamp(noisy, sp.minRange, sp.maxRange);
+  }
+  out.stamp = SimTime{t};
+}
+
+void World::Impl::captureFrame(int i, double t) {
+  RoverSim& r = sim[i];
+  if (r.pendingCount == r.pending.size()) {  // cannot happen with the ring's size; stay safe
+    r.pendingHead = (r.pendingHead + 1) % r.pending.size();
+    --r.pendingCount;
+  }
+  CameraFrame& f = r.pending[(r.pendingHead + r.pendingCount) % r.pending.size()];
+  ++r.pendingCount;
+  f.captured = SimTime{t};
+  f.tags.clear();
+
+  const CameraParams& cp = params.camera;
+  const Pose2& pose = truth[i].pose;
+  const double tanHalf = std::tan(0.5 * cp.horizontalFov);
+  const Vec2 fwd(std::cos(pose.yaw), std::sin(pose.yaw));
+  const Vec2 left(-fwd.y(), fwd.x());
+  // Footprint corners: a trapezoid from nearRange to farRange ahead.
+  const Vec2 corners[4] = {pose.position + cp.nearRange * fwd + cp.nearRange * tanHalf * left,
+                           pose.position + cp.nearRange * fwd - cp.nearRange * tanHalf * left,
+                           pose.position + cp.farRange * fwd + cp.farRange * tanHalf * left,
+                           pose.position + cp.farRange * fwd - cp.farRange * tanHalf * left};
+  Vec2 lo = corners[0], hi = corners[0];
+  for (const Vec2& c : corners) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  const RoverFrame frame(pose);
+  cubeBins.forEach(lo, hi, [&](int c) {
+    const Vec2 rel = frame.toLocal(cubes[c].position);
+    if (detail::inFootprint(rel, cp.nearRange, cp.farRange, tanHalf))
+      f.tags.push_back(TagDetection{TagKind::Cube, rel});
+  });
+  // Zone tags: skip the loop unless the footprint can reach the zone.
+  const CollectionZone& zone = field.zone();
+  const double reach = cp.farRange * std::sqrt(1.0 + tanHalf * tanHalf) + 0.75 * zone.side;
+  if ((pose.position - zone.centre).squaredNorm() <= reach * reach) {
+    for (const Vec2& tag : zoneTags) {
+      const Vec2 rel = frame.toLocal(tag);
+      if (detail::inFootprint(rel, cp.nearRange, cp.farRange, tanHalf))
+        f.tags.push_back(TagDetection{TagKind::Zone, rel});
+    }
+  }
+}
+
+// -------------------------------------------------------------------------------- control
+
+void World::Impl::control(double t) {
+  for (std::size_t i = 0; i < controllers.size(); ++i) controllers[i]->step(SimTime{t}, io[i]);
+}
+
+// ------------------------------------------------------------------------------------ act
+
+void World::Impl::act(double t, double tEnd) {
+  const GripperParams& gp = params.gripper;
+  const int n = static_cast<int>(truth.size());
+  for (int i = 0; i < n; ++i) {
+    RoverSim& r = sim[i];
+    if (const auto command = io[i].takeGripCommand()) {
+      if (*command == GripperCommand::Close &&
+          (r.gripper == GripperState::Open || r.gripper == GripperState::Empty)) {
+        r.gripper = GripperState::Closing;
+        r.gripperSince = t;
+        r.grabDecided = false;
+      } else if (*command == GripperCommand::Open &&
+                 (r.gripper == GripperState::Closing || r.gripper == GripperState::Holding ||
+                  r.gripper == GripperState::Empty)) {
+        r.gripper = GripperState::Opening;
+        r.gripperSince = t;
+      }
+    }
+    // Timed transitions: a state is reached by the end of the tick in which its time elapses,
+    // so the controller sees it on the first step at or after that time.
+    if (r.gripper == GripperState::Closing) {
+      if (!r.grabDecided && tEnd + kTimeEps >= r.gripperSince + gp.closeTime) {
+        r.grabDecided = true;
+        decideGrab(i);
+      }
+      if (r.grabDecided && tEnd + kTimeEps >= r.gripperSince + gp.closeTime + gp.liftTime)
+        r.gripper = truth[i].carriedCube >= 0 ? GripperState::Holding : GripperState::Empty;
+    } else if (r.gripper == GripperState::Opening) {
+      if (tEnd + kTimeEps >= r.gripperSince + gp.openTime) {
+        release(i);
+        r.gripper = GripperState::Open;
+      }
+    }
+  }
+}
+
+void World::Impl::decideGrab(int i) {
+  RoverTruth& rt = truth[i];
+  if (rt.carriedCube >= 0) return;
+  const Vec2 g = gripperPoint(i);
+  const double reach = params.body.graspRadius;
+  int nearest = -1;
+  double bestD2 = reach * reach;
+  cubeBins.forEach(g - Vec2(reach, reach), g + Vec2(reach, reach), [&](int c) {
+    const double d2 = (cubes[c].position - g).squaredNorm();
+    if (d2 <= bestD2) {
+      bestD2 = d2;
+      nearest = c;
+    }
+  });
+  if (nearest < 0 || !sim[i].gripperRng.bernoulli(params.gripper.successProbability)) {
+    ++rt.failedGrabs;
+    return;
+  }
+  CubeTruth& cube = cubes[nearest];
+  if (cube.state == CubeState::Collected) --collected;
+  cubeBins.remove(nearest);
+  cube.state = CubeState::Carried;
+  cube.carrier = i;
+  cube.position = g;
+  ++carried;
+  rt.carriedCube = nearest;
+  ++rt.pickups;
+}
+
+void World::Impl::release(int i) {
+  RoverTruth& rt = truth[i];
+  const int c = rt.carriedCube;
+  if (c < 0) return;
+  // On the ground at the gripper point; if that is in or too near a wall or rock (the rover
+  // pressing against it), as far out along the rover's axis as is free. The rover's centre is
+  // always free, so the cube never leaves the field.
+  const Vec2 centre = rt.pose.position;
+  const Vec2 g = gripperPoint(i);
+  const double half = 0.5 * params.cubes.size;
+  Vec2 at = centre;
+  for (double f : {1.0, 0.75, 0.5, 0.25}) {
+    const Vec2 q = centre + f * (g - centre);
+    if (freeSegment(centre, q, half)) {
+      at = q;
+      break;
+    }
+  }
+  rt.carriedCube = -1;
+  setCubeOnGround(c, at);
+  if (cubes[c].state == CubeState::Collected) ++rt.dropoffs;
+}
+
+// ------------------------------------------------------------------------------ integrate
+
+void World::Impl::integrate(double dt) {
+  const RoverBodyParams& b = params.body;
+  const int n = static_cast<int>(truth.size());
+  for (int i = 0; i < n; ++i) {
+    RoverTruth& rt = truth[i];
+    sim[i].previous = rt.pose;
+    const VelocityCommand& cmd = io[i].command();
+    double v = std::clamp(std::isfinite(cmd.linear) ? cmd.linear : 0.0, -b.maxSpeed, b.maxSpeed);
+    double w = std::clamp(std::isfinite(cmd.angular) ? cmd.angular : 0.0, -b.maxTurnRate,
+                          b.maxTurnRate);
+    // Skid steer: each side's wheel speed is limited too, which caps combined motion.
+    const double half = 0.5 * b.wheelbase;
+    const double left = std::clamp(v - w * half, -b.maxSpeed, b.maxSpeed);
+    const double right = std::clamp(v + w * half, -b.maxSpeed, b.maxSpeed);
+    v = 0.5 * (left + right);
+    w = (right - left) / b.wheelbase;
+    rt.linearVelocity = v;
+    rt.angularVelocity = w;
+    // The exact arc of constant (v, w) over the tick.
+    const double yaw0 = rt.pose.yaw;
+    const double yaw1 = yaw0 + w * dt;
+    if (std::abs(w) > 1e-9) {
+      const double radius = v / w;
+      rt.pose.position += Vec2(radius * (std::sin(yaw1) - std::sin(yaw0)),
+                               -radius * (std::cos(yaw1) - std::cos(yaw0)));
+    } else {
+      rt.pose.position += v * dt * heading(yaw0);
+    }
+    rt.pose.yaw = wrapAngle(yaw1);
+  }
+}
+
+// ------------------------------------------------------------------------- contacts
+
+bool World::Impl::clearOfStatic(const Vec2& p, double radius) {
+  bool clear = true;
+  edges.forEach(p - Vec2(radius, radius), p + Vec2(radius, radius), [&](const detail::Edge& e) {
+    if (clear && distanceToSegment(p, e.a, e.b) < radius) clear = false;
+  });
+  return clear;
+}
+
+bool World::Impl::freeSegment(const Vec2& from, const Vec2& to, double radius) {
+  bool free = true;
+  const Vec2 lo = from.cwiseMin(to) - Vec2(radius, radius);
+  const Vec2 hi = from.cwiseMax(to) + Vec2(radius, radius);
+  edges.forEach(lo, hi, [&](const detail::Edge& e) {
+    if (!free) return;
+    if (segmentsIntersect(from, to, e.a, e.b) || distanceToSegment(to, e.a, e.b) < radius)
+      free = false;
+  });
+  return free;
+}
+
+bool World::Impl::resolveStatic(Vec2& p, bool& wall, bool& rock) {
+  const double r = params.body.contactRadius;
+  for (int pass = 0; pass < kStaticPasses; ++pass) {
+    bool moved = false;
+    bool inside = true;  // computed lazily: only when an edge is too close
+    bool insideKnown = false;
+    edges.forEach(p - Vec2(r, r), p + Vec2(r, r), [&](const detail::Edge& e) {
+      const Vec2 c = closestPointOnSegment(p, e.a, e.b);
+      const Vec2 v = p - c;
+      const double d = v.norm();
+      if (d >= r - kContactEps) return;
+      (e.kind == EdgeKind::Wall ? wall : rock) = true;
+      if (!insideKnown) {
+        inside = field.contains(p);
+        insideKnown = true;
+      }
+      if (inside && d > 1e-12) {
+        p = c + (r / d) * v;  // out along the normal
+      } else {
+        // The centre went through (or sits on) the boundary: put it back on the free side,
+        // which is left of every edge.
+        const Vec2 along = (e.b - e.a).normalized();
+        p = c + r * Vec2(-along.y(), along.x());
+        insideKnown = false;
+      }
+      moved = true;
+    });
+    if (!moved) return true;
+  }
+  return field.contains(p) && clearOfStatic(p, r - kContactEps);
+}
+
+void World::Impl::resolveContacts() {
+  const int n = static_cast<int>(truth.size());
+  const double r = params.body.contactRadius;
+  const double reach = 2.0 * r;
+  // Candidate pairs from the bins of the tick's start, padded by how far rovers moved since.
+  double maxMove = 0.0;
+  for (int i = 0; i < n; ++i)
+    maxMove = std::max(maxMove, (truth[i].pose.position - sim[i].previous.position).norm());
+  // Pairs up to half a radius apart are candidates too: pushes inside a crowd close gaps.
+  const double slack = 0.5 * r;
+  const double pad = reach + 2.0 * maxMove + slack;
+  pairs.clear();
+  for (int i = 0; i < n; ++i) {
+    const Vec2 p = truth[i].pose.position;
+    roverBins.forEach(p - Vec2(pad, pad), p + Vec2(pad, pad), [&](int j) {
+      if (j <= i) return;
+      if ((truth[j].pose.position - p).squaredNorm() < (reach + slack) * (reach + slack))
+        pairs.emplace_back(i, j);
+    });
+  }
+  std::fill(touchedWall.begin(), touchedWall.end(), 0);
+  std::fill(touchedRock.begin(), touchedRock.end(), 0);
+  for (int iteration = 0; iteration < kContactIterations; ++iteration) {
+    bool overlapped = false;
+    for (const auto& [i, j] : pairs) {
+      Vec2& a = truth[i].pose.position;
+      Vec2& b = truth[j].pose.position;
+      Vec2 v = b - a;
+      double d = v.norm();
+      if (d >= reach - kContactEps) continue;
+      overlapped = true;
+      if (iteration == 0) ++contacts.rover;
+      // Coincident centres: split along the x axis, the lower index to the west.
+      if (d < 1e-12) {
+        v = Vec2(1.0, 0.0);
+        d = 0.0;
+      } else {
+        v /= d;
+      }
+      const double push = 0.5 * (reach - d);
+      a -= push * v;
+      b += push * v;
+    }
+    if (!overlapped) break;  // the final wall and rock pass below is all that is left
+    for (int i = 0; i < n; ++i) {
+      bool wall = false, rock = false;
+      resolveStatic(truth[i].pose.position, wall, rock);
+      touchedWall[i] |= static_cast<std::uint8_t>(wall);
+      touchedRock[i] |= static_cast<std::uint8_t>(rock);
+    }
+  }
+  // Walls and rocks have the last word: a rover that still cannot be cleared (a pinch between
+  // rovers and a rock) goes back to where it started the tick, which was clear.
+  for (int i = 0; i < n; ++i) {
+    bool wall = false, rock = false;
+    Vec2& p = truth[i].pose.position;
+    if (!resolveStatic(p, wall, rock)) p = sim[i].previous.position;
+    contacts.wall += touchedWall[i] | static_cast<std::uint8_t>(wall);
+    contacts.rock += touchedRock[i] | static_cast<std::uint8_t>(rock);
+  }
+}
+
+// ---------------------------------------------------------------------------- cubes
+
+void World::Impl::moveGroundCube(int c, const Vec2& p) { setCubeOnGround(c, p); }
+
+void World::Impl::pushCubes() {
+  const RoverBodyParams& b = params.body;
+  const double hl = 0.5 * b.length, hw = 0.5 * b.width;
+  const double halfDiagonal = std::hypot(hl, hw);
+  const double half = 0.5 * params.cubes.size;
+  constexpr double kMargin = 1e-4;  // pushed just clear of the body edge
+  const int n = static_cast<int>(truth.size());
+  for (int i = 0; i < n; ++i) {
+    const Pose2& pose = truth[i].pose;
+    const Pose2& before = sim[i].previous;
+    if (pose.position == before.position && pose.yaw == before.yaw) continue;
+    scratchCubes.clear();
+    const Vec2 p = pose.position;
+    const RoverFrame frame(pose);
+    // Only cubes under the body are candidates; the test is cheap, the push is not.
+    cubeBins.forEach(p - Vec2(halfDiagonal, halfDiagonal), p + Vec2(halfDiagonal, halfDiagonal),
+                     [&](int c) {
+                       const Vec2 rel = frame.toLocal(cubes[c].position);
+                       if (std::abs(rel.x()) < hl && std::abs(rel.y()) < hw) scratchCubes.push_back(c);
+                     });
+    if (scratchCubes.empty()) continue;
+    const Vec2 fwd(frame.c, frame.s);
+    const Vec2 left(-fwd.y(), fwd.x());
+    for (int c : scratchCubes) {
+      const Vec2 rel = frame.toLocal(cubes[c].position);
+      // Out through the nearest side of the body that leads to free ground.
+      struct Exit {
+        double depth;
+        Vec2 to;
+      };
+      Exit exits[4] = {
+          {hl - rel.x(), p + (hl + kMargin) * fwd + rel.y() * left},
+          {hl + rel.x(), p - (hl + kMargin) * fwd + rel.y() * left},
+          {hw - rel.y(), p + rel.x() * fwd + (hw + kMargin) * left},
+          {hw + rel.y(), p + rel.x() * fwd - (hw + kMargin) * left},
+      };
+      std::sort(std::begin(exits), std::end(exits),
+                [](const Exit& x, const Exit& y) { return x.depth < y.depth; });
+      for (const Exit& e : exits) {
+        if (freeSegment(cubes[c].position, e.to, half) && field.contains(e.to)) {
+          moveGroundCube(c, e.to);
+          break;
+        }
+      }
+    }
+  }
+}
+
+void World::Impl::updateOdometryAndCarried() {
+  const OdometryParams& op = params.odometry;
+  const double dt = params.tick;
+  const int n = static_cast<int>(truth.size());
+  for (int i = 0; i < n; ++i) {
+    RoverTruth& rt = truth[i];
+    RoverSim& r = sim[i];
+    // The motion that happened, in the frame of the rover at the tick's start, with
+    // multiplicative slip noise; odometry integrates it from the true start pose.
+    const Vec2 local = toRoverFrame(r.previous, rt.pose.position);
+    const double turn = wrapAngle(rt.pose.yaw - r.previous.yaw);
+    rt.distance += local.norm();
+    const double ls = op.linearNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.linearNoise) : 1.0;
+    const double as = op.angularNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.angularNoise) : 1.0;
+    const Vec2 measured = ls * local;
+    const double measuredTurn = as * turn;
+    const double c = std::cos(r.odometryPose.yaw), s = std::sin(r.odometryPose.yaw);
+    r.odometryPose.position += Vec2(c * measured.x() - s * measured.y(),
+                                    s * measured.x() + c * measured.y());
+    r.odometryPose.yaw = wrapAngle(r.odometryPose.yaw + measuredTurn);
+    OdometryReading& odo = io[i].odometryReading();
+    odo.linearVelocity = measured.x() / dt;
+    odo.angularVelocity = measuredTurn / dt;
+    if (rt.carriedCube >= 0) cubes[rt.carriedCube].position = gripperPoint(i);
+  }
+}
+
+// -------------------------------------------------------------------------- World
+
+World::World(Field field, const WorldParams& params, std::vector<Pose2> startPoses,
+             std::vector<Vec2> cubes, std::uint64_t seed)
+    : impl_(std::make_unique<Impl>(std::move(field), params, std::move(startPoses),
+                                   std::move(cubes), seed)) {}
+World::~World() = default;
+World::World(World&&) noexcept = default;
+World& World::operator=(World&&) noexcept = default;
+
+void World::setControllers(std::vector<std::unique_ptr<Controller>> controllers) {
+  if (controllers.size() != impl_->truth.size())
+    throw InputError("world: " + std::to_string(controllers.size()) + " controllers for " +
+                     std::to_string(impl_->truth.size()) + " rovers");
+  for (const auto& c : controllers)
+    if (!c) throw InputError("world: a controller is null");
+  impl_->controllers = std::move(controllers);
+}
+
+void World::addObserver(WorldObserver* observer) {
+  if (observer != nullptr) impl_->observers.push_back(observer);
+}
+
+void World::tick() {
+  impl_->tick();
+  for (WorldObserver* o : impl_->observers) o->afterTick(*this);
+}
+
+void World::runUntil(SimTime until) {
+  while (impl_->now() < until.seconds - kTimeEps) tick();
+}
+
+SimTime World::now() const { return SimTime{impl_->now()}; }
+long World::tickCount() const { return impl_->ticks; }
+const Field& World::field() const { return impl_->field; }
+const WorldParams& World::params() const { return impl_->params; }
+int World::roverCount() const { return static_cast<int>(impl_->truth.size()); }
+const std::vector<RoverTruth>& World::rovers() const { return impl_->truth; }
+const std::vector<CubeTruth>& World::cubes() const { return impl_->cubes; }
+const Controller& World::controller(RoverId id) const {
+  if (id.value < 0 || id.index() >= impl_->controllers.size())
+    throw InputError("world: no controller for rover " + std::to_string(id.value));
+  return *impl_->controllers[id.index()];
+}
+int World::collected() const { return impl_->collected; }
+int World::carried() const { return impl_->carried; }
+int World::inField() const {
+  return static_cast<int>(impl_->cubes.size()) - impl_->collected - impl_->carried;
+}
+const ContactCounts& World::contacts() const { return impl_->contacts; }
+
+}  // namespace swarmplan

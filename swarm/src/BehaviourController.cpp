@@ -1,1 +1,540 @@
-// placeholder: being written
+#include "swarmplan/swarm/BehaviourController.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "swarmplan/swarm/HomeEstimator.hpp"
+#include "swarmplan/swarm/PoseEstimator.hpp"
+#include "swarmplan/swarm/WaypointDriver.hpp"
+
+namespace swarmplan {
+
+std::string_view toString(BehaviourState s) {
+  switch (s) {
+    case BehaviourState::Search:
+      return "search";
+    case BehaviourState::Approach:
+      return "approach";
+    case BehaviourState::Pickup:
+      return "pickup";
+    case BehaviourState::Return:
+      return "return";
+    case BehaviourState::Dropoff:
+      return "dropoff";
+    case BehaviourState::Resume:
+      return "resume";
+    case BehaviourState::Avoid:
+      return "avoid";
+  }
+  return "unknown";
+}
+
+namespace {
+
+Vec2 toField(const Pose2& pose, const Vec2& relative) {
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  return pose.position +
+         Vec2(c * relative.x() - s * relative.y(), s * relative.x() + c * relative.y());
+}
+Vec2 toRover(const Pose2& pose, const Vec2& field) {
+  const Vec2 d = field - pose.position;
+  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+}
+
+// Distance along the ray p + t d (d unit) at which it enters the axis-aligned square of
+// half-side h around c; 0 when p is inside, +inf when the ray misses.
+double rayEntersSquare(const Vec2& p, const Vec2& d, const Vec2& c, double h) {
+  double tNear = 0.0, tFar = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 2; ++a) {
+    const double lo = c[a] - h - p[a], hi = c[a] + h - p[a];
+    if (std::abs(d[a]) < 1e-12) {
+      if (lo > 0.0 || hi < 0.0) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    double t0 = lo / d[a], t1 = hi / d[a];
+    if (t0 > t1) std::swap(t0, t1);
+    tNear = std::max(tNear, t0);
+    tFar = std::min(tFar, t1);
+  }
+  return tNear <= tFar ? tNear : std::numeric_limits<double>::infinity();
+}
+
+enum class PickupPhase { Closing, Reopening, BackingOff };
+enum class DropoffPhase { Spiral, DriveIn, Release, BackOut };
+enum class AvoidPhase { Turning, Escape };
+
+}  // namespace
+
+struct BehaviourController::Impl {
+  Impl(std::unique_ptr<SearchStrategy> s, const BehaviourParams& p, const Pose2& start)
+      : strategy(std::move(s)),
+        params(p),
+        pose(p.localisation, start),
+        home(HomeEstimatorOptions{p.dropoff.zoneSide, p.localisation.homeUpdateGain,
+                                  p.localisation.zoneTagTolerance}),
+        driver(p.drive) {}
+
+  std::unique_ptr<SearchStrategy> strategy;
+  BehaviourParams params;
+  PoseEstimator pose;
+  HomeEstimator home;
+  WaypointDriver driver;
+  BehaviourState state = BehaviourState::Search;
+
+  // Per-tick inputs, refreshed at the top of step().
+  SimTime now;
+  RoverId id;
+  int swarmSize = 1;
+  bool newFrame = false;
+  bool zoneSeen = false;       ///< the new frame shows zone tags
+  bool cubeSeen = false;       ///< the new frame shows a cube outside the zone
+  Vec2 nearestCube{0.0, 0.0};  ///< field frame, of the nearest such cube
+  double lastFrameCaptured = -std::numeric_limits<double>::infinity();
+  double nextPoseBroadcast = -std::numeric_limits<double>::infinity();
+
+  // Search.
+  bool haveWaypoint = false;
+  Vec2 waypoint{0.0, 0.0};
+  double nextAsk = -std::numeric_limits<double>::infinity();
+  // Approach.
+  Vec2 cubeTarget{0.0, 0.0};
+  double lastSighting = 0.0;
+  bool creeping = false;
+  bool creepAligned = false;
+  Vec2 creepStart{0.0, 0.0};  ///< odometry position when the blind creep began
+  double creepLength = 0.0;
+  // Pickup.
+  PickupPhase pickupPhase = PickupPhase::Closing;
+  double grabStart = 0.0;
+  double phaseStart = 0.0;
+  int retries = 0;
+  bool grabbed = false;
+  // Dropoff.
+  DropoffPhase dropoffPhase = DropoffPhase::Spiral;
+  Vec2 dropTarget{0.0, 0.0};
+  int spiralStep = 0;
+  double spiralPhase = 0.0;
+  // Resume.
+  std::optional<Vec2> resumeTarget;
+  // Avoid.
+  AvoidPhase avoidPhase = AvoidPhase::Turning;
+  BehaviourState interrupted = BehaviourState::Search;
+  double turnSign = 1.0;
+  double clearSince = -1.0;
+  Vec2 escapeTarget{0.0, 0.0};
+
+  [[nodiscard]] SearchContext context() const {
+    return SearchContext{id, swarmSize, now, pose.pose(), home.estimate()};
+  }
+
+  void senseCamera(const CameraFrame& frame) {
+    newFrame = frame.captured.seconds > lastFrameCaptured;
+    zoneSeen = false;
+    cubeSeen = false;
+    if (!newFrame) return;
+    lastFrameCaptured = frame.captured.seconds;
+    // The frame is ~0.6 s old: place its tags from where the rover was when it was captured.
+    const Pose2 viewer = pose.poseAt(frame.captured);
+    // Driving in, the near edge is trusted until the rover is over it; releasing and backing
+    // out, the home estimate stays as it is.
+    const bool dropping = state == BehaviourState::Dropoff;
+    const bool homeFrozen =
+        dropping &&
+        (dropoffPhase == DropoffPhase::Release || dropoffPhase == DropoffPhase::BackOut ||
+         (dropoffPhase == DropoffPhase::DriveIn && home.contains(viewer.position)));
+    for (const TagDetection& t : frame.tags) zoneSeen = zoneSeen || t.kind == TagKind::Zone;
+    if (zoneSeen && !homeFrozen && home.update(viewer, frame.tags) && dropping &&
+        dropoffPhase == DropoffPhase::DriveIn)
+      aimDriveIn();
+    double best = std::numeric_limits<double>::infinity();
+    const SearchContext ctx = context();
+    for (const TagDetection& t : frame.tags) {
+      if (t.kind != TagKind::Cube) continue;
+      const Vec2 where = toField(viewer, t.relative);
+      if (home.contains(where)) continue;  // already collected
+      strategy->onCubeSeen(ctx, where);
+      const double r = t.relative.squaredNorm();
+      if (r < best) {
+        best = r;
+        nearestCube = where;
+        cubeSeen = true;
+      }
+    }
+  }
+
+  // Avoidance is wanted when a sonar reads under the trigger range; approaching or carrying
+  // a cube, the centre sonar may be seeing that cube.
+  [[nodiscard]] bool obstacleAhead(const SonarReadings& sonar, bool ignoreNearCentre) const {
+    const double trigger = params.avoidance.triggerRange;
+    const double centre = sonar.range[1];
+    const bool centreHit =
+        centre < trigger && !(ignoreNearCentre && centre < params.avoidance.cubeIgnoreRange);
+    return sonar.range[0] < trigger || sonar.range[2] < trigger || centreHit;
+  }
+
+  void startAvoid(const SonarReadings& sonar, RoverIO& io) {
+    if (state != BehaviourState::Avoid) interrupted = state;
+    state = BehaviourState::Avoid;
+    avoidPhase = AvoidPhase::Turning;
+    clearSince = -1.0;
+    // Away from the nearer side: left nearer -> turn right (clockwise, negative).
+    turnSign = sonar.range[0] < sonar.range[2] ? -1.0 : 1.0;
+    int nearest = 0;
+    for (int i = 1; i < 3; ++i)
+      if (sonar.range[static_cast<std::size_t>(i)] < sonar.range[static_cast<std::size_t>(nearest)])
+        nearest = i;
+    const double aim = (1 - nearest) * params.avoidance.sonarSideAngle;  // left +, right -
+    const double r = sonar.range[static_cast<std::size_t>(nearest)];
+    const Vec2 point = toField(pose.pose(), Vec2(r * std::cos(aim), r * std::sin(aim)));
+    io.broadcast(ObstacleMessage{point});
+    strategy->onObstacle(context(), point);
+  }
+
+  void enterSearch() {
+    state = BehaviourState::Search;
+    haveWaypoint = false;
+    driver.reset();
+  }
+  void enterApproach() {
+    state = BehaviourState::Approach;
+    cubeTarget = nearestCube;
+    lastSighting = now.seconds;
+    creeping = false;
+    creepAligned = false;
+    driver.reset();
+  }
+  void enterPickup(RoverIO& io) {
+    state = BehaviourState::Pickup;
+    pickupPhase = PickupPhase::Closing;
+    grabStart = phaseStart = now.seconds;
+    retries = 0;
+    grabbed = false;
+    io.grip(GripperCommand::Close);
+  }
+  void enterDropoff(DropoffPhase phase) {
+    state = BehaviourState::Dropoff;
+    dropoffPhase = phase;
+    driver.reset();
+    phaseStart = now.seconds;
+    if (phase == DropoffPhase::Spiral) {
+      spiralStep = 0;
+      spiralPhase = pose.pose().yaw;
+    } else if (phase == DropoffPhase::DriveIn) {
+      aimDriveIn();
+    }
+  }
+  // Drive past the estimated zone edge by driveInDistance, toward the centre (never beyond it).
+  void aimDriveIn() {
+    const Vec2 p = pose.pose().position;
+    const Vec2 toHome = home.estimate() - p;
+    const double dist = toHome.norm();
+    if (dist < 1e-9) {
+      dropTarget = p;
+      return;
+    }
+    const Vec2 dir = toHome / dist;
+    double entry = rayEntersSquare(p, dir, home.estimate(), 0.5 * params.dropoff.zoneSide);
+    if (!std::isfinite(entry)) entry = dist;
+    dropTarget = p + std::min(entry + params.dropoff.driveInDistance, dist) * dir;
+  }
+  void enterResume() {
+    state = BehaviourState::Resume;
+    resumeTarget = strategy->resumeTarget(context());
+    driver.reset();
+    if (!resumeTarget) enterSearch();
+  }
+
+  VelocityCommand search() {
+    if (cubeSeen) {
+      enterApproach();  // stop for this tick; the approach drives from the next one
+      return {};
+    }
+    if (!haveWaypoint) {
+      if (now.seconds < nextAsk) return {};
+      const SearchProposal p = strategy->nextWaypoint(context());
+      if (p.finished) {
+        nextAsk = now.seconds + params.drive.idleRetryPeriod;
+        return {};
+      }
+      waypoint = p.waypoint;
+      haveWaypoint = true;
+      driver.reset();
+    }
+    const WaypointDriveResult r = driver.step(pose.pose(), waypoint);
+    if (r.reached) haveWaypoint = false;
+    return r.command;
+  }
+
+  VelocityCommand approach(const OdometryReading& odometry, RoverIO& io) {
+    if (cubeSeen) {
+      cubeTarget = nearestCube;
+      lastSighting = now.seconds;
+    }
+    const PickupParams& pp = params.pickup;
+    const Pose2& p = pose.pose();
+    if (!creeping) {
+      if (now.seconds - lastSighting > pp.lostTimeout) {
+        enterSearch();
+        return {};
+      }
+      // Drive the rover centre until the cube is creepDistance beyond the gripper point.
+      const WaypointDriveResult r =
+          driver.step(p, cubeTarget, pp.approachSpeed, pp.gripperOffset + pp.creepDistance);
+      if (!r.reached) return r.command;
+      creeping = true;
+      creepAligned = false;
+    }
+    const Vec2 rel = toRover(p, cubeTarget);
+    if (!creepAligned) {
+      const double err = std::atan2(rel.y(), rel.x());
+      if (std::abs(err) >= params.drive.headingTolerance && rel.norm() > 1e-6) {
+        const double w = std::clamp(params.drive.turnGain * err, -params.drive.maxTurnRate,
+                                    params.drive.maxTurnRate);
+        return {0.0, w};
+      }
+      creepAligned = true;
+      creepStart = odometry.pose.position;
+      creepLength = std::max(0.0, rel.norm() - pp.gripperOffset);
+    }
+    // Blind creep measured on raw odometry, immune to GPS re-anchoring.
+    if ((odometry.pose.position - creepStart).norm() < creepLength)
+      return {std::min(pp.creepSpeed, params.drive.maxSpeed), 0.0};
+    enterPickup(io);
+    return {};
+  }
+
+  VelocityCommand pickup(GripperState gripper, RoverIO& io) {
+    const PickupParams& pp = params.pickup;
+    const bool timeUp = now.seconds - grabStart >= pp.giveUpTime;
+    switch (pickupPhase) {
+      case PickupPhase::Closing:
+        if (gripper == GripperState::Holding) {
+          grabbed = true;
+          const Vec2 where = toField(pose.pose(), Vec2(pp.gripperOffset, 0.0));
+          io.broadcast(PickupMessage{where});
+          strategy->onPickup(context(), where);
+          pickupPhase = PickupPhase::BackingOff;
+          phaseStart = now.seconds;
+        } else if (timeUp || (gripper == GripperState::Empty && retries >= pp.maxRetries)) {
+          io.grip(GripperCommand::Open);
+          pickupPhase = PickupPhase::BackingOff;
+          phaseStart = now.seconds;
+        } else if (gripper == GripperState::Empty) {
+          ++retries;
+          io.grip(GripperCommand::Open);
+          pickupPhase = PickupPhase::Reopening;
+          phaseStart = now.seconds;
+        }
+        return {};
+      case PickupPhase::Reopening:
+        if (timeUp) {
+          pickupPhase = PickupPhase::BackingOff;
+          phaseStart = now.seconds;
+        } else if (gripper == GripperState::Open || now.seconds - phaseStart >= pp.releaseTimeout) {
+          io.grip(GripperCommand::Close);
+          pickupPhase = PickupPhase::Closing;
+          phaseStart = now.seconds;
+        }
+        return {};
+      case PickupPhase::BackingOff:
+        if (now.seconds - phaseStart < pp.backOffTime) return {-pp.backOffSpeed, 0.0};
+        if (grabbed) {
+          state = BehaviourState::Return;
+          driver.reset();
+        } else {
+          enterSearch();
+        }
+        return {};
+    }
+    return {};
+  }
+
+  VelocityCommand goHome(GripperState gripper, RoverIO& io) {
+    if (gripper != GripperState::Holding && gripper != GripperState::Closing) {
+      enterSearch();  // the cube is gone: nothing to deliver
+      return {};
+    }
+    if (zoneSeen) {
+      enterDropoff(DropoffPhase::DriveIn);
+      return dropoff(gripper, io);
+    }
+    const WaypointDriveResult r = driver.step(
+        pose.pose(), home.estimate(), params.drive.cruiseSpeed, params.dropoff.zoneReachedDistance);
+    if (r.reached) {
+      enterDropoff(DropoffPhase::Spiral);
+      return dropoff(gripper, io);
+    }
+    return r.command;
+  }
+
+  VelocityCommand dropoff(GripperState gripper, RoverIO& io) {
+    const DropoffParams& dp = params.dropoff;
+    switch (dropoffPhase) {
+      case DropoffPhase::Spiral: {
+        if (zoneSeen) {
+          enterDropoff(DropoffPhase::DriveIn);
+          return dropoff(gripper, io);
+        }
+        const double r = (spiralStep + 1) * dp.spiralGrowth;
+        const double a = spiralPhase + spiralStep * dp.spiralStepAngle;
+        const Vec2 target = home.estimate() + r * Vec2(std::cos(a), std::sin(a));
+        const WaypointDriveResult res = driver.step(pose.pose(), target);
+        if (res.reached) {
+          ++spiralStep;
+          driver.reset();
+        }
+        return res.command;
+      }
+      case DropoffPhase::DriveIn: {
+        const WaypointDriveResult res = driver.step(pose.pose(), dropTarget);
+        if (!res.reached) return res.command;
+        io.grip(GripperCommand::Open);
+        dropoffPhase = DropoffPhase::Release;
+        phaseStart = now.seconds;
+        return {};
+      }
+      case DropoffPhase::Release:
+        if (gripper == GripperState::Open || gripper == GripperState::Empty ||
+            now.seconds - phaseStart >= params.pickup.releaseTimeout) {
+          strategy->onDropoff(context());
+          dropoffPhase = DropoffPhase::BackOut;
+          phaseStart = now.seconds;
+        }
+        return {};
+      case DropoffPhase::BackOut:
+        if (now.seconds - phaseStart < dp.backOutTime) return {-dp.backOutSpeed, 0.0};
+        enterResume();
+        return {};
+    }
+    return {};
+  }
+
+  VelocityCommand resume() {
+    if (cubeSeen) {
+      enterApproach();
+      return {};
+    }
+    if (!resumeTarget) {
+      enterSearch();
+      return {};
+    }
+    const WaypointDriveResult r = driver.step(pose.pose(), *resumeTarget);
+    if (r.reached) {
+      resumeTarget.reset();
+      enterSearch();
+    }
+    return r.command;
+  }
+
+  VelocityCommand avoid(const SonarReadings& sonar, bool ignoreNearCentre, RoverIO& io) {
+    const bool blocked = obstacleAhead(sonar, ignoreNearCentre);
+    if (avoidPhase == AvoidPhase::Turning) {
+      if (blocked) {
+        clearSince = -1.0;
+      } else if (clearSince < 0.0) {
+        clearSince = now.seconds;
+      }
+      if (clearSince >= 0.0 && now.seconds - clearSince >= params.avoidance.clearTime) {
+        avoidPhase = AvoidPhase::Escape;
+        escapeTarget = toField(pose.pose(), Vec2(params.avoidance.escapeDistance, 0.0));
+        driver.reset();
+      } else {
+        return {0.0, turnSign * std::min(params.avoidance.turnRate, params.drive.maxTurnRate)};
+      }
+    }
+    if (blocked) {
+      startAvoid(sonar, io);
+      return {0.0, turnSign * std::min(params.avoidance.turnRate, params.drive.maxTurnRate)};
+    }
+    const WaypointDriveResult r = driver.step(pose.pose(), escapeTarget);
+    if (!r.reached) return r.command;
+    state = interrupted;
+    driver.reset();
+    // The old search waypoint may lie behind the obstacle: ask for a fresh one.
+    if (state == BehaviourState::Search) haveWaypoint = false;
+    return {};
+  }
+};
+
+BehaviourController::BehaviourController(std::unique_ptr<SearchStrategy> strategy,
+                                         const BehaviourParams& params, const Pose2& start)
+    : impl_(std::make_unique<Impl>(std::move(strategy), params, start)) {}
+
+BehaviourController::~BehaviourController() = default;
+
+void BehaviourController::step(SimTime now, RoverIO& io) {
+  Impl& m = *impl_;
+  m.now = now;
+  m.id = io.id();
+  m.swarmSize = io.swarmSize();
+  const OdometryReading& odometry = io.odometry();
+  m.pose.update(now, odometry, io.imu(), io.gps());
+  m.senseCamera(io.camera());
+
+  if (now.seconds >= m.nextPoseBroadcast) {
+    io.broadcast(PoseMessage{m.pose.pose()});
+    m.nextPoseBroadcast = now.seconds + m.params.localisation.poseBroadcastPeriod;
+  }
+
+  const SonarReadings& sonar = io.sonar();
+  const GripperState gripper = io.gripper();
+  const bool carrying =
+      m.state == BehaviourState::Return ||
+      (m.state == BehaviourState::Avoid && m.interrupted == BehaviourState::Return);
+  const bool ignoreNearCentre =
+      carrying || m.state == BehaviourState::Approach ||
+      (m.state == BehaviourState::Avoid && m.interrupted == BehaviourState::Approach);
+  const bool avoidable =
+      m.state == BehaviourState::Search || m.state == BehaviourState::Return ||
+      m.state == BehaviourState::Resume || (m.state == BehaviourState::Approach && !m.creeping) ||
+      (m.state == BehaviourState::Dropoff && m.dropoffPhase == DropoffPhase::Spiral);
+  if (avoidable && m.obstacleAhead(sonar, ignoreNearCentre)) m.startAvoid(sonar, io);
+
+  VelocityCommand cmd;
+  switch (m.state) {
+    case BehaviourState::Search:
+      cmd = m.search();
+      break;
+    case BehaviourState::Approach:
+      cmd = m.approach(odometry, io);
+      break;
+    case BehaviourState::Pickup:
+      cmd = m.pickup(gripper, io);
+      break;
+    case BehaviourState::Return:
+      cmd = m.goHome(gripper, io);
+      break;
+    case BehaviourState::Dropoff:
+      cmd = m.dropoff(gripper, io);
+      break;
+    case BehaviourState::Resume:
+      cmd = m.resume();
+      break;
+    case BehaviourState::Avoid:
+      cmd = m.avoid(sonar, ignoreNearCentre, io);
+      break;
+  }
+  cmd.linear = std::clamp(cmd.linear, -m.params.drive.maxSpeed, m.params.drive.maxSpeed);
+  cmd.angular = std::clamp(cmd.angular, -m.params.drive.maxTurnRate, m.params.drive.maxTurnRate);
+  io.drive(cmd);
+}
+
+std::string_view BehaviourController::stateName() const {
+  return toString(impl_->state);
+}
+BehaviourState BehaviourController::state() const {
+  return impl_->state;
+}
+Pose2 BehaviourController::poseEstimate() const {
+  return impl_->pose.pose();
+}
+Vec2 BehaviourController::homeEstimate() const {
+  return impl_->home.estimate();
+}
+const SearchStrategy& BehaviourController::strategy() const {
+  return *impl_->strategy;
+}
+
+}  // namespace swarmplan

@@ -21,6 +21,9 @@ struct CubePile {
   Vec2 centre;
   int rows = 1;
   int cols = 1;
+  /// Cubes in the pile: rows * cols, or fewer when the last row is only partly filled (a count
+  /// that no near-square grid divides); 0 means rows * cols.
+  int count = 0;
 };
 
 struct CubeLayout {

@@ -10,13 +10,14 @@
 namespace swarmplan {
 
 struct DriveParams {
-  double cruiseSpeed = 0.35;          ///< m/s, waypoint driving
-  double maxSpeed = 0.46;             ///< m/s
-  double maxTurnRate = 3.3;           ///< rad/s
-  double turnGain = 2.0;              ///< 1/s, turn rate per rad of heading error
-  double headingTolerance = 0.05;     ///< rad, turn in place until the error is under this
-  double reTurnThreshold = kPi / 2;   ///< rad, stop and turn again when the error exceeds this
-  double waypointTolerance = 0.15;    ///< m
+  double cruiseSpeed = 0.35;         ///< m/s, waypoint driving
+  double maxSpeed = 0.46;            ///< m/s
+  double maxTurnRate = 3.3;          ///< rad/s
+  double turnGain = 2.0;             ///< 1/s, turn rate per rad of heading error
+  double headingTolerance = 0.05;    ///< rad, turn in place until the error is under this
+  double reTurnThreshold = kPi / 2;  ///< rad, stop and turn again when the error exceeds this
+  double waypointTolerance = 0.15;   ///< m
+  double idleRetryPeriod = 1.0;      ///< s, re-ask a strategy that said it had finished
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
@@ -30,6 +31,8 @@ struct PickupParams {
   double giveUpTime = 4.8;      ///< s, a grab not done by then is abandoned
   int maxRetries = 2;           ///< failed grabs retried before giving up on a cube
   double lostTimeout = 1.5;     ///< s without seeing the cube before giving up the approach
+  double gripperOffset = 0.2;   ///< m ahead of the rover centre: where the fingers hold a cube
+  double releaseTimeout = 1.0;  ///< s to wait for the fingers to open before carrying on
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
@@ -41,24 +44,30 @@ struct DropoffParams {
   double driveInDistance = 0.3;      ///< m, driven past the zone edge before opening
   double backOutSpeed = 0.3;         ///< m/s
   double backOutTime = 5.0;          ///< s (the reference: about 5 s)
+  double zoneSide = 1.0;             ///< m, side of the square collection zone
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
 
 struct AvoidanceParams {
-  double triggerRange = 0.8;  ///< m, any sonar under this starts avoidance
-  double turnRate = 1.0;      ///< rad/s, turning in place
-  double clearTime = 0.5;     ///< s the sonars must stay clear
+  double triggerRange = 0.8;    ///< m, any sonar under this starts avoidance
+  double turnRate = 1.0;        ///< rad/s, turning in place
+  double clearTime = 0.5;       ///< s the sonars must stay clear
   double escapeDistance = 0.5;  ///< m, waypoint set ahead once clear
-  double cubeIgnoreRange = 0.3; ///< m, while approaching a cube, ignore the centre sonar under this
+  /// m, approaching or carrying a cube, ignore the centre sonar under this
+  double cubeIgnoreRange = 0.3;
+  double sonarSideAngle = 25.0 * kPi / 180.0;  ///< rad, aim of the left/right sonars (+-)
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
 
 struct LocalisationParams {
-  double reanchorDistance = 0.5;  ///< m, re-anchor odometry when it disagrees with GPS by more
-  int gpsAverageCount = 10;       ///< fixes averaged before a re-anchor
+  double reanchorDistance = 0.5;     ///< m, re-anchor odometry when it disagrees with GPS by more
+  int gpsAverageCount = 10;          ///< fixes averaged before a re-anchor
   double poseBroadcastPeriod = 1.0;  ///< s, PoseMessage period
+  double imuWeight = 1.0;            ///< 0..1, share of the IMU heading in each heading update
+  double homeUpdateGain = 0.5;       ///< 0..1, share of a zone sighting in the home estimate
+  double zoneTagTolerance = 0.1;     ///< m, zone tags this close in x (or y) lie on one edge
 
   void describe(ParameterTable& t, const std::string& prefix);
 };

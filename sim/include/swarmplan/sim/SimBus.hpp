@@ -1,0 +1,51 @@
+#pragma once
+// SimBus: the simulator's Bus. Every message published by one rover is offered to every other
+// rover once its delivery time (sent + BusParams::latency) has come; each (message, recipient)
+// pair is lost with BusParams::lossProbability, drawn from the recipient's stream
+// Rng(seed, RngCategory::Bus, recipient). Messages live once in a shared log and each rover
+// keeps a read cursor, so a broadcast is never copied N times; the cost of collect() is still
+// proportional to the number of messages in flight (broadcast to all is O(N) per recipient).
+// Delivery order is (delivery time, sender id, send order). Not thread-safe.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "swarmplan/maps/Random.hpp"
+#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/swarm/Bus.hpp"
+
+namespace swarmplan {
+
+class SimBus final : public Bus {
+ public:
+  /// Throws InputError for a negative latency or a loss probability outside [0, 1].
+  SimBus(const BusParams& params, std::uint64_t seed, int roverCount);
+
+  void publish(RoverId from, SimTime now, const Message& message) override;
+  void collect(RoverId to, SimTime now, std::vector<Envelope>& out) override;
+
+  /// Messages still held because some rover has not collected them yet.
+  [[nodiscard]] std::size_t pending() const { return log_.size() - head_; }
+  /// Messages published so far.
+  [[nodiscard]] std::uint64_t published() const { return sequence_; }
+
+ private:
+  struct Record {
+    double deliverAt = 0.0;
+    std::uint64_t sequence = 0;
+    Envelope envelope;
+  };
+  void compact();
+
+  BusParams params_;
+  std::vector<Record> log_;           ///< ordered by (deliverAt, sender, sequence)
+  std::size_t head_ = 0;              ///< log_[0, head_) has been read by every rover
+  std::uint64_t base_ = 0;            ///< absolute index of log_[0]
+  std::vector<std::uint64_t> cursor_; ///< per rover: absolute index of the next unread record
+  std::vector<Rng> lossRng_;
+  std::uint64_t sequence_ = 0;
+  std::size_t collectsSinceCompact_ = 0;
+};
+
+}  // namespace swarmplan

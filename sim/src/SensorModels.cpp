@@ -1,0 +1,55 @@
+#include "SensorModels.hpp"
+
+#include <algorithm>
+
+namespace swarmplan::detail {
+
+namespace {
+Vec2 unit(double yaw) { return Vec2(std::cos(yaw), std::sin(yaw)); }
+}  // namespace
+
+SonarCone makeCone(const Vec2& apex, double aimYaw, double halfCone) {
+  return {apex, unit(aimYaw), unit(aimYaw + halfCone), unit(aimYaw - halfCone)};
+}
+
+double coneSegmentDistance(const SonarCone& cone, const Vec2& a, const Vec2& b) {
+  // The cone is the intersection of two half-planes through the apex: left of the right ray,
+  // right of the left ray. Clip the segment's parameter range against both, then take the
+  // distance to what is left.
+  const Vec2 qa = a - cone.apex;
+  const Vec2 ab = b - a;
+  double t0 = 0.0, t1 = 1.0;
+  auto clip = [&](double f0, double slope) {  // keep t with f0 + t * slope >= 0
+    if (slope == 0.0) {
+      if (f0 < 0.0) t1 = -1.0;
+      return;
+    }
+    const double t = -f0 / slope;
+    if (slope > 0.0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+  };
+  clip(cross(cone.right, qa), cross(cone.right, ab));
+  clip(cross(qa, cone.left), cross(ab, cone.left));
+  if (t0 > t1) return kNoHit;
+  return distanceToSegment(cone.apex, a + t0 * ab, a + t1 * ab);
+}
+
+double coneDiscDistance(const SonarCone& cone, const Vec2& centre, double radius) {
+  const Vec2 q = centre - cone.apex;
+  const double d2 = q.squaredNorm();
+  if (d2 <= radius * radius) return 0.0;
+  // The centre inside the cone: the nearest point of the disc is on the line to the centre.
+  if (cross(cone.right, q) >= 0.0 && cross(q, cone.left) >= 0.0) return std::sqrt(d2) - radius;
+  // Otherwise the nearest point inside the cone lies on one of its boundary rays.
+  double best = kNoHit;
+  for (const Vec2& ray : {cone.left, cone.right}) {
+    const double t = q.dot(ray);
+    if (t <= 0.0) continue;
+    const double perp2 = d2 - t * t;
+    if (perp2 > radius * radius) continue;
+    best = std::min(best, t - std::sqrt(radius * radius - perp2));
+  }
+  return best;
+}
+
+}  // namespace swarmplan::detail

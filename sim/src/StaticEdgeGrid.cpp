@@ -1,0 +1,40 @@
+#include "StaticEdgeGrid.hpp"
+
+#include <cmath>
+
+namespace swarmplan::detail {
+
+StaticEdgeGrid::StaticEdgeGrid(const Field& field, const UniformGrid& grid) : grid_(grid) {
+  auto addRing = [&](const Ring& ring, EdgeKind kind) {
+    const std::size_t n = ring.size();
+    for (std::size_t i = 0, j = n - 1; i < n; j = i++) edges_.push_back({ring[j], ring[i], kind});
+  };
+  addRing(field.outer(), EdgeKind::Wall);
+  for (const Ring& h : field.holes()) addRing(h, EdgeKind::Rock);
+
+  // A cell lists an edge when the edge passes within the cell's half-diagonal of its centre:
+  // conservative (a few extra entries for oblique edges), never misses one.
+  std::vector<std::vector<int>> perCell(static_cast<std::size_t>(grid.cellCount()));
+  const double halfDiagonal = 0.5 * std::sqrt(2.0) * grid.cellSize();
+  for (int e = 0; e < static_cast<int>(edges_.size()); ++e) {
+    const Edge& edge = edges_[e];
+    const Vec2 lo = edge.a.cwiseMin(edge.b);
+    const Vec2 hi = edge.a.cwiseMax(edge.b);
+    const CellRange r = grid.cells(lo, hi);
+    for (int cy = r.y0; cy <= r.y1; ++cy)
+      for (int cx = r.x0; cx <= r.x1; ++cx) {
+        const Box2 box = grid.cellBox(cx, cy);
+        const Vec2 centre = 0.5 * (box.min + box.max);
+        if (distanceToSegment(centre, edge.a, edge.b) <= halfDiagonal + 1e-9)
+          perCell[static_cast<std::size_t>(grid.index(cx, cy))].push_back(e);
+      }
+  }
+  start_.assign(perCell.size() + 1, 0);
+  for (std::size_t c = 0; c < perCell.size(); ++c)
+    start_[c + 1] = start_[c] + static_cast<int>(perCell[c].size());
+  items_.reserve(static_cast<std::size_t>(start_.back()));
+  for (const auto& list : perCell) items_.insert(items_.end(), list.begin(), list.end());
+  mark_.assign(edges_.size(), 0u);
+}
+
+}  // namespace swarmplan::detail

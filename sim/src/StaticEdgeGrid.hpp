@@ -1,0 +1,59 @@
+#pragma once
+// StaticEdgeGrid: the Field's wall edges (outer ring) and rock edges (holes), bucketed per cell
+// of a UniformGrid so that contact and sonar queries touch only nearby edges. Built once; a
+// query marks edges it has visited so that an edge spanning many cells is reported once.
+// Free space is on the left of every edge (outer ring counter-clockwise, holes clockwise).
+// Not thread-safe (the visit marks).
+
+#include <cstdint>
+#include <vector>
+
+#include "UniformGrid.hpp"
+#include "swarmplan/maps/Field.hpp"
+
+namespace swarmplan::detail {
+
+enum class EdgeKind : std::uint8_t { Wall, Rock };
+
+struct Edge {
+  Vec2 a, b;
+  EdgeKind kind = EdgeKind::Wall;
+};
+
+class StaticEdgeGrid {
+ public:
+  StaticEdgeGrid() = default;
+  StaticEdgeGrid(const Field& field, const UniformGrid& grid);
+
+  [[nodiscard]] const std::vector<Edge>& edges() const { return edges_; }
+
+  /// Calls f(const Edge&) once for every edge registered in a cell overlapping [lo, hi].
+  template <class F>
+  void forEach(const Vec2& lo, const Vec2& hi, F&& f) {
+    if (++stamp_ == 0) {  // wrapped: reset the marks
+      std::fill(mark_.begin(), mark_.end(), 0u);
+      stamp_ = 1;
+    }
+    const CellRange r = grid_.cells(lo, hi);
+    for (int cy = r.y0; cy <= r.y1; ++cy)
+      for (int cx = r.x0; cx <= r.x1; ++cx) {
+        const int c = grid_.index(cx, cy);
+        for (int k = start_[c]; k < start_[c + 1]; ++k) {
+          const int e = items_[k];
+          if (mark_[e] == stamp_) continue;
+          mark_[e] = stamp_;
+          f(edges_[e]);
+        }
+      }
+  }
+
+ private:
+  UniformGrid grid_;
+  std::vector<Edge> edges_;
+  std::vector<int> start_;  ///< CSR: cell c holds items_[start_[c], start_[c + 1])
+  std::vector<int> items_;
+  std::vector<std::uint32_t> mark_;
+  std::uint32_t stamp_ = 0;
+};
+
+}  // namespace swarmplan::detail

@@ -1,0 +1,58 @@
+#pragma once
+// UniformGrid: the cell geometry shared by the World's spatial hashes: square cells of
+// `cellSize` metres covering a box in the field frame. Points outside the box clamp to the
+// border cells, so every lookup is valid. Value type; thread-safe for reading.
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarmplan/maps/Geometry.hpp"
+
+namespace swarmplan::detail {
+
+struct CellRange {
+  int x0 = 0, y0 = 0, x1 = -1, y1 = -1;  ///< inclusive
+};
+
+class UniformGrid {
+ public:
+  UniformGrid() = default;
+  UniformGrid(const Box2& box, double cellSize) : origin_(box.min), cellSize_(cellSize) {
+    const Vec2 size = box.size();
+    nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / cellSize)));
+    ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cellSize)));
+    inverse_ = 1.0 / cellSize;
+  }
+
+  [[nodiscard]] int nx() const { return nx_; }
+  [[nodiscard]] int ny() const { return ny_; }
+  [[nodiscard]] int cellCount() const { return nx_ * ny_; }
+  [[nodiscard]] double cellSize() const { return cellSize_; }
+
+  [[nodiscard]] int column(double x) const {
+    return std::clamp(static_cast<int>(std::floor((x - origin_.x()) * inverse_)), 0, nx_ - 1);
+  }
+  [[nodiscard]] int row(double y) const {
+    return std::clamp(static_cast<int>(std::floor((y - origin_.y()) * inverse_)), 0, ny_ - 1);
+  }
+  [[nodiscard]] int cellOf(const Vec2& p) const { return row(p.y()) * nx_ + column(p.x()); }
+  [[nodiscard]] int index(int cx, int cy) const { return cy * nx_ + cx; }
+  /// The cells overlapping the box [lo, hi].
+  [[nodiscard]] CellRange cells(const Vec2& lo, const Vec2& hi) const {
+    return {column(lo.x()), row(lo.y()), column(hi.x()), row(hi.y())};
+  }
+  /// The box of cell (cx, cy).
+  [[nodiscard]] Box2 cellBox(int cx, int cy) const {
+    const Vec2 lo = origin_ + cellSize_ * Vec2(cx, cy);
+    return {lo, lo + Vec2(cellSize_, cellSize_)};
+  }
+
+ private:
+  Vec2 origin_{0.0, 0.0};
+  double cellSize_ = 1.0;
+  double inverse_ = 1.0;
+  int nx_ = 1;
+  int ny_ = 1;
+};
+
+}  // namespace swarmplan::detail

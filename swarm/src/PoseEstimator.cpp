@@ -1,0 +1,90 @@
+#include "swarmplan/swarm/PoseEstimator.hpp"
+
+#include <cmath>
+
+namespace swarmplan {
+
+namespace {
+Vec2 rotate(const Vec2& v, double yaw) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+}  // namespace
+
+PoseEstimator::PoseEstimator(const LocalisationParams& params, const Pose2& start)
+    : params_(params), pose_(start) {
+  record(0.0);
+}
+
+void PoseEstimator::record(double t) {
+  if (historySize_ > 0 && history_[historyHead_].t == t) {
+    history_[historyHead_].pose = pose_;
+    return;
+  }
+  historyHead_ = (historyHead_ + 1) % kHistory;
+  history_[historyHead_] = {t, pose_};
+  if (historySize_ < kHistory) ++historySize_;
+}
+
+void PoseEstimator::update(SimTime now, const OdometryReading& odometry, const ImuReading& imu,
+                           const std::optional<GpsFix>& gps) {
+  const double oldYaw = pose_.yaw;
+  if (haveOdometry_) {
+    // Body-frame increment of the odometry, replayed along the estimated heading.
+    const double dYawOdo = wrapAngle(odometry.pose.yaw - lastOdometry_.yaw);
+    const Vec2 body = rotate(odometry.pose.position - lastOdometry_.position,
+                             -(lastOdometry_.yaw + 0.5 * dYawOdo));
+    pose_.yaw = wrapAngle(pose_.yaw + dYawOdo);
+    if (imu.stamp.seconds > lastImuStamp_) {
+      lastImuStamp_ = imu.stamp.seconds;
+      pose_.yaw = wrapAngle(pose_.yaw + params_.imuWeight * wrapAngle(imu.yaw - pose_.yaw));
+    }
+    const double midYaw = oldYaw + 0.5 * wrapAngle(pose_.yaw - oldYaw);
+    pose_.position += rotate(body, midYaw);
+  } else if (imu.stamp.seconds > lastImuStamp_) {
+    lastImuStamp_ = imu.stamp.seconds;
+    pose_.yaw = wrapAngle(pose_.yaw + params_.imuWeight * wrapAngle(imu.yaw - pose_.yaw));
+  }
+  haveOdometry_ = true;
+  lastOdometry_ = odometry.pose;
+  record(now.seconds);
+
+  if (gps && gps->stamp.seconds > lastGpsStamp_) {
+    lastGpsStamp_ = gps->stamp.seconds;
+    offsetSum_ += gps->position - poseAt(gps->stamp).position;
+    if (++offsetCount_ >= params_.gpsAverageCount) {
+      const Vec2 mean = offsetSum_ / offsetCount_;
+      offsetSum_.setZero();
+      offsetCount_ = 0;
+      if (mean.norm() > params_.reanchorDistance) {
+        pose_.position += mean;
+        // Keep the history consistent so that camera sightings stay in one frame.
+        for (std::size_t i = 0; i < historySize_; ++i) history_[i].pose.position += mean;
+        lastCorrection_ = mean;
+        ++reanchors_;
+      }
+    }
+  }
+}
+
+Pose2 PoseEstimator::poseAt(SimTime t) const {
+  const double ts = t.seconds;
+  std::size_t newer = historyHead_;
+  if (ts >= history_[newer].t) return history_[newer].pose;
+  for (std::size_t k = 1; k < historySize_; ++k) {
+    const std::size_t older = (historyHead_ + kHistory - k) % kHistory;
+    const Sample& a = history_[older];
+    if (ts >= a.t) {
+      const Sample& b = history_[newer];
+      const double f = (ts - a.t) / (b.t - a.t);
+      Pose2 p;
+      p.position = a.pose.position + f * (b.pose.position - a.pose.position);
+      p.yaw = wrapAngle(a.pose.yaw + f * wrapAngle(b.pose.yaw - a.pose.yaw));
+      return p;
+    }
+    newer = older;
+  }
+  return history_[newer].pose;
+}
+
+}  // namespace swarmplan

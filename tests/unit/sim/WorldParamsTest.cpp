@@ -1,0 +1,170 @@
+#include "swarmplan/sim/WorldParams.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <regex>
+#include <set>
+
+#include "swarmplan/maps/Errors.hpp"
+
+namespace swarmplan {
+namespace {
+
+double numericValue(const ParameterTable::Entry& e) {
+  if (auto* d = std::get_if<double*>(&e.value)) return **d;
+  return **std::get_if<int*>(&e.value);
+}
+bool isNumeric(const ParameterTable::Entry& e) {
+  return std::holds_alternative<double*>(e.value) || std::holds_alternative<int*>(e.value);
+}
+
+TEST(WorldParams, NamesUseTheProjectPrefixes) {
+  WorldParams w;
+  ParameterTable t;
+  w.describe(t, "");
+  for (const char* name :
+       {"world.tick", "world.push_cubes", "world.trace_interval", "sonar.noise_sigma",
+        "gripper.success_probability", "cubes.count", "camera.latency", "gps.drift_tau",
+        "imu.yaw_drift_rate", "odometry.linear_noise", "bus.loss_probability", "body.max_speed",
+        "cubes.pile_pitch", "cubes.wall_exclusion"})
+    EXPECT_TRUE(t.has(name)) << name;
+  std::map<std::string, int> perPrefix;
+  const std::regex snake("[a-z]+(_[a-z0-9]+)*(\\.[a-z0-9]+(_[a-z0-9]+)*)+");
+  std::set<std::string> seen;
+  for (const auto& e : t.entries()) {
+    EXPECT_TRUE(std::regex_match(e.name, snake)) << e.name;
+    EXPECT_TRUE(seen.insert(e.name).second) << "duplicate " << e.name;
+    EXPECT_FALSE(e.help.empty()) << e.name;
+    ++perPrefix[e.name.substr(0, e.name.find('.'))];
+  }
+  for (const char* prefix :
+       {"world", "body", "sonar", "camera", "gripper", "gps", "imu", "odometry", "cubes", "bus"})
+    EXPECT_GT(perPrefix[prefix], 0) << prefix;
+  EXPECT_EQ(perPrefix.size(), 10u);
+}
+
+TEST(WorldParams, EveryNumericFieldIsBoundAndItsDefaultIsInRange) {
+  WorldParams w;
+  ParameterTable t;
+  w.describe(t, "");
+  // 3 world + 8 body + 7 sonar + 6 camera + 4 gripper + 4 gps + 3 imu + 2 odometry + 9 cubes
+  // + 2 bus: a new field must be bound too.
+  EXPECT_EQ(t.entries().size(), 48u);
+  for (const auto& e : t.entries()) {
+    if (!isNumeric(e)) continue;
+    EXPECT_LT(e.min, e.max) << e.name;
+    EXPECT_GE(numericValue(e), e.min) << e.name;
+    EXPECT_LE(numericValue(e), e.max) << e.name;
+    EXPECT_LT(e.max, 1e299) << e.name << " has no upper bound";
+  }
+}
+
+TEST(WorldParams, BindingsWriteThroughToTheirOwnField) {
+  // Setting one parameter changes exactly one entry: no two names share a field.
+  WorldParams w;
+  ParameterTable t;
+  w.describe(t, "");
+  for (const auto& e : t.entries()) {
+    if (!isNumeric(e)) continue;
+    std::vector<std::string> before;
+    for (const auto& o : t.entries()) before.push_back(t.get(o.name));
+    const double target = std::holds_alternative<int*>(e.value)
+                              ? std::floor(e.min + 1.0)
+                              : e.min + 0.37 * (std::min(e.max, e.min + 4.0) - e.min);
+    const std::string text = std::holds_alternative<int*>(e.value)
+                                 ? std::to_string(static_cast<int>(target))
+                                 : std::to_string(target);
+    t.set(e.name, text);
+    int changed = 0;
+    for (std::size_t i = 0; i < t.entries().size(); ++i)
+      changed += t.get(t.entries()[i].name) != before[i] ? 1 : 0;
+    EXPECT_EQ(changed, 1) << e.name << " = " << text;
+  }
+}
+
+TEST(WorldParams, RangesRejectNonsense) {
+  WorldParams w;
+  ParameterTable t;
+  w.describe(t, "");
+  EXPECT_THROW(t.set("gripper.success_probability", "1.2"), InputError);
+  EXPECT_THROW(t.set("gripper.success_probability", "-0.1"), InputError);
+  EXPECT_THROW(t.set("bus.loss_probability", "2"), InputError);
+  EXPECT_THROW(t.set("sonar.rate", "0"), InputError);
+  EXPECT_THROW(t.set("world.tick", "0"), InputError);
+  EXPECT_THROW(t.set("sonar.noise_sigma", "-0.001"), InputError);
+  EXPECT_THROW(t.set("cubes.count", "-1"), InputError);
+  t.set("gripper.success_probability", "1");
+  EXPECT_DOUBLE_EQ(w.gripper.successProbability, 1.0);
+  t.set("world.push_cubes", "false");
+  EXPECT_FALSE(w.pushCubes);
+}
+
+TEST(WorldParams, PrefixIsPrepended) {
+  WorldParams w;
+  ParameterTable t;
+  w.describe(t, "a.");
+  EXPECT_TRUE(t.has("a.world.tick"));
+  EXPECT_TRUE(t.has("a.sonar.noise_sigma"));
+  EXPECT_FALSE(t.has("world.tick"));
+}
+
+TEST(WorldParams, FootprintWidthIsTheMidRangeChord) {
+  CameraParams c;
+  const double mid = 0.5 * (0.11 + 0.74);
+  EXPECT_NEAR(c.footprintWidth(), 2.0 * mid * std::tan(29.0 * kPi / 180.0), 1e-12);
+  EXPECT_GT(c.footprintWidth(), 0.4);
+  EXPECT_LT(c.footprintWidth(), 0.55);
+  CameraParams wider = c;
+  wider.horizontalFov = 90.0 * kPi / 180.0;
+  EXPECT_NEAR(wider.footprintWidth(), 2.0 * mid, 1e-12);
+  CameraParams farther = c;
+  farther.farRange = 1.0;
+  EXPECT_GT(farther.footprintWidth(), c.footprintWidth());
+}
+
+TEST(WorldParams, IdealProfileZeroesEveryNoiseAndKeepsTheRest) {
+  WorldParams w;
+  w.sonar.maxRange = 2.5;  // not a noise field: must survive
+  w.tick = 0.05;
+  applyNoiseProfile(w, "ideal");
+  EXPECT_EQ(w.sonar.noiseSigma, 0.0);
+  EXPECT_EQ(w.gps.noiseSigma, 0.0);
+  EXPECT_EQ(w.gps.driftSigma, 0.0);
+  EXPECT_EQ(w.imu.yawNoiseSigma, 0.0);
+  EXPECT_EQ(w.imu.yawDriftRate, 0.0);
+  EXPECT_EQ(w.odometry.linearNoise, 0.0);
+  EXPECT_EQ(w.odometry.angularNoise, 0.0);
+  EXPECT_EQ(w.gripper.successProbability, 1.0);
+  EXPECT_EQ(w.sonar.maxRange, 2.5);
+  EXPECT_EQ(w.tick, 0.05);
+
+  applyNoiseProfile(w, "swarmathon");
+  const WorldParams defaults;
+  EXPECT_EQ(w.sonar.noiseSigma, defaults.sonar.noiseSigma);
+  EXPECT_EQ(w.gps.noiseSigma, defaults.gps.noiseSigma);
+  EXPECT_EQ(w.gps.driftSigma, defaults.gps.driftSigma);
+  EXPECT_EQ(w.imu.yawNoiseSigma, defaults.imu.yawNoiseSigma);
+  EXPECT_EQ(w.imu.yawDriftRate, defaults.imu.yawDriftRate);
+  EXPECT_EQ(w.odometry.linearNoise, defaults.odometry.linearNoise);
+  EXPECT_EQ(w.odometry.angularNoise, defaults.odometry.angularNoise);
+  EXPECT_EQ(w.gripper.successProbability, defaults.gripper.successProbability);
+  EXPECT_GT(w.gps.noiseSigma, 0.0);
+  EXPECT_EQ(w.sonar.maxRange, 2.5);
+}
+
+TEST(WorldParams, UnknownProfileListsTheKnownOnes) {
+  WorldParams w;
+  try {
+    applyNoiseProfile(w, "noisy");
+    FAIL() << "no exception";
+  } catch (const UnknownNameError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("noisy"), std::string::npos);
+    EXPECT_NE(msg.find("swarmathon"), std::string::npos);
+    EXPECT_NE(msg.find("ideal"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace swarmplan
