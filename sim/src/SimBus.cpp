@@ -39,6 +39,13 @@ void SimBus::publish(RoverId from, SimTime now, const Message& message) {
 }
 
 void SimBus::collect(RoverId to, SimTime now, std::vector<Envelope>& out) {
+  collect(to, now, out, UINT64_MAX);
+}
+
+void SimBus::discard(RoverId to, SimTime now) { discard(to, now, UINT64_MAX); }
+
+void SimBus::collect(RoverId to, SimTime now, std::vector<Envelope>& out,
+                     std::uint64_t sequenceLimit) {
   if (to.index() >= cursor_.size()) return;
   std::uint64_t& cursor = cursor_[to.index()];
   std::size_t i = static_cast<std::size_t>(cursor - base_);
@@ -46,7 +53,8 @@ void SimBus::collect(RoverId to, SimTime now, std::vector<Envelope>& out) {
   const double loss = params_.lossProbability;
   // A small tolerance so that "sent + latency" computed in floating point arrives on its tick.
   const double horizon = now.seconds + 1e-9;
-  for (; i < log_.size() && log_[i].deliverAt <= horizon; ++i) {
+  for (; i < log_.size() && log_[i].deliverAt <= horizon && log_[i].sequence < sequenceLimit;
+       ++i) {
     const Record& r = log_[i];
     if (r.envelope.from == to) continue;
     if (loss > 0.0 && rng.bernoulli(loss)) continue;
@@ -54,6 +62,22 @@ void SimBus::collect(RoverId to, SimTime now, std::vector<Envelope>& out) {
   }
   cursor = base_ + i;
   // Scanning every cursor costs O(rovers): do it once per round of collects.
+  if (++collectsSinceCompact_ >= cursor_.size()) {
+    collectsSinceCompact_ = 0;
+    compact();
+  }
+}
+
+void SimBus::discard(RoverId to, SimTime now, std::uint64_t sequenceLimit) {
+  if (to.index() >= cursor_.size()) return;
+  std::uint64_t& cursor = cursor_[to.index()];
+  const double horizon = now.seconds + 1e-9;
+  const auto first = log_.begin() + static_cast<std::ptrdiff_t>(cursor - base_);
+  auto end = std::upper_bound(first, log_.end(), horizon,
+                              [](double h, const Record& r) { return h < r.deliverAt; });
+  // With a constant latency this tick's messages sort last; leave them for the next tick.
+  while (end != first && (end - 1)->sequence >= sequenceLimit) --end;
+  cursor = base_ + static_cast<std::uint64_t>(end - log_.begin());
   if (++collectsSinceCompact_ >= cursor_.size()) {
     collectsSinceCompact_ = 0;
     compact();

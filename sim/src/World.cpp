@@ -1,6 +1,7 @@
 #include "swarmplan/sim/World.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -171,6 +172,10 @@ struct World::Impl {
   detail::PointBins roverBins;
   detail::LinkedBins cubeBins;
   std::vector<Vec2> zoneTags;
+  // Sonar geometry relative to the heading (cos, sin pairs), fixed for a run.
+  double sonarDirs[3][4] = {};  ///< per cone: left ray (cos, sin), right ray (cos, sin)
+  std::array<std::array<double, 2>, 9> sonarArc{};  ///< samples along the outer arc
+  double sonarArcPad = 0.0;     ///< sagitta between arc samples
 
   long ticks = 0;
   int collected = 0;
@@ -222,6 +227,21 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   // Rovers: cells of at least 4 contact radii so a contact query spans at most 2 x 2 cells
   // and the per-tick rebuild stays cheap at low density.
   staticGrid = detail::UniformGrid(box, 1.0);
+  {
+    const SonarParams& sp = params.sonar;
+    const double aims[3] = {sp.sideAngle, 0.0, -sp.sideAngle};
+    for (int k = 0; k < 3; ++k) {
+      sonarDirs[k][0] = std::cos(aims[k] + sp.halfCone);
+      sonarDirs[k][1] = std::sin(aims[k] + sp.halfCone);
+      sonarDirs[k][2] = std::cos(aims[k] - sp.halfCone);
+      sonarDirs[k][3] = std::sin(aims[k] - sp.halfCone);
+    }
+    const double low = -sp.sideAngle - sp.halfCone;
+    const double step = 2.0 * (sp.sideAngle + sp.halfCone) / (sonarArc.size() - 1);
+    for (std::size_t k = 0; k < sonarArc.size(); ++k)
+      sonarArc[k] = {std::cos(low + k * step), std::sin(low + k * step)};
+    sonarArcPad = sp.maxRange * (1.0 - std::cos(0.5 * step));
+  }
   edges = detail::StaticEdgeGrid(field, staticGrid);
   roverBins = detail::PointBins(
       detail::UniformGrid(box, std::max(2.0, 4.0 * params.body.contactRadius)));
@@ -343,35 +363,43 @@ void World::Impl::sense(double t) {
       --r.pendingCount;
     }
     rio.setGripper(r.gripper);
-    rio.inboxBuffer().clear();
-    bus.collect(RoverId{i}, SimTime{t}, rio.inboxBuffer());
+    rio.beginInbox(SimTime{t});
   }
 }
 
 void World::Impl::senseSonar(int i, double t) {
   const SonarParams& sp = params.sonar;
   const Pose2& pose = truth[i].pose;
-  const Vec2 apex = pose.position + sp.mountOffset * heading(pose.yaw);
-  const double aims[3] = {pose.yaw + sp.sideAngle, pose.yaw, pose.yaw - sp.sideAngle};
+  // One sincos per reading: every direction below is a fixed offset from the heading, rotated.
+  const Vec2 fwd = heading(pose.yaw);
+  auto rotate = [&](double c, double s) {
+    return Vec2(fwd.x() * c - fwd.y() * s, fwd.x() * s + fwd.y() * c);
+  };
+  const Vec2 apex = pose.position + sp.mountOffset * fwd;
+  const double aimOffsets[3] = {sp.sideAngle, 0.0, -sp.sideAngle};
   detail::SonarCone cones[3];
-  for (int k = 0; k < 3; ++k) cones[k] = detail::makeCone(apex, aims[k], sp.halfCone);
+  for (int k = 0; k < 3; ++k) {
+    cones[k].apex = apex;
+    cones[k].aim = rotate(std::cos(aimOffsets[k]), std::sin(aimOffsets[k]));
+    cones[k].left = rotate(sonarDirs[k][0], sonarDirs[k][1]);
+    cones[k].right = rotate(sonarDirs[k][2], sonarDirs[k][3]);
+  }
 
   // Bounding box of the three sectors: the apex plus points sampled along the arc, inflated by
   // the arc's sagitta between samples and by a rover body (others are seen as discs).
-  const double lowAngle = std::min({aims[0], aims[1], aims[2]}) - sp.halfCone;
-  const double highAngle = std::max({aims[0], aims[1], aims[2]}) + sp.halfCone;
-  constexpr int kSamples = 8;
-  const double step = (highAngle - lowAngle) / kSamples;
   Vec2 lo = apex, hi = apex;
-  for (int k = 0; k <= kSamples; ++k) {
-    const Vec2 q = apex + sp.maxRange * heading(lowAngle + k * step);
+  for (const auto& off : sonarArc) {
+    const Vec2 q = apex + sp.maxRange * rotate(off[0], off[1]);
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
   }
   const double r = params.body.contactRadius;
-  const double pad = sp.maxRange * (1.0 - std::cos(0.5 * step)) + r + 1e-6;
+  const double pad = sonarArcPad + r + 1e-6;
   lo -= Vec2(pad, pad);
   hi += Vec2(pad, pad);
+  // A rover farther than this from the apex cannot be within range of any cone.
+  const double reach2 = (sp.maxRange + r) * (sp.maxRange + r);
+  const bool conesFaceForward = sp.sideAngle + sp.halfCone < 0.5 * kPi;
 
   double best[3] = {detail::kNoHit, detail::kNoHit, detail::kNoHit};
   edges.forEach(lo, hi, [&](const detail::Edge& e) {
@@ -379,8 +407,16 @@ void World::Impl::senseSonar(int i, double t) {
   });
   roverBins.forEach(lo, hi, [&](int j) {
     if (j == i) return;
+    const Vec2 q = truth[j].pose.position - apex;
+    const double d2 = q.squaredNorm();
+    if (d2 > reach2) return;
+    // Behind the apex by more than a body: outside every cone (they span less than +-90 deg).
+    if (conesFaceForward && q.dot(fwd) < -r) return;
+    // No point of this disc is nearer than `lower`: skip cones that already see something nearer.
+    const double lower = std::sqrt(d2) - r;
     for (int k = 0; k < 3; ++k)
-      best[k] = std::min(best[k], detail::coneDiscDistance(cones[k], truth[j].pose.position, r));
+      if (lower < best[k])
+        best[k] = std::min(best[k], detail::coneDiscDistance(cones[k], truth[j].pose.position, r));
   });
   SonarReadings& out = io[i].sonarReadings();
   for (int k = 0; k < 3; ++k) {

@@ -24,6 +24,13 @@ class SimBus final : public Bus {
 
   void publish(RoverId from, SimTime now, const Message& message) override;
   void collect(RoverId to, SimTime now, std::vector<Envelope>& out) override;
+  /// Advances `to`'s cursor past the messages delivered by `now` without copying them
+  /// (O(log n)); loss is not drawn for messages nobody reads.
+  void discard(RoverId to, SimTime now) override;
+  /// As collect() and discard(), but only for messages published before the
+  /// `sequenceLimit`-th: a lazy reader in tick t must not hear what was sent in tick t.
+  void collect(RoverId to, SimTime now, std::vector<Envelope>& out, std::uint64_t sequenceLimit);
+  void discard(RoverId to, SimTime now, std::uint64_t sequenceLimit);
 
   /// Messages still held because some rover has not collected them yet.
   [[nodiscard]] std::size_t pending() const { return log_.size() - head_; }

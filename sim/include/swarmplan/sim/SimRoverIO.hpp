@@ -7,14 +7,14 @@
 #include <optional>
 #include <vector>
 
-#include "swarmplan/swarm/Bus.hpp"
+#include "swarmplan/sim/SimBus.hpp"
 #include "swarmplan/swarm/RoverIO.hpp"
 
 namespace swarmplan {
 
 class SimRoverIO final : public RoverIO {
  public:
-  SimRoverIO(RoverId id, int swarmSize, Bus* bus);
+  SimRoverIO(RoverId id, int swarmSize, SimBus* bus);
 
   // RoverIO: what the controller sees.
   [[nodiscard]] RoverId id() const override { return id_; }
@@ -25,7 +25,9 @@ class SimRoverIO final : public RoverIO {
   [[nodiscard]] const SonarReadings& sonar() const override { return sonar_; }
   [[nodiscard]] const CameraFrame& camera() const override { return camera_; }
   [[nodiscard]] GripperState gripper() const override { return gripper_; }
-  [[nodiscard]] std::span<const Envelope> inbox() const override { return inbox_; }
+  /// Collected from the bus on first use in a tick: a controller that never reads its inbox
+  /// costs the bus nothing, so broadcasts stay cheap in large swarms.
+  [[nodiscard]] std::span<const Envelope> inbox() const override;
   void drive(const VelocityCommand& command) override { command_ = command; }
   void grip(GripperCommand command) override { gripCommand_ = command; }
   void broadcast(const Message& message) override;
@@ -38,8 +40,9 @@ class SimRoverIO final : public RoverIO {
   SonarReadings& sonarReadings() { return sonar_; }
   CameraFrame& cameraFrame() { return camera_; }
   void setGripper(GripperState state) { gripper_ = state; }
-  /// Cleared by the World each tick, then filled from the bus.
-  std::vector<Envelope>& inboxBuffer() { return inbox_; }
+  /// Starts a tick's inbox: messages delivered by `now` are collected lazily on the first
+  /// inbox() call of the tick; those of an unread tick are skipped without being copied.
+  void beginInbox(SimTime now);
   /// The last velocity command (held until the controller sends another).
   [[nodiscard]] const VelocityCommand& command() const { return command_; }
   /// The gripper command of this tick, if any; taking it clears it.
@@ -48,7 +51,7 @@ class SimRoverIO final : public RoverIO {
  private:
   RoverId id_;
   int swarmSize_ = 1;
-  Bus* bus_ = nullptr;
+  SimBus* bus_ = nullptr;
   SimTime now_;
   OdometryReading odometry_;
   std::optional<GpsFix> gps_;
@@ -56,7 +59,10 @@ class SimRoverIO final : public RoverIO {
   SonarReadings sonar_;
   CameraFrame camera_;
   GripperState gripper_ = GripperState::Open;
-  std::vector<Envelope> inbox_;
+  mutable std::vector<Envelope> inbox_;
+  mutable bool inboxPending_ = false;  ///< the tick's messages are still on the bus
+  SimTime inboxTime_;
+  std::uint64_t inboxSequenceLimit_ = 0;  ///< messages published this tick wait for the next
   VelocityCommand command_;
   std::optional<GripperCommand> gripCommand_;
 };

@@ -17,6 +17,12 @@ class Bus {
   virtual void publish(RoverId from, SimTime now, const Message& message) = 0;
   /// Appends to `out` the messages for `to` that have arrived by `now`, and forgets them.
   virtual void collect(RoverId to, SimTime now, std::vector<Envelope>& out) = 0;
+  /// Forgets, unread, the messages for `to` that have arrived by `now` (a rover that did not
+  /// look at its inbox this tick). The default collects and drops them.
+  virtual void discard(RoverId to, SimTime now) {
+    std::vector<Envelope> dropped;
+    collect(to, now, dropped);
+  }
 };
 
 }  // namespace swarmplan
