@@ -4,7 +4,7 @@ find_package(CGAL REQUIRED)
 # to compile).
 set(SWARMPLAN_CGAL_SOURCES
   src/partition/Partition.cpp
-  src/coverage/Coverage.cpp
+  src/coverage/InsetSkeleton.cpp
 )
 
 add_library(swarmplan_planners
@@ -14,7 +14,7 @@ add_library(swarmplan_planners
   src/partition/PartitionCuts.cpp
   src/plan/Plan.cpp
   ${SWARMPLAN_CGAL_SOURCES}
-  src/coverage/InsetSkeleton.cpp
+  src/coverage/Coverage.cpp
   src/coverage/CoverageRegion.cpp
   src/coverage/VisibilityRouter.cpp
   src/coverage/Boustrophedon.cpp
@@ -26,3 +26,4 @@ target_include_directories(swarmplan_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(swarmplan_planners PUBLIC swarmplan::maps
                       PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
 swarmplan_target_options(swarmplan_planners)
+

@@ -6,6 +6,12 @@
 // Boolean operation per part: Polygon_set_2 is used for the certificate and for
 // free-minus-swept only. See docs/PARTITION.md.
 
+// GCC 12 with -fsanitize=address,undefined reports -Wmaybe-uninitialized inside CGAL's inlined
+// filtered predicates (Epic_converter.h): a false positive, silenced for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_segment_traits_2.h>
