@@ -3,18 +3,24 @@
 // is written only after the whole plan succeeded, each one atomically.
 #include <CLI/CLI.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <set>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
+#include <unistd.h>  // close
+
 #include "Commands.hpp"
+#include "SeedOption.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
@@ -34,7 +40,7 @@ struct PartitionArgs {
   double headingDeg = 0.0;
   double inset = 0.0;
   std::string pattern = "lawnmower";
-  std::uint64_t seed = 1;
+  std::string seed = "1";
   std::string out = "plan.json";
   std::string geojson;
   std::string picture;
@@ -73,6 +79,18 @@ auto parseNamed(const std::string& option, const std::string& value, Parse parse
 
 void requireFinite(const std::string& option, double v) {
   if (!std::isfinite(v)) throw InputError(option + ": expected a finite number");
+}
+
+// Creates an empty, uniquely named file beside `target` (TARGET.tmp-XXXXXX + suffix) to be
+// written and later renamed over `target`; the same folder, so the rename stays atomic.
+std::string reserveTemporary(const std::string& target, const std::string& suffix) {
+  std::string name = target + ".tmp-XXXXXX" + suffix;
+  const int fd = ::mkstemps(name.data(), static_cast<int>(suffix.size()));
+  if (fd < 0)
+    throw InputError(target + ": cannot create a temporary file: " +
+                     std::error_code(errno, std::generic_category()).message());
+  ::close(fd);
+  return name;
 }
 
 void printSummary(const Plan& plan, const Field& field, std::ostream& out) {
@@ -124,7 +142,7 @@ void runPartition(const PartitionArgs& a) {
   const CoveragePattern pattern = parseNamed(
       "--pattern", a.pattern, [](const std::string& s) { return parseCoveragePattern(s); });
 
-  const Field field = loadField(a.field, a.seed);
+  const Field field = loadField(a.field, parseSeedOption(a.seed));
 
   int rovers = ArenaPreset{}.rovers;
   // A preset, named directly or through a YAML `preset:` key, gives its own rover count.
@@ -145,7 +163,9 @@ void runPartition(const PartitionArgs& a) {
     throw InputError("--inset: must be zero or positive, got " + general(coverage.inset));
   if (a.headingOpt->count() > 0) {
     requireFinite("--heading", a.headingDeg);
-    coverage.heading = a.headingDeg * kPi / 180.0;
+    // Any finite direction is valid; reduced to [-180, 180] first so that a huge value does
+    // not lose every digit in the conversion to radians.
+    coverage.heading = std::remainder(a.headingDeg, 360.0) * kPi / 180.0;
   }
 
   PartitionOptions partition;
@@ -160,27 +180,49 @@ void runPartition(const PartitionArgs& a) {
   const std::string planText = planToJson(plan);
   const std::string geoText = a.geojson.empty() ? std::string() : planToGeoJson(plan);
 
-  // All or nothing: if a later output fails, the earlier ones of this run are removed.
-  std::vector<std::string> written;
+  // All or nothing: every output is first written to a temporary beside its target, and the
+  // temporaries are renamed into place only when all of them were written. On failure they
+  // are removed and files that existed before keep their contents.
+  std::vector<std::pair<std::string, std::string>> staged;  // temporary, target
+  auto removeStaged = [&] {
+    for (const auto& [tmp, target] : staged) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+    }
+  };
   try {
     if (!a.picture.empty()) {
       PlanPictureOptions picture;
       picture.starts = partition.starts;
-      savePlanPicture(plan, a.picture, picture);
-      written.push_back(a.picture);
+      // The temporary keeps the extension: the picture's format follows it.
+      const std::string ext = fs::path(a.picture).extension().string();
+      const std::string tmp = reserveTemporary(a.picture, ext);
+      staged.emplace_back(tmp, a.picture);
+      savePlanPicture(plan, tmp, picture);
     }
-    writeFileAtomic(a.out, planText);
-    written.push_back(a.out);
+    {
+      const std::string tmp = reserveTemporary(a.out, "");
+      staged.emplace_back(tmp, a.out);
+      writeFileAtomic(tmp, planText);
+    }
     if (!a.geojson.empty()) {
-      writeFileAtomic(a.geojson, geoText);
-      written.push_back(a.geojson);
+      const std::string tmp = reserveTemporary(a.geojson, "");
+      staged.emplace_back(tmp, a.geojson);
+      writeFileAtomic(tmp, geoText);
     }
   } catch (...) {
-    for (const std::string& p : written) {
-      std::error_code ec;
-      fs::remove(p, ec);
-    }
+    removeStaged();
     throw;
+  }
+  std::vector<std::string> written;
+  for (const auto& [tmp, target] : staged) {
+    std::error_code ec;
+    fs::rename(tmp, target, ec);
+    if (ec) {
+      removeStaged();
+      throw InputError(target + ": cannot move the output into place: " + ec.message());
+    }
+    written.push_back(target);
   }
 
   printSummary(plan, field, std::cout);
@@ -216,7 +258,9 @@ void addPartitionCommand(CLI::App& app) {
   cmd->add_option("--pattern", args->pattern,
                   "coverage pattern: lawnmower, spiral, spiral-in or spiral-out")
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "seed for presets with rocks")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "seed for presets with rocks, an integer >= 0")
+      ->type_name("UINT")
+      ->capture_default_str();
   cmd->add_option("--out", args->out, "plan file to write")->capture_default_str();
   cmd->add_option("--geojson", args->geojson,
                   "also write the parts and paths as GeoJSON (local metres)");

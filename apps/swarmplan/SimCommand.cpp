@@ -2,7 +2,6 @@
 // summary.json, trace.csv and (with --picture) run.png into an output directory, all or nothing.
 #include <CLI/CLI.hpp>
 
-#include <charconv>
 #include <chrono>
 #include <cstdint>
 #include <iostream>
@@ -13,6 +12,7 @@
 
 #include "Commands.hpp"
 #include "OutputDir.hpp"
+#include "SeedOption.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
@@ -64,18 +64,6 @@ std::string formatNumber(double v) {
   return os.str();
 }
 
-// Seeds are unsigned 64-bit; "-1" must be an error, not a wrap-around.
-std::uint64_t parseSeed(const std::string& text) {
-  std::uint64_t value = 0;
-  const char* first = text.data();
-  const char* last = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(first, last, value);
-  if (text.empty() || text.front() == '-' || text.front() == '+' || ec != std::errc() ||
-      ptr != last)
-    throw InputError("--seed '" + text + "': the seed must be an integer in [0, 2^64)");
-  return value;
-}
-
 // The strategy's parameters, bound under "strategy." to the registry entry that runs.
 ParameterTable strategyTable(StrategyEntry& entry) {
   ParameterTable table;
@@ -92,6 +80,20 @@ void setParameter(ParameterTable& table, const std::string& name, const std::str
   }
 }
 
+// --rovers and --minutes are the parameters "rovers" and "minutes": the same range applies
+// as to --param rovers=N (without it, --minutes 1e300 would run for ever).
+void requireInRange(Scenario& scenario, const std::string& name, double value,
+                    const std::string& option) {
+  ParameterTable table;
+  scenario.describe(table);
+  for (const ParameterTable::Entry& e : table.entries()) {
+    if (e.name != name) continue;
+    if (!(value >= e.min && value <= e.max))
+      throw InputError(option + " " + formatNumber(value) + ": out of range [" +
+                       formatNumber(e.min) + ", " + formatNumber(e.max) + "]");
+  }
+}
+
 // Applies the command line on top of the loaded scenario: named options first, then the noise
 // profile, then --param (so that --param can change a single noise figure of the profile).
 void applyCommandLine(Scenario& scenario, StrategyRegistry& strategies, const SimOptions& o) {
@@ -100,14 +102,16 @@ void applyCommandLine(Scenario& scenario, StrategyRegistry& strategies, const Si
   if (given(o.roversOpt)) {
     if (o.rovers < 1)
       throw InputError("--rovers " + std::to_string(o.rovers) + ": at least 1 rover is needed");
+    requireInRange(scenario, "rovers", o.rovers, "--rovers");
     scenario.rovers = o.rovers;
   }
   if (given(o.minutesOpt)) {
     if (!(o.minutes > 0.0))
       throw InputError("--minutes " + formatNumber(o.minutes) + ": must be more than 0");
+    requireInRange(scenario, "minutes", o.minutes, "--minutes");
     scenario.minutes = o.minutes;
   }
-  if (given(o.seedOpt)) scenario.seed = parseSeed(o.seed);
+  if (given(o.seedOpt)) scenario.seed = parseSeedOption(o.seed);
 
   // Names are checked here, before anything runs, so that errors name the option.
   StrategyEntry& entry = strategies.get(scenario.strategy);

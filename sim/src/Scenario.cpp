@@ -46,6 +46,14 @@ void Scenario::validate() const {
   applyNoiseProfile(probe, noise);
 
   const Field field = buildField();
+  // The field frame's origin is the zone's centre (docs/CONVENTIONS.md): the rules' start
+  // poses and every controller's initial home estimate are at (0, 0), so a zone elsewhere
+  // would send the rovers home to the wrong place.
+  const Vec2 zoneCentre = field.zone().centre;
+  if (zoneCentre.norm() > 1e-9)
+    throw InputError(who + ": the collection zone of field " + field.name() + " is centred at (" +
+                     std::to_string(zoneCentre.x()) + ", " + std::to_string(zoneCentre.y()) +
+                     "); a simulated field must have its zone centred at the origin (0, 0)");
   const std::vector<Pose2> poses = resolvedStartPoses();
   for (std::size_t i = 0; i < poses.size(); ++i) {
     const Vec2& p = poses[i].position;

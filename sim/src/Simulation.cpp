@@ -114,6 +114,15 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   result.field = field;
   result.initialCubes = layout.cubes;
 
+  // What the strategies may know of the field: the walls and the zone, and the rocks only when
+  // the scenario says they are known. Declared before the world so that it outlives the
+  // controllers, which keep a pointer to it.
+  const Field knownField =
+      scenario.world.obstaclesKnown
+          ? field
+          : Field::create(field.name(), PolygonWithHoles{field.outer(), {}}, field.zone(),
+                          field.name());
+
   // The scenario loader has already applied the noise profile to scenario.world.
   World world(std::move(field), scenario.world, starts, layout.cubes, scenario.seed);
 
@@ -127,7 +136,7 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
       setup.id = RoverId{static_cast<int>(i)};
       setup.swarmSize = static_cast<int>(starts.size());
       setup.seed = scenario.seed;
-      setup.field = &world.field();  // owned by the world, which outlives the controllers
+      setup.field = &knownField;
       setup.start = starts[i];
       controllers.push_back(
           std::make_unique<BehaviourController>(entry.make(setup), scenario.behaviour, starts[i]));

@@ -29,6 +29,8 @@ constexpr double kTimeEps = 1e-9;
 constexpr double kContactEps = 1e-9;
 constexpr int kContactIterations = 8;
 constexpr int kStaticPasses = 4;
+// Spots tried on each side of a pushed cube's exit point before it may touch another cube.
+constexpr int kPushLanes = 8;
 
 Vec2 heading(double yaw) { return Vec2(std::cos(yaw), std::sin(yaw)); }
 /// A pose's frame with its cosine and sine computed once, for many points.
@@ -52,48 +54,49 @@ std::string fmt(double v) {
 
 void requireNonNegative(double v, const char* name) {
   if (!(v >= 0.0) || !std::isfinite(v))
-    throw InputError(std::string("world.") + name + ": must be a finite value >= 0, got " + fmt(v));
+    throw InputError(std::string(name) + ": must be a finite value >= 0, got " + fmt(v));
 }
 void requirePositive(double v, const char* name) {
   if (!(v > 0.0) || !std::isfinite(v))
-    throw InputError(std::string("world.") + name + ": must be a finite value > 0, got " + fmt(v));
+    throw InputError(std::string(name) + ": must be a finite value > 0, got " + fmt(v));
 }
 
+// Messages name the parameters as ParameterTable does (WorldParams::describe).
 void validate(const WorldParams& p) {
-  requirePositive(p.tick, "tick");
-  requireNonNegative(p.traceInterval, "trace_interval");
-  requirePositive(p.body.length, "rover.length");
-  requirePositive(p.body.width, "rover.width");
-  requirePositive(p.body.wheelbase, "rover.wheelbase");
-  requirePositive(p.body.contactRadius, "rover.contact_radius");
-  requireNonNegative(p.body.maxSpeed, "rover.max_speed");
-  requireNonNegative(p.body.maxTurnRate, "rover.max_turn_rate");
-  requireNonNegative(p.body.gripperReach, "rover.gripper_reach");
-  requireNonNegative(p.body.graspRadius, "rover.grasp_radius");
+  requirePositive(p.tick, "world.tick");
+  requireNonNegative(p.traceInterval, "world.trace_interval");
+  requirePositive(p.body.length, "body.length");
+  requirePositive(p.body.width, "body.width");
+  requirePositive(p.body.wheelbase, "body.wheelbase");
+  requirePositive(p.body.contactRadius, "body.contact_radius");
+  requireNonNegative(p.body.maxSpeed, "body.max_speed");
+  requireNonNegative(p.body.maxTurnRate, "body.max_turn_rate");
+  requireNonNegative(p.body.gripperReach, "body.gripper_reach");
+  requireNonNegative(p.body.graspRadius, "body.grasp_radius");
   requireNonNegative(p.sonar.minRange, "sonar.min_range");
   requirePositive(p.sonar.maxRange, "sonar.max_range");
   if (p.sonar.minRange > p.sonar.maxRange)
-    throw InputError("world.sonar.min_range: must not exceed sonar.max_range (" +
+    throw InputError("sonar.min_range: must not exceed sonar.max_range (" +
                      fmt(p.sonar.minRange) + " > " + fmt(p.sonar.maxRange) + ")");
   if (!(p.sonar.halfCone > 0.0 && p.sonar.halfCone < 0.5 * kPi))
-    throw InputError("world.sonar.half_cone: must be in (0, pi/2), got " + fmt(p.sonar.halfCone));
+    throw InputError("sonar.half_cone: must be in (0, pi/2), got " + fmt(p.sonar.halfCone));
   requireNonNegative(p.sonar.noiseSigma, "sonar.noise_sigma");
   requireNonNegative(p.sonar.rate, "sonar.rate");
   requireNonNegative(p.camera.rate, "camera.rate");
   requireNonNegative(p.camera.latency, "camera.latency");
   requireNonNegative(p.camera.nearRange, "camera.near_range");
   if (p.camera.farRange < p.camera.nearRange)
-    throw InputError("world.camera.far_range: must not be below camera.near_range, got " +
+    throw InputError("camera.far_range: must not be below camera.near_range, got " +
                      fmt(p.camera.farRange));
   if (!(p.camera.horizontalFov > 0.0 && p.camera.horizontalFov < kPi))
-    throw InputError("world.camera.horizontal_fov: must be in (0, pi), got " +
+    throw InputError("camera.horizontal_fov: must be in (0, pi), got " +
                      fmt(p.camera.horizontalFov));
   requirePositive(p.camera.zoneTagSpacing, "camera.zone_tag_spacing");
   requireNonNegative(p.gripper.closeTime, "gripper.close_time");
   requireNonNegative(p.gripper.liftTime, "gripper.lift_time");
   requireNonNegative(p.gripper.openTime, "gripper.open_time");
   if (!(p.gripper.successProbability >= 0.0 && p.gripper.successProbability <= 1.0))
-    throw InputError("world.gripper.success_probability: must be in [0, 1], got " +
+    throw InputError("gripper.success_probability: must be in [0, 1], got " +
                      fmt(p.gripper.successProbability));
   requireNonNegative(p.gps.rate, "gps.rate");
   requireNonNegative(p.gps.noiseSigma, "gps.noise_sigma");
@@ -211,6 +214,7 @@ struct World::Impl {
   bool freeSegment(const Vec2& from, const Vec2& to, double radius);
   void pushCubes();
   void moveGroundCube(int c, const Vec2& p);
+  bool clearOfCubes(int c, const Vec2& p);
   void updateOdometryAndCarried();
   void setCubeOnGround(int c, const Vec2& p);
 };
@@ -334,7 +338,8 @@ void World::Impl::sense(double t) {
     odo.stamp = SimTime{t};
 
     if (r.imu.due(t)) {
-      r.imuBias.advance(r.sensorRng, r.imu.period, params.imu.yawDriftRate);
+      // The bias starts at 0 on the first reading and walks between readings.
+      if (t > 0.0) r.imuBias.advance(r.sensorRng, r.imu.period, params.imu.yawDriftRate);
       ImuReading& imu = rio.imuReading();
       imu.yaw = wrapAngle(rt.pose.yaw + r.imuBias.value +
                           (params.imu.yawNoiseSigma > 0.0
@@ -725,6 +730,15 @@ void World::Impl::resolveContacts() {
 
 void World::Impl::moveGroundCube(int c, const Vec2& p) { setCubeOnGround(c, p); }
 
+bool World::Impl::clearOfCubes(int c, const Vec2& p) {
+  const double s = params.cubes.size;
+  bool clear = true;
+  cubeBins.forEach(p - Vec2(s, s), p + Vec2(s, s), [&](int other) {
+    if (clear && other != c && (cubes[other].position - p).squaredNorm() < s * s) clear = false;
+  });
+  return clear;
+}
+
 void World::Impl::pushCubes() {
   const RoverBodyParams& b = params.body;
   const double hl = 0.5 * b.length, hw = 0.5 * b.width;
@@ -754,19 +768,40 @@ void World::Impl::pushCubes() {
       struct Exit {
         double depth;
         Vec2 to;
+        Vec2 along;  ///< direction of that side of the body
       };
       Exit exits[4] = {
-          {hl - rel.x(), p + (hl + kMargin) * fwd + rel.y() * left},
-          {hl + rel.x(), p - (hl + kMargin) * fwd + rel.y() * left},
-          {hw - rel.y(), p + rel.x() * fwd + (hw + kMargin) * left},
-          {hw + rel.y(), p + rel.x() * fwd - (hw + kMargin) * left},
+          {hl - rel.x(), p + (hl + kMargin) * fwd + rel.y() * left, left},
+          {hl + rel.x(), p - (hl + kMargin) * fwd + rel.y() * left, left},
+          {hw - rel.y(), p + rel.x() * fwd + (hw + kMargin) * left, fwd},
+          {hw + rel.y(), p + rel.x() * fwd - (hw + kMargin) * left, fwd},
       };
       std::sort(std::begin(exits), std::end(exits),
                 [](const Exit& x, const Exit& y) { return x.depth < y.depth; });
+      const Vec2 from = cubes[c].position;
+      auto reachable = [&](const Vec2& to) {
+        return freeSegment(from, to, half) && field.contains(to);
+      };
+      // Cubes are solid: a pushed cube goes to the nearest spot along that side that is a cube
+      // apart from every other cube on the ground (a pile row pushed along its own line would
+      // otherwise collapse onto one point). Any spot on the side's line is off the body.
+      bool moved = false;
       for (const Exit& e : exits) {
-        if (freeSegment(cubes[c].position, e.to, half) && field.contains(e.to)) {
+        for (int k = 0; k <= 2 * kPushLanes && !moved; ++k) {
+          const int lane = (k + 1) / 2 * (k % 2 == 1 ? 1 : -1);  // 0, +1, -1, +2, -2, ...
+          const Vec2 to = e.to + (lane * params.cubes.size) * e.along;
+          if (!clearOfCubes(c, to) || !reachable(to)) continue;
+          moveGroundCube(c, to);
+          moved = true;
+        }
+        if (moved) break;
+      }
+      // A crowd with no free spot nearby: off the body through the nearest open side anyway.
+      for (const Exit& e : exits) {
+        if (moved) break;
+        if (reachable(e.to)) {
           moveGroundCube(c, e.to);
-          break;
+          moved = true;
         }
       }
     }

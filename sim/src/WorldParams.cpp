@@ -106,6 +106,8 @@ void WorldParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "world.push_cubes", &pushCubes, "rover bodies push loose cubes out of the way");
   t.add(p + "world.trace_interval", &traceInterval, "s",
         "time between trace rows per rover (0: every tick)", 0.0, kBig);
+  t.add(p + "world.obstacles_known", &obstaclesKnown,
+        "strategies are told where the rocks are (off: only the walls and the zone)");
   body.describe(t, p + "body.");
   sonar.describe(t, p + "sonar.");
   camera.describe(t, p + "camera.");

@@ -89,6 +89,8 @@ struct BehaviourController::Impl {
   int swarmSize = 1;
   bool newFrame = false;
   bool zoneSeen = false;       ///< the new frame shows zone tags
+  bool zoneInView = false;     ///< the latest frame showed zone tags (kept until the next frame)
+  double zoneTurnSign = 1.0;   ///< turn direction away from the zone tags of that frame
   bool cubeSeen = false;       ///< the new frame shows a cube outside the zone
   Vec2 nearestCube{0.0, 0.0};  ///< field frame, of the nearest such cube
   double lastFrameCaptured = -std::numeric_limits<double>::infinity();
@@ -114,6 +116,12 @@ struct BehaviourController::Impl {
   // Dropoff.
   DropoffPhase dropoffPhase = DropoffPhase::Spiral;
   Vec2 dropTarget{0.0, 0.0};
+  bool dropAimed = false;        ///< dropTarget was set from zone tags seen by the camera
+  Vec2 dropEdge{0.0, 0.0};       ///< the seen near edge (mean of its tags), field frame
+  Vec2 dropDirection{1.0, 0.0};  ///< unit, from the viewer toward that edge
+  Pose2 zoneTagsViewer;          ///< pose estimate when the latest zone tags were captured
+  Vec2 zoneTagsMean{0.0, 0.0};   ///< their mean, field frame
+  int reanchorsSeen = 0;
   int spiralStep = 0;
   double spiralPhase = 0.0;
   // Resume.
@@ -144,10 +152,30 @@ struct BehaviourController::Impl {
         dropping &&
         (dropoffPhase == DropoffPhase::Release || dropoffPhase == DropoffPhase::BackOut ||
          (dropoffPhase == DropoffPhase::DriveIn && home.contains(viewer.position)));
-    for (const TagDetection& t : frame.tags) zoneSeen = zoneSeen || t.kind == TagKind::Zone;
-    if (zoneSeen && !homeFrozen && home.update(viewer, frame.tags) && dropping &&
-        dropoffPhase == DropoffPhase::DriveIn)
-      aimDriveIn();
+    double zoneLateral = 0.0;
+    for (const TagDetection& t : frame.tags) {
+      if (t.kind != TagKind::Zone) continue;
+      zoneSeen = true;
+      zoneLateral += t.relative.y();
+    }
+    zoneInView = zoneSeen;
+    // Zone on the left (y > 0): turn right, clockwise.
+    if (zoneSeen) zoneTurnSign = zoneLateral > 0.0 ? -1.0 : 1.0;
+    if (zoneSeen && !homeFrozen) home.update(viewer, frame.tags);
+    // Where the zone tags of this frame lie (field frame, placed from the pose at capture, so
+    // the odometry since then is compensated): the drive-in aims at what the camera sees.
+    if (zoneSeen) {
+      Vec2 sum{0.0, 0.0};
+      int n = 0;
+      for (const TagDetection& t : frame.tags) {
+        if (t.kind != TagKind::Zone) continue;
+        sum += toField(viewer, t.relative);
+        ++n;
+      }
+      zoneTagsViewer = viewer;
+      zoneTagsMean = sum / n;
+      if (dropping && dropoffPhase == DropoffPhase::DriveIn) aimAtZoneTags();
+    }
     double best = std::numeric_limits<double>::infinity();
     const SearchContext ctx = context();
     for (const TagDetection& t : frame.tags) {
@@ -172,6 +200,22 @@ struct BehaviourController::Impl {
     const bool centreHit =
         centre < trigger && !(ignoreNearCentre && centre < params.avoidance.cubeIgnoreRange);
     return sonar.range[0] < trigger || sonar.range[2] < trigger || centreHit;
+  }
+
+  /// The zone in view blocks a rover that holds no cube and is searching or resuming.
+  [[nodiscard]] bool zoneBlocks() const {
+    if (!params.avoidance.avoidZone || !zoneInView) return false;
+    const BehaviourState s = state == BehaviourState::Avoid ? interrupted : state;
+    return s == BehaviourState::Search || s == BehaviourState::Resume;
+  }
+
+  /// Turns away from the zone; unlike an obstacle it is not reported to anyone.
+  void startZoneAvoid() {
+    if (state != BehaviourState::Avoid) interrupted = state;
+    state = BehaviourState::Avoid;
+    avoidPhase = AvoidPhase::Turning;
+    clearSince = -1.0;
+    turnSign = zoneTurnSign;
   }
 
   void startAvoid(const SonarReadings& sonar, RoverIO& io) {
@@ -222,8 +266,34 @@ struct BehaviourController::Impl {
       spiralStep = 0;
       spiralPhase = pose.pose().yaw;
     } else if (phase == DropoffPhase::DriveIn) {
-      aimDriveIn();
+      dropAimed = false;
+      if (zoneSeen) {
+        aimAtZoneTags();
+      } else {
+        aimDriveIn();
+      }
     }
+  }
+  // Drive toward the zone tags in view until driveInDistance past them. The first sighting is
+  // the near edge; later frames refine it, but tags well beyond it (the far edge, seen once the
+  // rover is over the zone) are ignored. The target is kept in the odometry-smooth estimate
+  // frame: re-anchors are undone on it (see step()), so GPS never moves it.
+  void aimAtZoneTags() {
+    Vec2 d = zoneTagsMean - zoneTagsViewer.position;
+    const double len = d.norm();
+    d = len > 1e-6 ? Vec2(d / len)
+                   : Vec2(std::cos(zoneTagsViewer.yaw), std::sin(zoneTagsViewer.yaw));
+    if (dropAimed) {
+      // Close to the edge the camera sees only the side edges (or the far one): keep the aim.
+      const double ahead = (dropEdge - pose.pose().position).dot(dropDirection);
+      if (ahead < params.pickup.gripperOffset + params.dropoff.driveInDistance) return;
+      if ((zoneTagsMean - dropEdge).dot(dropDirection) > 0.5 * params.dropoff.zoneSide) return;
+      if (d.dot(dropDirection) < std::cos(params.dropoff.reaimMaxAngle)) return;
+    }
+    dropAimed = true;
+    dropEdge = zoneTagsMean;
+    dropDirection = d;
+    dropTarget = dropEdge + params.dropoff.driveInDistance * dropDirection;
   }
   // Drive past the estimated zone edge by driveInDistance, toward the centre (never beyond it).
   void aimDriveIn() {
@@ -429,7 +499,8 @@ struct BehaviourController::Impl {
   }
 
   VelocityCommand avoid(const SonarReadings& sonar, bool ignoreNearCentre, RoverIO& io) {
-    const bool blocked = obstacleAhead(sonar, ignoreNearCentre);
+    const bool obstacle = obstacleAhead(sonar, ignoreNearCentre);
+    const bool blocked = obstacle || zoneBlocks();
     if (avoidPhase == AvoidPhase::Turning) {
       if (blocked) {
         clearSince = -1.0;
@@ -445,7 +516,11 @@ struct BehaviourController::Impl {
       }
     }
     if (blocked) {
-      startAvoid(sonar, io);
+      if (obstacle) {
+        startAvoid(sonar, io);
+      } else {
+        startZoneAvoid();
+      }
       return {0.0, turnSign * std::min(params.avoidance.turnRate, params.drive.maxTurnRate)};
     }
     const WaypointDriveResult r = driver.step(pose.pose(), escapeTarget);
@@ -471,6 +546,15 @@ void BehaviourController::step(SimTime now, RoverIO& io) {
   m.swarmSize = io.swarmSize();
   const OdometryReading& odometry = io.odometry();
   m.pose.update(now, odometry, io.imu(), io.gps());
+  if (m.pose.reanchorCount() != m.reanchorsSeen) {
+    m.reanchorsSeen = m.pose.reanchorCount();
+    // The estimate jumped; a drive-in target measured from the camera moves with it, so that
+    // it stays where it was relative to the rover.
+    if (m.state == BehaviourState::Dropoff && m.dropoffPhase == DropoffPhase::DriveIn) {
+      m.dropTarget += m.pose.lastCorrection();
+      m.dropEdge += m.pose.lastCorrection();
+    }
+  }
   m.senseCamera(io.camera());
 
   if (now.seconds >= m.nextPoseBroadcast) {
@@ -490,7 +574,11 @@ void BehaviourController::step(SimTime now, RoverIO& io) {
       m.state == BehaviourState::Search || m.state == BehaviourState::Return ||
       m.state == BehaviourState::Resume || (m.state == BehaviourState::Approach && !m.creeping) ||
       (m.state == BehaviourState::Dropoff && m.dropoffPhase == DropoffPhase::Spiral);
-  if (avoidable && m.obstacleAhead(sonar, ignoreNearCentre)) m.startAvoid(sonar, io);
+  if (avoidable && m.obstacleAhead(sonar, ignoreNearCentre)) {
+    m.startAvoid(sonar, io);
+  } else if (m.state != BehaviourState::Avoid && m.zoneBlocks()) {
+    m.startZoneAvoid();
+  }
 
   VelocityCommand cmd;
   switch (m.state) {

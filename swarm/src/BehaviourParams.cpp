@@ -53,6 +53,9 @@ void DropoffParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "back_out_speed", &backOutSpeed, "m/s", "reverse speed after a drop-off", 0.0, 5.0);
   t.add(p + "back_out_time", &backOutTime, "s", "reverse time after a drop-off", 0.0, 60.0);
   t.add(p + "zone_side", &zoneSide, "m", "side of the square collection zone", 0.05, 100.0);
+  t.add(p + "reaim_max_angle", &reaimMaxAngle, "rad",
+        "driving in, a later zone sighting re-aims only when it turns the aim by less than this",
+        0.0, kPi);
 }
 
 void AvoidanceParams::describe(ParameterTable& t, const std::string& p) {
@@ -66,6 +69,8 @@ void AvoidanceParams::describe(ParameterTable& t, const std::string& p) {
         "approaching or carrying a cube: the centre sonar under this is ignored", 0.0, 10.0);
   t.add(p + "sonar_side_angle", &sonarSideAngle, "rad",
         "aim of the left and right sonars, used to place reported obstacles", 0.0, kPi / 2);
+  t.add(p + "avoid_zone", &avoidZone,
+        "searching or resuming, turn away from the collection zone seen by the camera");
 }
 
 void LocalisationParams::describe(ParameterTable& t, const std::string& p) {

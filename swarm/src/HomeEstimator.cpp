@@ -83,9 +83,19 @@ bool HomeEstimator::update(const Pose2& viewer, std::span<const TagDetection> ta
   for (int axis = 0; axis < 2; ++axis) {
     if (!use[axis]) continue;
     const EdgeFit& f = fits[axis];
-    // Across the edge: half a side beyond the line (or before it when seen from inside).
-    const double side = far ? (f.across >= viewer.position[axis] ? 1.0 : -1.0)
-                            : (estimate_[axis] >= f.across ? 1.0 : -1.0);
+    // Across the edge: half a side to one side of the line. The prior picks the side, unless
+    // the viewer is surely outside the zone and that side would put it inside: seen head-on
+    // from outside, the centre lies beyond the edge. The viewer's own side of the line alone
+    // says nothing when it looks along the edge from beyond the zone's extent (it then stands
+    // almost on the edge's line, e.g. near a corner).
+    double side = estimate_[axis] >= f.across ? 1.0 : -1.0;
+    if (far) {
+      const int other = 1 - axis;
+      const double centre = f.across + side * half;
+      const bool viewerInside = std::abs(viewer.position[axis] - centre) < half &&
+                                std::abs(viewer.position[other] - measured[other]) < half;
+      if (viewerInside) side = -side;
+    }
     measured[axis] = f.across + side * half;
     // Along the edge: the edge must cover every tag seen on it. An axis fixed by its own edge
     // (a corner) is left alone.

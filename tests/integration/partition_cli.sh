@@ -191,6 +191,7 @@ outs() { echo --out "$SCRATCH/err-$1/out/plan.json" --geojson "$SCRATCH/err-$1/o
   expect_error swath-zero --field swarmathon-prelim --swath 0 $(outs swath-zero)
   expect_error swath-negative --field swarmathon-prelim --swath -0.5 $(outs swath-negative)
   expect_error inset-negative --field swarmathon-prelim --inset -1 $(outs inset-negative)
+  expect_error seed-negative --field swarmathon-prelim-rocks --seed -1 $(outs seed-negative)
   expect_error method --field swarmathon-prelim --method zigzag $(outs method)
   expect_error pattern --field swarmathon-prelim --pattern zigzag $(outs pattern)
   expect_error no-field $(outs no-field)
@@ -201,6 +202,33 @@ outs() { echo --out "$SCRATCH/err-$1/out/plan.json" --geojson "$SCRATCH/err-$1/o
   expect_error out-dir --field swarmathon-prelim --out "$SCRATCH/err-out-dir/out/no-such-dir/plan.json" \
     --picture "$SCRATCH/err-out-dir/out/plan.png"
 }
+
+# A failure in any output leaves files of an earlier run exactly as they were.
+d="$SCRATCH/keep"
+mkdir -p "$d"
+if "$BIN" partition --field swarmathon-prelim --out "$d/plan.json" --geojson "$d/plan.geojson" \
+     --picture "$d/plan.png" >/dev/null 2>&1; then
+  before=$(cd "$d" && md5sum plan.json plan.geojson plan.png)
+  for bad in "--geojson $d/no-such-dir/plan.geojson --picture $d/plan.png" \
+             "--geojson $d/plan.geojson --picture $d/no-such-dir/plan.png"; do
+    # shellcheck disable=SC2086
+    "$BIN" partition --field swarmathon-prelim --rovers 4 --out "$d/plan.json" $bad \
+      >/dev/null 2>&1 && fail "keep: a run with an unwritable output succeeded"
+    [ "$(cd "$d" && md5sum plan.json plan.geojson plan.png)" = "$before" ] ||
+      fail "keep: a failed run changed the outputs of the previous one ($bad)"
+    [ "$(ls -A "$d")" = "$(printf 'plan.geojson\nplan.json\nplan.png')" ] ||
+      fail "keep: temporaries left behind: $(ls -A "$d")"
+  done
+else
+  fail "keep: first run failed"
+fi
+
+# Any finite heading is a direction: 370 degrees plans exactly as 10 degrees, 1e300 works.
+"$BIN" partition --field swarmathon-prelim --heading 370 --out "$SCRATCH/h370.json" >/dev/null 2>&1 &&
+  "$BIN" partition --field swarmathon-prelim --heading 10 --out "$SCRATCH/h10.json" >/dev/null 2>&1 &&
+  cmp -s "$SCRATCH/h370.json" "$SCRATCH/h10.json" || fail "heading 370 differs from heading 10"
+"$BIN" partition --field swarmathon-prelim --heading 1e300 --out "$SCRATCH/hbig.json" >/dev/null 2>&1 ||
+  fail "heading 1e300 failed"
 
 # --help names every option and succeeds.
 help=$("$BIN" partition --help 2>&1) || fail "--help: non-zero exit"

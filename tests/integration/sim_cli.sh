@@ -212,6 +212,8 @@ check_bad "rovers < 1" sim --minutes 2 --rovers 0
 check_bad "negative rovers" sim --minutes 2 --rovers -3
 check_bad "minutes = 0" sim --rovers 3 --minutes 0
 check_bad "negative minutes" sim --rovers 3 --minutes -1
+check_bad "minutes beyond the parameter's range" sim --rovers 3 --minutes 1e300
+check_bad "rovers beyond the parameter's range" sim --minutes 2 --rovers 200000
 check_bad "negative seed" sim "${SHORT[@]}" --seed -1
 check_bad "non-numeric seed" sim "${SHORT[@]}" --seed abc
 check_bad "unknown --param" sim "${SHORT[@]}" --param no_such.param=1

@@ -17,7 +17,8 @@ const Colour kGround{0.95, 0.92, 0.84, 1};
 const Colour kWall{0.25, 0.25, 0.25, 1};
 const Colour kRock{0.45, 0.42, 0.40, 1};
 const Colour kZone{0.70, 0.85, 0.95, 1};
-const Colour kZoneEdge{0.20, 0.45, 0.70, 1};
+// Darker than rover 0's blue, so that the zone's edge is not taken for a track.
+const Colour kZoneEdge{0.05, 0.15, 0.35, 1};
 const Colour kCubeLeft{0.55, 0.30, 0.05, 1};
 const Colour kCubeCollected{0.10, 0.60, 0.20, 1};
 
@@ -32,13 +33,33 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-int legendSlotCount(const RunResult& run, const RunPictureOptions& o) {
-  const int rovers = static_cast<int>(run.tracks.size());
-  const int named = std::min(rovers, o.maxLegendRovers);
-  return 4 + named + (rovers > named ? 1 : 0);  // cubes left, collected, rock, zone, rovers
+}  // namespace
+
+Colour RunPicture::roverColour(int rover, double alpha) {
+  // distinctColour's ten hues minus green (2, like collected cubes), brown (5, like cubes in
+  // the field) and grey (7, like rocks); each further cycle is drawn darker, as there.
+  static const int kHues[] = {0, 1, 3, 4, 6, 8, 9};
+  constexpr int kCount = static_cast<int>(sizeof kHues / sizeof kHues[0]);
+  const int i = std::max(0, rover);
+  return distinctColour(kHues[i % kCount] + 10 * (i / kCount), alpha);
 }
 
-}  // namespace
+std::vector<std::pair<std::string, Colour>> RunPicture::legend(const RunResult& run) const {
+  std::vector<std::pair<std::string, Colour>> out = {{"cube in field", kCubeLeft},
+                                                     {"cube collected", kCubeCollected},
+                                                     {"rock", kRock},
+                                                     {"collection zone", kZone}};
+  const int rovers = static_cast<int>(run.tracks.size());
+  const int named = std::min(rovers, options_.maxLegendRovers);
+  for (int i = 0; i < named; ++i) out.emplace_back("rover " + std::to_string(i), roverColour(i));
+  if (rovers > named) {
+    // snprintf rather than "+" + std::string: GCC 12 warns falsely (-Wrestrict) on the latter.
+    char label[48];
+    std::snprintf(label, sizeof label, "+%d more rovers", rovers - named);
+    out.emplace_back(label, roverColour(named));
+  }
+  return out;
+}
 
 RunPicture::RunPicture(RunPictureOptions options) : options_(std::move(options)) {}
 
@@ -80,7 +101,8 @@ std::vector<std::string> RunPicture::captionLines(const RunResult& run) const {
 
 void RunPicture::save(const RunResult& run, const std::string& path) const {
   const std::vector<std::string> lines = captionLines(run);
-  const int slots = legendSlotCount(run, options_);
+  const std::vector<std::pair<std::string, Colour>> legendItems = legend(run);
+  const int slots = static_cast<int>(legendItems.size());
   const int legendRows = (slots + kLegendColumns - 1) / kLegendColumns;
   // Caption lines beyond the first push the legend down by whole rows (18 px each).
   const int extraLines = std::max(0, static_cast<int>(lines.size()) - kLegendFirstLine);
@@ -101,8 +123,7 @@ void RunPicture::save(const RunResult& run, const std::string& path) const {
   }
 
   for (std::size_t i = 0; i < run.tracks.size(); ++i)
-    canvas.polyline(run.tracks[i], distinctColour(static_cast<int>(i), 0.85),
-                    options_.trackWidthPx);
+    canvas.polyline(run.tracks[i], roverColour(static_cast<int>(i), 0.85), options_.trackWidthPx);
 
   // The zone's edge again, over the tracks that converge on it, so that it stays visible.
   if (run.field) canvas.strokeRing(run.field->zone().ring(), kZoneEdge, 1.5);
@@ -119,7 +140,7 @@ void RunPicture::save(const RunResult& run, const std::string& path) const {
           break;
         case CubeState::Carried:
           // A cube still held at the end is drawn in its carrier's colour.
-          canvas.dot(c.position, cubePx * 1.5, distinctColour(std::max(0, c.carrier)));
+          canvas.dot(c.position, cubePx * 1.5, roverColour(c.carrier));
           break;
       }
     }
@@ -129,7 +150,7 @@ void RunPicture::save(const RunResult& run, const std::string& path) const {
 
   for (std::size_t i = 0; i < options_.startPoses.size(); ++i) {
     const Pose2& s = options_.startPoses[i];
-    const Colour c = distinctColour(static_cast<int>(i));
+    const Colour c = roverColour(static_cast<int>(i));
     const Vec2 tip =
         s.position + options_.startArrowLength * Vec2(std::cos(s.yaw), std::sin(s.yaw));
     canvas.arrow(s.position, tip, c, 2.0);
@@ -137,7 +158,7 @@ void RunPicture::save(const RunResult& run, const std::string& path) const {
   }
   for (std::size_t i = 0; i < run.tracks.size(); ++i) {
     if (run.tracks[i].empty()) continue;
-    const Colour c = distinctColour(static_cast<int>(i));
+    const Colour c = roverColour(static_cast<int>(i));
     if (options_.startPoses.empty()) canvas.dot(run.tracks[i].front(), 4.0, c);
     // The final position: a dark ring around a coloured dot.
     canvas.dot(run.tracks[i].back(), 5.0, kWall);
@@ -146,20 +167,7 @@ void RunPicture::save(const RunResult& run, const std::string& path) const {
 
   for (std::size_t i = 0; i < lines.size(); ++i) canvas.caption(static_cast<int>(i), lines[i]);
   int slot = kLegendColumns * extraLines;
-  canvas.legendItem(slot++, kCubeLeft, "cube in field");
-  canvas.legendItem(slot++, kCubeCollected, "cube collected");
-  canvas.legendItem(slot++, kRock, "rock");
-  canvas.legendItem(slot++, kZone, "collection zone");
-  const int rovers = static_cast<int>(run.tracks.size());
-  const int named = std::min(rovers, options_.maxLegendRovers);
-  for (int i = 0; i < named; ++i)
-    canvas.legendItem(slot++, distinctColour(i), "rover " + std::to_string(i));
-  if (rovers > named) {
-    // snprintf rather than "+" + std::string: GCC 12 warns falsely (-Wrestrict) on the latter.
-    char label[48];
-    std::snprintf(label, sizeof label, "+%d more rovers", rovers - named);
-    canvas.legendItem(slot++, distinctColour(named), label);
-  }
+  for (const auto& [label, colour] : legendItems) canvas.legendItem(slot++, colour, label);
   canvas.save();
 }
 

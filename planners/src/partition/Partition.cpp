@@ -708,12 +708,31 @@ PartitionPlan repartition(const Field& field, const SweptArea& swept,
     }
     sweptPolygons.push_back(toPolygonHoles(p));
   }
-  const double half = 0.5 * swept.pathWidth;
+  // Paths are buffered a hair wider than half the width: neighbouring swaths of a lawnmower
+  // (spacing = width) abut exactly only in exact arithmetic; from rotated doubles they leave
+  // hairline gaps (~1e-15 m) that would become slivers and spikes of the remainder.
+  const double half =
+      0.5 * swept.pathWidth * (1.0 + 1e-9) + 1e-12 * std::sqrt(field.area());
+  // The polygon about each vertex circumscribes the disc (so it covers the rectangles' end
+  // edges and the outside of every turn, leaving no notches), with a vertex on the normal of
+  // the incoming segment (so no polygon edge runs along a rectangle side).
+  const double discRadius = half / std::cos(kPi / kPathDiscSides);
   for (const auto& path : swept.paths) {
     for (std::size_t i = 0; i < path.size(); ++i) {
       if (!std::isfinite(path[i].x()) || !std::isfinite(path[i].y()))
         throw InputError(where + ": swept path point is not finite");
-      sweptPolygons.emplace_back(toPolygon(regularPolygon(path[i], half, kPathDiscSides)));
+    }
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      double phase = 0.0;
+      for (std::size_t j : {i, i + 1}) {  // incoming segment, else outgoing
+        if (j == 0 || j >= path.size()) continue;
+        const Vec2 d = path[j] - path[j - 1];
+        if (d.norm() <= 0.0) continue;
+        phase = std::atan2(d.y(), d.x()) + 0.5 * kPi;
+        break;
+      }
+      sweptPolygons.emplace_back(
+          toPolygon(regularPolygon(path[i], discRadius, kPathDiscSides, phase)));
       if (i + 1 == path.size()) continue;
       const Vec2 d = path[i + 1] - path[i];
       if (d.norm() <= 0.0) continue;
@@ -732,7 +751,15 @@ PartitionPlan repartition(const Field& field, const SweptArea& swept,
   {
     std::vector<PolygonHoles> polys;
     remaining.polygons_with_holes(std::back_inserter(polys));
+    // Pieces of negligible area are dropped: swaths that abut in exact arithmetic rarely do
+    // in rotated doubles, and the hairline gaps between them would otherwise become pieces
+    // (of ~1e-15 m^2) of some part. The certificate below still compares with the exact
+    // remainder, so what is dropped shows in unionRelativeError.
+    const ExactFT negligible = ExactFT(2e-12 * field.area());
     for (const PolygonHoles& p : polys) {
+      ExactFT twice = exactTwiceArea(p.outer_boundary());
+      for (auto h = p.holes_begin(); h != p.holes_end(); ++h) twice += exactTwiceArea(*h);
+      if (twice <= negligible) continue;
       std::vector<Point> outer(p.outer_boundary().vertices_begin(), p.outer_boundary().vertices_end());
       rings.push_back(toRing(outer));
       for (auto h = p.holes_begin(); h != p.holes_end(); ++h)

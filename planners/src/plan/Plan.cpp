@@ -385,6 +385,10 @@ Plan planFromJson(const std::string& text, const std::string& source) {
     if (part.rover < 0 || part.rover >= rovers)
       in.fail(key + ".rover",
               "expected 0.." + std::to_string(rovers - 1) + ", got " + std::to_string(part.rover));
+    for (std::size_t j = 0; j < plan.partition.parts.size(); ++j)
+      if (plan.partition.parts[j].rover == part.rover)
+        in.fail(key + ".rover", "rover " + std::to_string(part.rover) + " already has part " +
+                                    std::to_string(j) + " (one part per rover)");
     part.area = in.number(pj, key, "area_m2");
     part.work = in.number(pj, key, "work_m");
     part.connected = in.boolean(pj, key, "connected");

@@ -123,6 +123,7 @@ CoverCount sampleCover(const Box2& box, const std::vector<Part>& parts, InFree i
 #include <gtest/gtest.h>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/planners/coverage/Coverage.hpp"
 
 namespace swarmplan::test {
 namespace {
@@ -369,6 +370,66 @@ TEST(Repartition, CoversExactlyTheFieldMinusWhatWasSwept) {
     const double pathArea = (5.5 + 2.0 + 5.5) * 0.5;  // lengths x width, discs only at ends
     EXPECT_NEAR(total, field.area() - sweptSquare - pathArea, 0.3);
     EXPECT_LT(total, field.area() - sweptSquare - pathArea + 0.01);
+  }
+}
+
+TEST(Repartition, SweptPathAtAnOddAngleLeavesNoSlivers) {
+  // A lawnmower path at 20 degrees: at its turns the buffer must cover the whole disc about
+  // each vertex, or slivers between the segment rectangles stay "unswept" and fall to parts.
+  const Field field = squareField(15.0);
+  SweptArea swept;
+  swept.pathWidth = 0.5;
+  const double c = std::cos(0.35), s = std::sin(0.35);
+  std::vector<Vec2> path;
+  for (int k = 0; k < 6; ++k) {
+    const double v = -5.0 + 0.5 * k;
+    const Vec2 a(-4.0, v), b(4.0, v);
+    const Vec2 first = k % 2 == 0 ? a : b, second = k % 2 == 0 ? b : a;
+    path.emplace_back(c * first.x() - s * first.y(), s * first.x() + c * first.y());
+    path.emplace_back(c * second.x() - s * second.y(), s * second.x() + c * second.y());
+  }
+  swept.paths.push_back(path);
+  PartitionOptions options;
+  options.method = PartitionMethod::Strips;
+  options.heading = 0.0;
+  const PartitionPlan plan = repartition(field, swept, {Pose2{}}, options);
+  expectSound(plan, 1);
+  ASSERT_EQ(plan.parts.size(), 1u);
+  EXPECT_EQ(plan.parts[0].pieces.size(), 1u);
+  for (const PolygonWithHoles& piece : plan.parts[0].pieces) EXPECT_GT(area(piece), 1.0);
+  // What is left must be plannable: a hairline piece is a degenerate ring to coverage.
+  EXPECT_NO_THROW((void)planCoverage(plan.parts[0].pieces, CoverageOptions{}));
+}
+
+TEST(Repartition, LawnmowerSweptAtAnyAngleLeavesPlannableParts) {
+  // Swaths one width apart abut only in exact arithmetic: the remainder of a swept lawnmower
+  // must have no hairline slivers, spikes or near-coincident vertices, at any heading.
+  const Field field = squareField(15.0);
+  for (double angle : {0.05, 0.127, 0.204, 0.281, 0.358, 0.435, 0.512, 0.666, 0.82, 1.2, 2.3}) {
+    SCOPED_TRACE("angle " + std::to_string(angle));
+    SweptArea swept;
+    swept.pathWidth = 0.5;
+    const double c = std::cos(angle), s = std::sin(angle);
+    std::vector<Vec2> path;
+    for (int k = 0; k < 8; ++k) {
+      const double v = -5.0 + 0.5 * k;
+      const Vec2 a(-4.0, v), b(4.0, v);
+      for (const Vec2& q : {k % 2 == 0 ? a : b, k % 2 == 0 ? b : a})
+        path.emplace_back(c * q.x() - s * q.y(), s * q.x() + c * q.y());
+    }
+    swept.paths.push_back(path);
+    for (PartitionMethod m :
+         {PartitionMethod::Strips, PartitionMethod::Sectors, PartitionMethod::Balanced}) {
+      SCOPED_TRACE(toString(m));
+      PartitionOptions options;
+      options.method = m;
+      const PartitionPlan plan = repartition(field, swept, {Pose2{}, Pose2{}, Pose2{}}, options);
+      expectSound(plan, 3);
+      for (const Part& part : plan.parts) {
+        for (const PolygonWithHoles& piece : part.pieces) EXPECT_GT(area(piece), 1e-3);
+        EXPECT_NO_THROW((void)planCoverage(part.pieces, CoverageOptions{}));
+      }
+    }
   }
 }
 

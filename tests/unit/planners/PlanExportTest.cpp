@@ -231,6 +231,8 @@ TEST(PlanJson, MalformedInputIsRejectedNamingTheKey) {
       {"part index out of order", "parts[1].index", [](json& d) { d["parts"][1]["index"] = 5; }},
       {"part rover out of range", "parts[0].rover", [](json& d) { d["parts"][0]["rover"] = 2; }},
       {"part rover as text", "parts[1].rover", [](json& d) { d["parts"][1]["rover"] = "0"; }},
+      {"two parts for one rover", "parts[1].rover",
+       [](json& d) { d["parts"][1]["rover"] = d["parts"][0]["rover"]; }},
       {"piece outer missing", "parts[1].pieces[1].outer",
        [](json& d) { d["parts"][1]["pieces"][1].erase("outer"); }},
       {"no pieces", "parts[0].pieces", [](json& d) { d["parts"][0]["pieces"] = json::array(); }},

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>  // getpid: one scratch directory per test process
 
+#include <cmath>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -223,6 +224,31 @@ TEST_F(RunPictureTest, SvgDrawsEveryRoversTrackInItsOwnColour) {
   ASSERT_NE(six.find("<svg"), std::string::npos);
   // Five more rovers: five more distinct stroke colours (tracks and start arrows).
   EXPECT_EQ(strokeColours(six).size(), strokeColours(one).size() + 5);
+}
+
+double colourDistance(const Colour& a, const Colour& b) {
+  return std::sqrt((a.r - b.r) * (a.r - b.r) + (a.g - b.g) * (a.g - b.g) +
+                   (a.b - b.b) * (a.b - b.b));
+}
+
+TEST_F(RunPictureTest, LegendColoursOfRoversAreNotMistakenForCubesRocksOrTheZone) {
+  const std::vector<std::pair<std::string, Colour>> legend = RunPicture().legend(syntheticRun(12));
+  ASSERT_EQ(legend.size(), 4u + 12u);
+  EXPECT_EQ(legend[0].first, "cube in field");
+  EXPECT_EQ(legend[1].first, "cube collected");
+  EXPECT_EQ(legend[2].first, "rock");
+  EXPECT_EQ(legend[3].first, "collection zone");
+  // Every rover named in the legend is clearly apart from the fixed colours (RGB distance;
+  // rover 2's green used to sit 0.08 from the collected cubes' green), and from each other.
+  for (std::size_t r = 4; r < legend.size(); ++r) {
+    EXPECT_EQ(legend[r].first, "rover " + std::to_string(r - 4));
+    for (std::size_t k = 0; k < 4; ++k)
+      EXPECT_GT(colourDistance(legend[r].second, legend[k].second), 0.2)
+          << legend[r].first << " vs " << legend[k].first;
+    for (std::size_t q = 4; q < r; ++q)
+      EXPECT_GT(colourDistance(legend[r].second, legend[q].second), 0.1)
+          << legend[r].first << " vs " << legend[q].first;
+  }
 }
 
 TEST_F(RunPictureTest, CaptionNamesTheRunAndItsScore) {

@@ -155,6 +155,14 @@ TEST(Scenario, ValidateRejectsImpossibleValues) {
   s = ok;
   s.noise = "loud";
   EXPECT_NE(messageOf(s).find("loud"), std::string::npos);
+  // The field frame's origin is the zone's centre: controllers start with home at (0, 0).
+  s = ok;
+  PolygonWithHoles region;
+  region.outer = squareRing(Vec2::Zero(), 15.0);
+  s.customField = Field::create("offset", region, CollectionZone{Vec2(2.0, 0.0), 1.0});
+  EXPECT_NE(messageOf(s).find("centred at the origin"), std::string::npos);
+  s.customField = Field::create("centred", region, CollectionZone{Vec2::Zero(), 1.0});
+  EXPECT_EQ(messageOf(s), "");
 }
 
 TEST_F(ScenarioFiles, FullFileOverridesEverything) {

@@ -103,5 +103,40 @@ TEST(Simulation, StrategyParametersApplyToTheRunAndDoNotLeak) {
   EXPECT_THROW((void)runSimulation(s, registry), UnknownNameError);
 }
 
+// A strategy that records how many holes (rocks) of the field it was told about.
+struct HoleCountingParams {
+  void describe(ParameterTable&, const std::string&) {}
+};
+int gHolesSeen = -1;  // written by the strategy below; tests run one at a time
+class HoleCountingStrategy final : public SearchStrategy {
+ public:
+  HoleCountingStrategy(const StrategySetup& setup, const HoleCountingParams&) {
+    gHolesSeen = static_cast<int>(setup.field->holes().size());
+  }
+  std::string_view name() const override { return "hole-counting"; }
+  SearchProposal nextWaypoint(const SearchContext& ctx) override {
+    return {ctx.pose.position, false};
+  }
+};
+
+// In the competition the rocks are not known in advance: strategies are told only the walls
+// and the zone unless the scenario says world.obstacles_known.
+TEST(Simulation, StrategiesAreToldOfRocksOnlyWhenTheScenarioSaysSo) {
+  StrategyRegistry registry;
+  registry.add(std::make_unique<TypedStrategyEntry<HoleCountingStrategy, HoleCountingParams>>(
+      "hole-counting", "test"));
+  Scenario s = shortRound(4, 0.1);
+  s.arena.rocks = 6;
+  s.strategy = "hole-counting";
+  ASSERT_EQ(s.buildField().holes().size(), 6u);
+  gHolesSeen = -1;
+  (void)runSimulation(s, registry);
+  EXPECT_EQ(gHolesSeen, 0);
+  s.world.obstaclesKnown = true;
+  gHolesSeen = -1;
+  (void)runSimulation(s, registry);
+  EXPECT_EQ(gHolesSeen, 6);
+}
+
 }  // namespace
 }  // namespace swarmplan

@@ -44,13 +44,53 @@ TEST(WorldParams, NamesUseTheProjectPrefixes) {
   EXPECT_EQ(perPrefix.size(), 10u);
 }
 
+TEST(WorldParams, DefaultsAreTheSpecsSwarmathonValues) {
+  // ../shared/spec/SWARMATHON.md, "The rover" and "Resource distributions".
+  const WorldParams w;
+  const double deg = kPi / 180.0;
+  EXPECT_DOUBLE_EQ(w.tick, 0.1);  // 10 Hz control loop
+  EXPECT_DOUBLE_EQ(w.body.length, 0.26);
+  EXPECT_DOUBLE_EQ(w.body.width, 0.34);
+  EXPECT_DOUBLE_EQ(w.body.wheelbase, 0.278);
+  EXPECT_DOUBLE_EQ(w.body.maxSpeed, 0.46);
+  EXPECT_DOUBLE_EQ(w.body.maxTurnRate, 3.3);
+  EXPECT_DOUBLE_EQ(w.sonar.sideAngle, 25.0 * deg);
+  EXPECT_DOUBLE_EQ(w.sonar.halfCone, 27.0 * deg);
+  EXPECT_DOUBLE_EQ(w.sonar.minRange, 0.01);
+  EXPECT_DOUBLE_EQ(w.sonar.maxRange, 3.0);
+  EXPECT_DOUBLE_EQ(w.sonar.noiseSigma, 0.005);
+  EXPECT_DOUBLE_EQ(w.sonar.rate, 5.0);
+  EXPECT_DOUBLE_EQ(w.camera.horizontalFov, 58.0 * deg);
+  EXPECT_DOUBLE_EQ(w.camera.nearRange, 0.11);
+  EXPECT_DOUBLE_EQ(w.camera.farRange, 0.74);
+  EXPECT_DOUBLE_EQ(w.camera.latency, 0.6);
+  EXPECT_DOUBLE_EQ(w.gripper.closeTime, 1.5);
+  EXPECT_DOUBLE_EQ(w.gripper.closeTime + w.gripper.liftTime, 2.0);
+  EXPECT_GE(w.gripper.successProbability, 0.75);
+  EXPECT_LE(w.gripper.successProbability, 0.90);
+  EXPECT_DOUBLE_EQ(w.gps.rate, 5.0);
+  EXPECT_GE(w.gps.noiseSigma, 0.4);
+  EXPECT_LE(w.gps.noiseSigma, 0.5);
+  EXPECT_DOUBLE_EQ(w.imu.rate, 10.0);
+  EXPECT_DOUBLE_EQ(w.imu.yawNoiseSigma, 0.01);
+  EXPECT_EQ(w.cubes.count, 256);
+  EXPECT_DOUBLE_EQ(w.cubes.size, 0.05);
+  EXPECT_DOUBLE_EQ(w.cubes.placementMargin, 0.6);
+  EXPECT_DOUBLE_EQ(w.cubes.cubeClearance, 0.1);
+  EXPECT_DOUBLE_EQ(w.cubes.roverClearance, 0.4);
+  EXPECT_DOUBLE_EQ(w.cubes.zoneClearance, 0.5);
+  EXPECT_DOUBLE_EQ(w.cubes.wallExclusion, 0.5);
+  EXPECT_EQ(w.cubes.clusters, 4);
+  EXPECT_DOUBLE_EQ(w.cubes.pilePitch, 0.1);
+}
+
 TEST(WorldParams, EveryNumericFieldIsBoundAndItsDefaultIsInRange) {
   WorldParams w;
   ParameterTable t;
   w.describe(t, "");
-  // 3 world + 8 body + 7 sonar + 6 camera + 4 gripper + 4 gps + 3 imu + 2 odometry + 9 cubes
+  // 4 world + 8 body + 7 sonar + 6 camera + 4 gripper + 4 gps + 3 imu + 2 odometry + 9 cubes
   // + 2 bus: a new field must be bound too.
-  EXPECT_EQ(t.entries().size(), 48u);
+  EXPECT_EQ(t.entries().size(), 49u);
   for (const auto& e : t.entries()) {
     if (!isNumeric(e)) continue;
     EXPECT_LT(e.min, e.max) << e.name;

@@ -357,3 +357,67 @@ TEST(World, RejectsBadInputNamingIt) {
 
 }  // namespace
 }  // namespace swarmplan
+
+namespace swarmplan {
+namespace {
+using namespace swarmplan::testing;
+
+TEST(World, PushedCubesNeverEndUpOnTopOfEachOther) {
+  // A rover driving straight along a row of cubes (the row of a pile, aligned with its heading)
+  // bulldozes them: each must stay at least a cube's side from every other.
+  WorldParams p = idealParams();
+  std::vector<Vec2> cubes;
+  for (int k = 0; k < 4; ++k) cubes.emplace_back(1.0 + 0.1 * k, 2.0);
+  World world(squareField(10.0), p, {{Vec2(0.0, 2.0), 0.0}}, cubes, 1);
+  world.setControllers(scripted(1, [](SimTime, RoverIO& io) { io.drive({0.3, 0.0}); }));
+  for (int k = 0; k < 80; ++k) {
+    world.tick();
+    const auto& cs = world.cubes();
+    for (std::size_t a = 0; a < cs.size(); ++a)
+      for (std::size_t b = a + 1; b < cs.size(); ++b)
+        ASSERT_GE((cs[a].position - cs[b].position).norm(), p.cubes.size - 1e-9)
+            << "cubes " << a << " and " << b << " at tick " << k;
+  }
+  int moved = 0;
+  for (std::size_t c = 0; c < cubes.size(); ++c)
+    moved += (world.cubes()[c].position - cubes[c]).norm() > 0.05 ? 1 : 0;
+  EXPECT_EQ(moved, 4);
+}
+
+}  // namespace
+}  // namespace swarmplan
+
+namespace swarmplan {
+namespace {
+using namespace swarmplan::testing;
+
+TEST(World, BadParametersAreNamedAsTheParameterTableNamesThem) {
+  // Each case breaks one value; the message must start with the name a user would set.
+  const std::vector<std::pair<std::string, std::function<void(WorldParams&)>>> cases = {
+      {"world.tick", [](WorldParams& p) { p.tick = -1.0; }},
+      {"body.length", [](WorldParams& p) { p.body.length = 0.0; }},
+      {"body.max_speed", [](WorldParams& p) { p.body.maxSpeed = -1.0; }},
+      {"sonar.half_cone", [](WorldParams& p) { p.sonar.halfCone = 2.0; }},
+      {"sonar.min_range", [](WorldParams& p) { p.sonar.minRange = 5.0; }},
+      {"camera.far_range", [](WorldParams& p) { p.camera.farRange = 0.01; }},
+      {"gripper.success_probability", [](WorldParams& p) { p.gripper.successProbability = 2.0; }},
+      {"gps.noise_sigma", [](WorldParams& p) { p.gps.noiseSigma = -0.1; }},
+      {"cubes.size", [](WorldParams& p) { p.cubes.size = 0.0; }},
+  };
+  for (const auto& [name, breakIt] : cases) {
+    WorldParams p = idealParams();
+    ParameterTable table;
+    p.describe(table);
+    ASSERT_TRUE(table.has(name)) << name;
+    breakIt(p);
+    try {
+      World(squareField(5.0), p, {{Vec2(1.5, 0), 0}}, {}, 1);
+      ADD_FAILURE() << name << ": no exception";
+    } catch (const InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0u) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swarmplan

@@ -103,16 +103,43 @@ TEST(BehaviourController, ZoneTagsCorrectAWrongHomeEstimate) {
       << rig.controller->homeEstimate().transpose();
 }
 
-// Cubes already inside the zone are never approached.
+// Cubes already inside the zone are never approached (zone avoidance off, so that the rover
+// drives right over them).
 TEST(BehaviourController, CubesInsideTheZoneAreIgnored) {
   test::FakeWorldOptions o;
-  Rig rig(o, Pose2{{1.0, 0.0}, kPi}, {{-3.0, 0.0}});
+  BehaviourParams bp;
+  bp.avoidance.avoidZone = false;
+  Rig rig(o, Pose2{{1.0, 0.0}, kPi}, {{-3.0, 0.0}}, bp);
   rig.io.cubes = {{0.3, 0.0}, {0.0, 0.2}, {-0.3, -0.3}};
   rig.run(20.0);
   EXPECT_EQ(std::count(rig.states.begin(), rig.states.end(), "approach"), 0)
       << ::testing::PrintToString(rig.states);
   EXPECT_TRUE(rig.strategy->cubesSeen.empty());
   EXPECT_LT(rig.io.truth.position.x(), -2.5);  // it drove across, searching
+}
+
+// With zone avoidance (the default), a searching rover whose waypoint lies beyond the zone
+// turns away at the zone's edge instead of driving over the cubes delivered there; with it off,
+// the same rover drives straight across.
+TEST(BehaviourController, SearchingRoversKeepOutOfTheZone) {
+  auto entersZone = [](bool avoidZone) {
+    test::FakeWorldOptions o;
+    BehaviourParams bp;
+    bp.avoidance.avoidZone = avoidZone;
+    Rig rig(o, Pose2{{1.5, 0.1}, kPi}, {{-3.0, 0.1}}, bp);
+    bool entered = false;
+    rig.run(30.0, [&](double) {
+      entered = entered || (std::abs(rig.io.truth.position.x()) < 0.5 &&
+                            std::abs(rig.io.truth.position.y()) < 0.5);
+      return false;
+    });
+    return std::pair{entered, rig.states};
+  };
+  const auto [enteredWith, statesWith] = entersZone(true);
+  EXPECT_FALSE(enteredWith) << ::testing::PrintToString(statesWith);
+  EXPECT_NE(std::find(statesWith.begin(), statesWith.end(), "avoid"), statesWith.end());
+  const auto [enteredWithout, statesWithout] = entersZone(false);
+  EXPECT_TRUE(enteredWithout) << ::testing::PrintToString(statesWithout);
 }
 
 // Every grab fails: the grab is retried maxRetries times, then abandoned and the rover backs
@@ -225,4 +252,31 @@ TEST(BehaviourController, FinishedStrategyStopsTheRover) {
   EXPECT_LT((rig.io.truth.position - Vec2(1.3, 0.0)).norm(), 1e-9);
   EXPECT_GE(rig.strategy->asked.size(), 9u);
   EXPECT_LE(rig.strategy->asked.size(), 11u);
+}
+
+// A biased GPS that jumps: it reads 0.6 m west of the truth until the rover starts carrying
+// the cube home, then 0.6 m east, so the pose estimate re-anchors by about 1.2 m around the
+// time the rover drives in. A drop-off aimed at the home estimate in the field frame lands
+// outside the zone; one aimed at the zone tags in view (odometry since capture compensated,
+// re-anchors undone on the target) releases the cube inside. Also, an edge seen from beside a
+// corner must not put the home estimate on the wrong side of that edge.
+TEST(BehaviourController, DropoffSurvivesABiasedJumpingGps) {
+  test::FakeWorldOptions o;
+  o.gpsOffset = Vec2(-0.6, 0.0);
+  BehaviourParams bp;
+  bp.localisation.gpsAverageCount = 3;
+  Rig rig(o, Pose2{{1.3, 0.45}, 0.0}, {{4.0, 0.45}});
+  rig.io.cubes = {{1.95, 0.5}};
+  bool jumped = false;
+  rig.run(120.0, [&](double) {
+    if (!jumped && rig.controller->state() == BehaviourState::Return) {
+      rig.io.opt.gpsOffset = Vec2(0.6, 0.0);
+      jumped = true;
+    }
+    return rig.strategy->dropoffs > 0;
+  });
+  ASSERT_TRUE(jumped);
+  ASSERT_EQ(rig.strategy->dropoffs, 1);
+  rig.run(8.0);
+  EXPECT_TRUE(rig.io.inZone(rig.io.cubes[0])) << rig.io.cubes[0].transpose();
 }

@@ -72,7 +72,9 @@ TEST(BehaviourParams, EveryValueRoundTripsThroughTheTable) {
     const std::string before = t.get(e.name);
     // A value strictly inside the range, different from the default where possible.
     std::string text;
-    if (std::holds_alternative<int*>(e.value)) {
+    if (std::holds_alternative<bool*>(e.value)) {
+      text = before == "true" ? "false" : "true";
+    } else if (std::holds_alternative<int*>(e.value)) {
       text = std::to_string(static_cast<int>(e.min) + 1);
     } else {
       const double v = e.min + 0.37 * (std::min(e.max, e.min + 10.0) - e.min);

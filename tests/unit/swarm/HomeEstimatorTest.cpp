@@ -79,3 +79,15 @@ TEST(HomeEstimator, AnEdgeFixesTheCentreAcrossItAndBoundsItAlongIt) {
   EXPECT_NEAR(h.estimate().x(), 0.2, 1e-9);
   EXPECT_NEAR(h.estimate().y(), 0.0, 1e-9);  // the prior already fits the tags along the edge
 }
+
+// Beside the zone, almost on the line of its north edge, looking along that edge toward the
+// corner (a rover driving home that is about to drop off): the edge says nothing about which
+// side of it the centre is, so the (right) prior must stay; it used to be flipped a side away.
+TEST(HomeEstimator, AnEdgeSeenAlongItsLineKeepsTheCentreOnThePriorSide) {
+  HomeEstimator h(HomeEstimatorOptions{1.0, 1.0, 0.1}, Vec2(0.0, 0.0));
+  const Pose2 viewer{{1.06, 0.47}, -2.72};
+  const auto tags = visibleTags({0.0, 0.0}, 1.0, viewer);
+  ASSERT_GE(tags.size(), 2u);
+  ASSERT_TRUE(h.update(viewer, tags));
+  EXPECT_LT(h.estimate().norm(), 0.1) << h.estimate().transpose();
+}

@@ -106,6 +106,9 @@ struct WorldParams {
   double tick = 0.1;  ///< s, control and integration period (10 Hz)
   bool pushCubes = true;  ///< rover bodies push loose cubes out of the way
   double traceInterval = 1.0;  ///< s between trace rows per rover (0: every tick)
+  /// Whether strategies are told the field's holes (rocks); off, as in the competition, they
+  /// know only the walls and the zone and meet rocks through their sonars.
+  bool obstaclesKnown = false;
   RoverBodyParams body;
   SonarParams sonar;
   CameraParams camera;

@@ -45,6 +45,8 @@ struct DropoffParams {
   double backOutSpeed = 0.3;         ///< m/s
   double backOutTime = 5.0;          ///< s (the reference: about 5 s)
   double zoneSide = 1.0;             ///< m, side of the square collection zone
+  /// rad, driving in, a later sighting re-aims only if it turns the aim by less than this
+  double reaimMaxAngle = kPi / 4;
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
@@ -57,6 +59,9 @@ struct AvoidanceParams {
   /// m, approaching or carrying a cube, ignore the centre sonar under this
   double cubeIgnoreRange = 0.3;
   double sonarSideAngle = 25.0 * kPi / 180.0;  ///< rad, aim of the left/right sonars (+-)
+  /// Searching or resuming (no cube held), the collection zone in view is avoided like an
+  /// obstacle, as the reference base code does, so that delivered cubes are not pushed out.
+  bool avoidZone = true;
 
   void describe(ParameterTable& t, const std::string& prefix);
 };

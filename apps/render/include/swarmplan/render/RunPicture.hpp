@@ -7,9 +7,11 @@
 // Stateless apart from its options; thread-safe for distinct output paths.
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "swarmplan/maps/Geometry.hpp"
+#include "swarmplan/render/Canvas.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
 namespace swarmplan {
@@ -35,6 +37,12 @@ class RunPicture {
   [[nodiscard]] Box2 worldBox(const RunResult& run) const;
   /// The caption lines under the picture.
   [[nodiscard]] std::vector<std::string> captionLines(const RunResult& run) const;
+  /// The legend under the caption, in order: cube in field, cube collected, rock, collection
+  /// zone, then one entry per named rover (and "+N more rovers").
+  [[nodiscard]] std::vector<std::pair<std::string, Colour>> legend(const RunResult& run) const;
+  /// The colour of rover `rover`'s track, markers and carried cube: the distinct palette
+  /// without the hues that would be mistaken for cubes or rocks (green, brown, grey).
+  [[nodiscard]] static Colour roverColour(int rover, double alpha = 1.0);
   /// Draws `run` to `path` (.png or .svg), all or nothing. Throws InputError for a bad
   /// extension or an unwritable path.
   void save(const RunResult& run, const std::string& path) const;

@@ -31,7 +31,7 @@ struct Part {
   int rover = 0;                          ///< assigned rover (Hungarian, least total travel)
   std::vector<PolygonWithHoles> pieces;
   double area = 0.0;                      ///< m^2
-  double work = 0.0;                      ///< m, estimated sweep length + travel from home
+  double work = 0.0;                      ///< m, area / swath + 2 x distance from home
   bool connected = true;
   bool convex = false;
 };
