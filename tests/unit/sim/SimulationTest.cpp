@@ -138,5 +138,23 @@ TEST(Simulation, StrategiesAreToldOfRocksOnlyWhenTheScenarioSaysSo) {
   EXPECT_EQ(gHolesSeen, 6);
 }
 
+// Regression for drop-offs released just outside the zone (a home estimate put on the wrong
+// side of an edge seen along its line): over several noisy rounds, almost every cube a rover
+// picks up and carries home is released inside the zone. Before the fix about half were not.
+TEST(Simulation, CarriedCubesAreReleasedInsideTheZone) {
+  const StrategyRegistry registry = builtinStrategies();
+  int pickups = 0, dropoffs = 0;
+  for (std::uint64_t seed = 11; seed <= 14; ++seed) {
+    const RunResult r = runSimulation(shortRound(seed, 10.0), registry);
+    for (const RoverStats& s : r.roverStats) {
+      pickups += s.pickups;
+      dropoffs += s.dropoffs;
+    }
+  }
+  ASSERT_GT(pickups, 40);
+  // A rover may still hold a cube at the end: allow one per rover per round.
+  EXPECT_GE(dropoffs, 0.85 * (pickups - 4 * 3)) << dropoffs << " of " << pickups;
+}
+
 }  // namespace
 }  // namespace swarmplan
