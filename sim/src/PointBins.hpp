@@ -26,13 +26,29 @@ class PointBins {
     }
     for (std::size_t c = 1; c < start_.size(); ++c) start_[c] += start_[c - 1];
     fill_.assign(start_.begin(), start_.end() - 1);
-    for (int i = 0; i < count; ++i) items_[fill_[cell_[i]]++] = i;
+    positions_.resize(static_cast<std::size_t>(count));
+    for (int i = 0; i < count; ++i) {
+      const int slot = fill_[cell_[i]]++;
+      items_[slot] = i;
+      positions_[slot] = positionOf(i);
+    }
   }
 
   [[nodiscard]] const UniformGrid& grid() const { return grid_; }
   [[nodiscard]] int cellOfItem(int i) const { return cell_[i]; }
 
   /// Calls f(index) for every point binned in a cell overlapping [lo, hi].
+  /// Calls f(index, position) for every point binned in a cell overlapping [lo, hi]; the
+  /// positions are the ones given at rebuild, stored in cell order (cache-friendly scans).
+  template <class F>
+  void forEachWithPosition(const Vec2& lo, const Vec2& hi, F&& f) const {
+    const CellRange r = grid_.cells(lo, hi);
+    for (int cy = r.y0; cy <= r.y1; ++cy)
+      for (int cx = r.x0; cx <= r.x1; ++cx) {
+        const int c = grid_.index(cx, cy);
+        for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[k], positions_[k]);
+      }
+  }
   template <class F>
   void forEach(const Vec2& lo, const Vec2& hi, F&& f) const {
     const CellRange r = grid_.cells(lo, hi);
@@ -49,6 +65,7 @@ class PointBins {
   std::vector<int> fill_;
   std::vector<int> cell_;
   std::vector<int> items_;
+  std::vector<Vec2> positions_;
 };
 
 }  // namespace swarmplan::detail

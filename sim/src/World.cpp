@@ -39,6 +39,9 @@ struct RoverFrame {
   double c, s;
   explicit RoverFrame(const Pose2& pose)
       : origin(pose.position), c(std::cos(pose.yaw)), s(std::sin(pose.yaw)) {}
+  /// From a heading already known as a unit vector (saves a sincos).
+  RoverFrame(const Vec2& position, const Vec2& unitHeading)
+      : origin(position), c(unitHeading.x()), s(unitHeading.y()) {}
   [[nodiscard]] Vec2 toLocal(const Vec2& p) const {
     const Vec2 d = p - origin;
     return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
@@ -179,6 +182,8 @@ struct World::Impl {
   double sonarDirs[3][4] = {};  ///< per cone: left ray (cos, sin), right ray (cos, sin)
   std::array<std::array<double, 2>, 9> sonarArc{};  ///< samples along the outer arc
   double sonarArcPad = 0.0;     ///< sagitta between arc samples
+  double sonarAims[3][2] = {};  ///< per cone: aim (cos, sin)
+  double cameraTanHalfFov = 0.0;
 
   long ticks = 0;
   int collected = 0;
@@ -234,7 +239,10 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   {
     const SonarParams& sp = params.sonar;
     const double aims[3] = {sp.sideAngle, 0.0, -sp.sideAngle};
+    cameraTanHalfFov = std::tan(0.5 * params.camera.horizontalFov);
     for (int k = 0; k < 3; ++k) {
+      sonarAims[k][0] = std::cos(aims[k]);
+      sonarAims[k][1] = std::sin(aims[k]);
       sonarDirs[k][0] = std::cos(aims[k] + sp.halfCone);
       sonarDirs[k][1] = std::sin(aims[k] + sp.halfCone);
       sonarDirs[k][2] = std::cos(aims[k] - sp.halfCone);
@@ -381,11 +389,10 @@ void World::Impl::senseSonar(int i, double t) {
     return Vec2(fwd.x() * c - fwd.y() * s, fwd.x() * s + fwd.y() * c);
   };
   const Vec2 apex = pose.position + sp.mountOffset * fwd;
-  const double aimOffsets[3] = {sp.sideAngle, 0.0, -sp.sideAngle};
   detail::SonarCone cones[3];
   for (int k = 0; k < 3; ++k) {
     cones[k].apex = apex;
-    cones[k].aim = rotate(std::cos(aimOffsets[k]), std::sin(aimOffsets[k]));
+    cones[k].aim = rotate(sonarAims[k][0], sonarAims[k][1]);
     cones[k].left = rotate(sonarDirs[k][0], sonarDirs[k][1]);
     cones[k].right = rotate(sonarDirs[k][2], sonarDirs[k][3]);
   }
@@ -410,9 +417,11 @@ void World::Impl::senseSonar(int i, double t) {
   edges.forEach(lo, hi, [&](const detail::Edge& e) {
     for (int k = 0; k < 3; ++k) best[k] = std::min(best[k], detail::coneSegmentDistance(cones[k], e.a, e.b));
   });
-  roverBins.forEach(lo, hi, [&](int j) {
+  // The bins were rebuilt after this tick's integration and contacts, so their positions are
+  // the rovers' current ones.
+  roverBins.forEachWithPosition(lo, hi, [&](int j, const Vec2& other) {
     if (j == i) return;
-    const Vec2 q = truth[j].pose.position - apex;
+    const Vec2 q = other - apex;
     const double d2 = q.squaredNorm();
     if (d2 > reach2) return;
     // Behind the apex by more than a body: outside every cone (they span less than +-90 deg).
@@ -421,7 +430,7 @@ void World::Impl::senseSonar(int i, double t) {
     const double lower = std::sqrt(d2) - r;
     for (int k = 0; k < 3; ++k)
       if (lower < best[k])
-        best[k] = std::min(best[k], detail::coneDiscDistance(cones[k], truth[j].pose.position, r));
+        best[k] = std::min(best[k], detail::coneDiscDistance(cones[k], other, r));
   });
   SonarReadings& out = io[i].sonarReadings();
   for (int k = 0; k < 3; ++k) {
@@ -449,7 +458,7 @@ void World::Impl::captureFrame(int i, double t) {
 
   const CameraParams& cp = params.camera;
   const Pose2& pose = truth[i].pose;
-  const double tanHalf = std::tan(0.5 * cp.horizontalFov);
+  const double tanHalf = cameraTanHalfFov;
   const Vec2 fwd(std::cos(pose.yaw), std::sin(pose.yaw));
   const Vec2 left(-fwd.y(), fwd.x());
   // Footprint corners: a trapezoid from nearRange to farRange ahead.
@@ -462,7 +471,7 @@ void World::Impl::captureFrame(int i, double t) {
     lo = lo.cwiseMin(c);
     hi = hi.cwiseMax(c);
   }
-  const RoverFrame frame(pose);
+  const RoverFrame frame(pose.position, fwd);
   cubeBins.forEach(lo, hi, [&](int c) {
     const Vec2 rel = frame.toLocal(cubes[c].position);
     if (detail::inFootprint(rel, cp.nearRange, cp.farRange, tanHalf))
