@@ -34,22 +34,4 @@ double coneSegmentDistance(const SonarCone& cone, const Vec2& a, const Vec2& b) 
   return distanceToSegment(cone.apex, a + t0 * ab, a + t1 * ab);
 }
 
-double coneDiscDistance(const SonarCone& cone, const Vec2& centre, double radius) {
-  const Vec2 q = centre - cone.apex;
-  const double d2 = q.squaredNorm();
-  if (d2 <= radius * radius) return 0.0;
-  // The centre inside the cone: the nearest point of the disc is on the line to the centre.
-  if (cross(cone.right, q) >= 0.0 && cross(q, cone.left) >= 0.0) return std::sqrt(d2) - radius;
-  // Otherwise the nearest point inside the cone lies on one of its boundary rays.
-  double best = kNoHit;
-  for (const Vec2& ray : {cone.left, cone.right}) {
-    const double t = q.dot(ray);
-    if (t <= 0.0) continue;
-    const double perp2 = d2 - t * t;
-    if (perp2 > radius * radius) continue;
-    best = std::min(best, t - std::sqrt(radius * radius - perp2));
-  }
-  return best;
-}
-
 }  // namespace swarmplan::detail

@@ -4,7 +4,9 @@
 // (Ornstein-Uhlenbeck) and the IMU's random-walk heading bias. Pure functions and small value
 // types; the World owns one state per rover and draws from that rover's sensor stream.
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 
 #include "swarmplan/maps/Geometry.hpp"
@@ -30,7 +32,23 @@ struct SonarCone {
 
 /// Distance from the apex to the nearest point of the disc (centre, radius) inside the cone;
 /// kNoHit when the disc does not reach into the cone.
-[[nodiscard]] double coneDiscDistance(const SonarCone& cone, const Vec2& centre, double radius);
+[[nodiscard]] inline double coneDiscDistance(const SonarCone& cone, const Vec2& centre, double radius) {
+  const Vec2 q = centre - cone.apex;
+  const double d2 = q.squaredNorm();
+  if (d2 <= radius * radius) return 0.0;
+  // The centre inside the cone: the nearest point of the disc is on the line to the centre.
+  if (cross(cone.right, q) >= 0.0 && cross(q, cone.left) >= 0.0) return std::sqrt(d2) - radius;
+  // Otherwise the nearest point inside the cone lies on one of its boundary rays.
+  double best = kNoHit;
+  for (const Vec2& ray : {cone.left, cone.right}) {
+    const double t = q.dot(ray);
+    if (t <= 0.0) continue;
+    const double perp2 = d2 - t * t;
+    if (perp2 > radius * radius) continue;
+    best = std::min(best, t - std::sqrt(radius * radius - perp2));
+  }
+  return best;
+}
 
 /// True when `relative` (rover frame, x forward) lies on the camera's ground footprint.
 [[nodiscard]] inline bool inFootprint(const Vec2& relative, double nearRange, double farRange,

@@ -47,7 +47,16 @@ struct RoverFrame {
     return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
   }
 };
-Vec2 toRoverFrame(const Pose2& pose, const Vec2& p) { return RoverFrame(pose).toLocal(p); }
+/// wrapAngle() with its common case inline: for radians + pi in [0, 2 pi) the fmod is exact
+/// (returns its argument), so this is bitwise the same value without the call.
+inline double wrapYaw(double radians) {
+  const double shifted = radians + kPi;
+  if (shifted >= 0.0 && shifted < 2.0 * kPi) {
+    const double a = shifted - kPi;
+    return a == -kPi ? kPi : a;
+  }
+  return wrapAngle(radians);
+}
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -168,6 +177,10 @@ struct World::Impl {
   std::vector<RoverTruth> truth;
   std::vector<CubeTruth> cubes;
   std::vector<RoverSim> sim;
+  // (cos, sin) of each rover's true yaw (truth[i].pose.yaw) and of its yaw at the start of the
+  // tick's integration (sim[i].previous.yaw), kept in step with them: bitwise what heading()
+  // would return, computed once instead of in every phase.
+  std::vector<Vec2> fwd, prevFwd;
   SimBus bus;
   std::vector<SimRoverIO> io;
   std::vector<std::unique_ptr<Controller>> controllers;
@@ -201,7 +214,7 @@ struct World::Impl {
   [[nodiscard]] double now() const { return static_cast<double>(ticks) * params.tick; }
   [[nodiscard]] Vec2 gripperPoint(int i) const {
     const Pose2& pose = truth[i].pose;
-    return pose.position + params.body.gripperReach * heading(pose.yaw);
+    return pose.position + params.body.gripperReach * fwd[static_cast<std::size_t>(i)];
   }
 
   void tick();
@@ -275,6 +288,8 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     RoverSim& r = sim.back();
     r.odometryPose = truth[i].pose;
     r.previous = truth[i].pose;
+    fwd.push_back(heading(truth[i].pose.yaw));
+    prevFwd.push_back(fwd.back());
     r.pending.resize(ring);
     r.gpsDrift.start(r.sensorRng, params.gps.driftSigma);
     io.emplace_back(RoverId{i}, n, &bus);
@@ -384,7 +399,7 @@ void World::Impl::senseSonar(int i, double t) {
   const SonarParams& sp = params.sonar;
   const Pose2& pose = truth[i].pose;
   // One sincos per reading: every direction below is a fixed offset from the heading, rotated.
-  const Vec2 fwd = heading(pose.yaw);
+  const Vec2 fwd = this->fwd[static_cast<std::size_t>(i)];
   auto rotate = [&](double c, double s) {
     return Vec2(fwd.x() * c - fwd.y() * s, fwd.x() * s + fwd.y() * c);
   };
@@ -412,6 +427,11 @@ void World::Impl::senseSonar(int i, double t) {
   // A rover farther than this from the apex cannot be within range of any cone.
   const double reach2 = (sp.maxRange + r) * (sp.maxRange + r);
   const bool conesFaceForward = sp.sideAngle + sp.halfCone < 0.5 * kPi;
+  // With the side cones at +-sideAngle (>= 0) and all cones facing forward, their union lies in
+  // the wedge between cone 0's left ray and cone 2's right ray (under 180 degrees).
+  const bool wedge = conesFaceForward && sp.sideAngle >= 0.0 && sp.halfCone >= 0.0;
+  const Vec2 wedgeLeft = cones[0].left, wedgeRight = cones[2].right;
+  const double wedgePad = r + 1e-6;
 
   double best[3] = {detail::kNoHit, detail::kNoHit, detail::kNoHit};
   edges.forEach(lo, hi, [&](const detail::Edge& e) {
@@ -424,8 +444,14 @@ void World::Impl::senseSonar(int i, double t) {
     const Vec2 q = other - apex;
     const double d2 = q.squaredNorm();
     if (d2 > reach2) return;
-    // Behind the apex by more than a body: outside every cone (they span less than +-90 deg).
-    if (conesFaceForward && q.dot(fwd) < -r) return;
+    if (wedge) {
+      // Beyond either outer ray's line by more than a body (plus a margin far above rounding):
+      // the disc misses the union of the cones, so every cone would report kNoHit.
+      if (cross(wedgeRight, q) < -wedgePad || cross(q, wedgeLeft) < -wedgePad) return;
+    } else if (conesFaceForward && q.dot(fwd) < -r) {
+      // Behind the apex by more than a body: outside every cone (they span less than +-90 deg).
+      return;
+    }
     // No point of this disc is nearer than `lower`: skip cones that already see something nearer.
     const double lower = std::sqrt(d2) - r;
     for (int k = 0; k < 3; ++k)
@@ -459,7 +485,7 @@ void World::Impl::captureFrame(int i, double t) {
   const CameraParams& cp = params.camera;
   const Pose2& pose = truth[i].pose;
   const double tanHalf = cameraTanHalfFov;
-  const Vec2 fwd(std::cos(pose.yaw), std::sin(pose.yaw));
+  const Vec2 fwd = this->fwd[static_cast<std::size_t>(i)];
   const Vec2 left(-fwd.y(), fwd.x());
   // Footprint corners: a trapezoid from nearRange to farRange ahead.
   const Vec2 corners[4] = {pose.position + cp.nearRange * fwd + cp.nearRange * tanHalf * left,
@@ -593,6 +619,8 @@ void World::Impl::integrate(double dt) {
   for (int i = 0; i < n; ++i) {
     RoverTruth& rt = truth[i];
     sim[i].previous = rt.pose;
+    const Vec2 h0 = fwd[i];
+    prevFwd[i] = h0;
     const VelocityCommand& cmd = io[i].command();
     double v = std::clamp(std::isfinite(cmd.linear) ? cmd.linear : 0.0, -b.maxSpeed, b.maxSpeed);
     double w = std::clamp(std::isfinite(cmd.angular) ? cmd.angular : 0.0, -b.maxTurnRate,
@@ -608,14 +636,17 @@ void World::Impl::integrate(double dt) {
     // The exact arc of constant (v, w) over the tick.
     const double yaw0 = rt.pose.yaw;
     const double yaw1 = yaw0 + w * dt;
+    const double wrapped = wrapYaw(yaw1);
     if (std::abs(w) > 1e-9) {
       const double radius = v / w;
-      rt.pose.position += Vec2(radius * (std::sin(yaw1) - std::sin(yaw0)),
-                               -radius * (std::cos(yaw1) - std::cos(yaw0)));
+      const Vec2 h1 = heading(yaw1);
+      rt.pose.position += Vec2(radius * (h1.y() - h0.y()), -radius * (h1.x() - h0.x()));
+      fwd[i] = wrapped == yaw1 ? h1 : heading(wrapped);
     } else {
-      rt.pose.position += v * dt * heading(yaw0);
+      rt.pose.position += v * dt * h0;
+      if (wrapped != yaw0) fwd[i] = heading(wrapped);
     }
-    rt.pose.yaw = wrapAngle(yaw1);
+    rt.pose.yaw = wrapped;
   }
 }
 
@@ -761,7 +792,7 @@ void World::Impl::pushCubes() {
     if (pose.position == before.position && pose.yaw == before.yaw) continue;
     scratchCubes.clear();
     const Vec2 p = pose.position;
-    const RoverFrame frame(pose);
+    const RoverFrame frame(pose.position, fwd[static_cast<std::size_t>(i)]);
     // Only cubes under the body are candidates; the test is cheap, the push is not.
     cubeBins.forEach(p - Vec2(halfDiagonal, halfDiagonal), p + Vec2(halfDiagonal, halfDiagonal),
                      [&](int c) {
@@ -826,8 +857,8 @@ void World::Impl::updateOdometryAndCarried() {
     RoverSim& r = sim[i];
     // The motion that happened, in the frame of the rover at the tick's start, with
     // multiplicative slip noise; odometry integrates it from the true start pose.
-    const Vec2 local = toRoverFrame(r.previous, rt.pose.position);
-    const double turn = wrapAngle(rt.pose.yaw - r.previous.yaw);
+    const Vec2 local = RoverFrame(r.previous.position, prevFwd[i]).toLocal(rt.pose.position);
+    const double turn = wrapYaw(rt.pose.yaw - r.previous.yaw);
     rt.distance += local.norm();
     const double ls = op.linearNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.linearNoise) : 1.0;
     const double as = op.angularNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.angularNoise) : 1.0;
@@ -836,7 +867,7 @@ void World::Impl::updateOdometryAndCarried() {
     const double c = std::cos(r.odometryPose.yaw), s = std::sin(r.odometryPose.yaw);
     r.odometryPose.position += Vec2(c * measured.x() - s * measured.y(),
                                     s * measured.x() + c * measured.y());
-    r.odometryPose.yaw = wrapAngle(r.odometryPose.yaw + measuredTurn);
+    r.odometryPose.yaw = wrapYaw(r.odometryPose.yaw + measuredTurn);
     OdometryReading& odo = io[i].odometryReading();
     odo.linearVelocity = measured.x() / dt;
     odo.angularVelocity = measuredTurn / dt;
