@@ -25,6 +25,7 @@
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
+#include "swarmplan/render/NumberText.hpp"
 #include "swarmplan/render/PlanPicture.hpp"
 #include "swarmplan/sim/WorldParams.hpp"
 
@@ -51,17 +52,7 @@ struct PartitionArgs {
   const CLI::Option* insetOpt = nullptr;
 };
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
-std::string general(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2g", v);
-  return buf;
-}
 
 const char* yesNo(bool b) {
   return b ? "yes" : "no";
@@ -95,24 +86,24 @@ std::string reserveTemporary(const std::string& target, const std::string& suffi
 
 void printSummary(const Plan& plan, const Field& field, std::ostream& out) {
   const PartitionCertificate& c = plan.partition.certificate;
-  out << "field " << field.name() << ": " << fixed(field.area(), 2) << " m2 free, "
+  out << "field " << field.name() << ": " << fixedText(field.area(), 2) << " m2 free, "
       << field.holes().size() << " rocks; " << plan.routes.size() << " rovers, method "
       << toString(plan.partition.method) << "\n";
   out << "coverage: " << toString(plan.coverage.pattern) << ", swath "
-      << fixed(plan.coverage.swathWidth, 3) << " m, inset " << fixed(plan.coverage.inset, 3)
+      << fixedText(plan.coverage.swathWidth, 3) << " m, inset " << fixedText(plan.coverage.inset, 3)
       << " m\n";
   out << "certificate: disjoint " << yesNo(c.disjoint) << ", union error "
-      << general(c.unionRelativeError) << ", area imbalance " << fixed(c.areaImbalancePercent, 2)
-      << " %, work imbalance " << fixed(c.workImbalancePercent, 2) << " %, all connected "
+      << shortText(c.unionRelativeError) << ", area imbalance " << fixedText(c.areaImbalancePercent, 2)
+      << " %, work imbalance " << fixedText(c.workImbalancePercent, 2) << " %, all connected "
       << yesNo(c.allConnected) << ", all convex " << yesNo(c.allConvex) << "\n";
   for (std::size_t i = 0; i < plan.partition.parts.size(); ++i) {
     const Part& p = plan.partition.parts[i];
-    out << "  part " << i << ": rover " << p.rover << ", " << fixed(p.area, 2) << " m2, work "
-        << fixed(p.work, 1) << " m";
+    out << "  part " << i << ": rover " << p.rover << ", " << fixedText(p.area, 2) << " m2, work "
+        << fixedText(p.work, 1) << " m";
     if (i < plan.paths.size()) {
       const CoveragePath& path = plan.paths[i];
-      out << ", path " << fixed(path.length, 1) << " m, " << path.turns << " turns, covered "
-          << fixed(100.0 * path.certificate.coveredFraction, 1) << " %";
+      out << ", path " << fixedText(path.length, 1) << " m, " << path.turns << " turns, covered "
+          << fixedText(100.0 * path.certificate.coveredFraction, 1) << " %";
     }
     out << (p.connected ? "" : ", disconnected") << "\n";
   }
@@ -158,9 +149,9 @@ void runPartition(const PartitionArgs& a) {
   requireFinite("--swath", coverage.swathWidth);
   requireFinite("--inset", coverage.inset);
   if (!(coverage.swathWidth > 0.0))
-    throw InputError("--swath: must be positive, got " + general(coverage.swathWidth));
+    throw InputError("--swath: must be positive, got " + shortText(coverage.swathWidth));
   if (coverage.inset < 0.0)
-    throw InputError("--inset: must be zero or positive, got " + general(coverage.inset));
+    throw InputError("--inset: must be zero or positive, got " + shortText(coverage.inset));
   if (a.headingOpt->count() > 0) {
     requireFinite("--heading", a.headingDeg);
     // Any finite direction is valid; reduced to [-180, 180] first so that a huge value does

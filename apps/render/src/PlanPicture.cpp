@@ -7,22 +7,13 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/render/Canvas.hpp"
+#include "swarmplan/render/NumberText.hpp"
 
 namespace swarmplan {
 
 namespace {
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
-std::string general(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2g", v);
-  return buf;
-}
 
 Colour darker(Colour c, double f) {
   return {c.r * f, c.g * f, c.b * f, c.a};
@@ -70,13 +61,13 @@ std::vector<std::string> planPictureCaption(const Plan& plan) {
   std::string line0 = plan.fieldName + ": method " + toString(plan.partition.method) +
                       ", N = " + std::to_string(plan.partition.parts.size()) + " rovers, " +
                       toString(plan.coverage.pattern) + " swath " +
-                      fixed(plan.coverage.swathWidth, 2) + " m, inset " +
-                      fixed(plan.coverage.inset, 2) + " m";
+                      fixedText(plan.coverage.swathWidth, 2) + " m, inset " +
+                      fixedText(plan.coverage.inset, 2) + " m";
   std::string line1 =
-      "imbalance area " + fixed(c.areaImbalancePercent, 2) + " %, work " +
-      fixed(c.workImbalancePercent, 2) + " %; union error " + general(c.unionRelativeError) +
+      "imbalance area " + fixedText(c.areaImbalancePercent, 2) + " %, work " +
+      fixedText(c.workImbalancePercent, 2) + " %; union error " + shortText(c.unionRelativeError) +
       (c.disjoint ? ", disjoint" : ", NOT disjoint") + "; coverage min " +
-      fixed(100.0 * minCovered, 1) + " %, mean " + fixed(100.0 * meanCovered, 1) + " %";
+      fixedText(100.0 * minCovered, 1) + " %, mean " + fixedText(100.0 * meanCovered, 1) + " %";
   return {line0, line1};
 }
 
@@ -172,7 +163,7 @@ void savePlanPicture(const Plan& plan, const std::string& path, const PlanPictur
   for (std::size_t k = 0; k < byRover.size(); ++k) {
     const Part& part = *byRover[k];
     canvas.legendItem(kLegendFirstSlot + static_cast<int>(k), distinctColour(part.rover),
-                      "rover " + std::to_string(part.rover) + ": " + fixed(part.area, 1) + " m2");
+                      "rover " + std::to_string(part.rover) + ": " + fixedText(part.area, 1) + " m2");
   }
   canvas.save();
 }

@@ -7,6 +7,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/render/Canvas.hpp"
+#include "swarmplan/render/NumberText.hpp"
 
 namespace swarmplan {
 
@@ -27,11 +28,6 @@ constexpr int kLegendColumns = 6;
 // Canvas::legendItem puts its first row right under caption line 0.
 constexpr int kLegendFirstLine = 1;
 
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 }  // namespace
 
@@ -91,7 +87,7 @@ std::vector<std::string> RunPicture::captionLines(const RunResult& run) const {
   std::string line0 = run.scenario + " | strategy " + run.strategy + " | " + run.distribution +
                       " cubes | noise " + run.noise + " | seed " + std::to_string(run.seed) +
                       " | " + std::to_string(run.rovers) + " rovers | " +
-                      fixed(run.simSeconds / 60.0, 1) + " min";
+                      fixedText(run.simSeconds / 60.0, 1) + " min";
   std::string line1 =
       "collected " + std::to_string(run.collected) + "/" + std::to_string(run.cubesTotal) +
       " | contacts: wall " + std::to_string(run.contacts.wall) + ", rover " +
