@@ -87,6 +87,34 @@ TEST(BehaviourController, FullForagingCycleDeliversACubeIntoTheZone) {
   EXPECT_NEAR(poses, rig.times.back() + 1, 2);
 }
 
+// The drop-off ends as the competition rovers' does: the gripper opens, then the rover backs
+// straight out at back_out_speed for back_out_time (the spec: 0.3 m/s for about 5 s) before it
+// resumes; the cube stays in the zone.
+TEST(BehaviourController, DropoffBacksOutAtTheSpecSpeedForTheSpecTime) {
+  test::FakeWorldOptions o;
+  const BehaviourParams bp;
+  ASSERT_DOUBLE_EQ(bp.dropoff.backOutSpeed, 0.3);  // the spec's values are the defaults
+  ASSERT_DOUBLE_EQ(bp.dropoff.backOutTime, 5.0);
+  Rig rig(o, Pose2{{1.3, 0.0}, 0.0}, {{4.0, 0.0}, {4.0, 2.0}}, bp);
+  rig.io.cubes = {{1.95, 0.08}};
+  // Run until the drop-off is over (released and backed out).
+  rig.run(120.0, [&](double) {
+    return rig.strategy->dropoffs > 0 && rig.controller->state() != BehaviourState::Dropoff;
+  });
+  ASSERT_EQ(rig.strategy->dropoffs, 1);
+  ASSERT_FALSE(rig.io.grips.empty());
+  EXPECT_EQ(rig.io.grips.back(), GripperCommand::Open);
+  // The longest run of straight reversing commands, one per 0.1 s tick.
+  int run = 0, longest = 0;
+  for (const VelocityCommand& c : rig.io.commands) {
+    const bool reversing = std::abs(c.linear + bp.dropoff.backOutSpeed) < 1e-9 && c.angular == 0.0;
+    run = reversing ? run + 1 : 0;
+    longest = std::max(longest, run);
+  }
+  EXPECT_NEAR(longest * 0.1, bp.dropoff.backOutTime, 0.1 + 1e-9);
+  EXPECT_TRUE(rig.io.inZone(rig.io.cubes[0])) << rig.io.cubes[0].transpose();
+}
+
 // The zone is really 0.4 m off the origin: the zone tags correct the home estimate and the
 // cube still ends inside the true zone.
 TEST(BehaviourController, ZoneTagsCorrectAWrongHomeEstimate) {
