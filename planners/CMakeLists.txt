@@ -9,6 +9,8 @@ set(SWARMPLAN_CGAL_SOURCES
 
 add_library(swarmplan_planners
   src/RandomWalkStrategy.cpp
+  src/SmssStrategy.cpp
+  src/DdsaStrategy.cpp
   src/StrategyRegistry.cpp
   src/partition/Hungarian.cpp
   src/partition/PartitionCuts.cpp

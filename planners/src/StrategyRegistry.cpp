@@ -1,7 +1,9 @@
 #include "swarmplan/planners/StrategyRegistry.hpp"
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/planners/DdsaStrategy.hpp"
 #include "swarmplan/planners/RandomWalkStrategy.hpp"
+#include "swarmplan/planners/SmssStrategy.hpp"
 
 namespace swarmplan {
 
@@ -29,6 +31,14 @@ StrategyRegistry builtinStrategies() {
       "random-walk",
       "reference base code: correlated random walk of 0.5 m steps, heading ~ N(theta, 0.785 rad), "
       "with site fidelity"));
+  r.add(std::make_unique<TypedStrategyEntry<SmssStrategy, SmssParams>>(
+      "smss",
+      "switching mode stochastic search (seed III-D): waypoints U(0, 1.5 m) away from home inside "
+      "2 m, towards home beyond 6 m, mode held in between (hysteresis), with site fidelity"));
+  r.add(std::make_unique<TypedStrategyEntry<DdsaStrategy, DdsaParams>>(
+      "ddsa",
+      "distributed deterministic spiral search (Fricke et al. 2016): interleaved square spirals "
+      "from home, 0.41 m apart, resuming where the rover left its spiral"));
   return r;
 }
 
