@@ -37,7 +37,6 @@ class PointBins {
   [[nodiscard]] const UniformGrid& grid() const { return grid_; }
   [[nodiscard]] int cellOfItem(int i) const { return cell_[i]; }
 
-  /// Calls f(index) for every point binned in a cell overlapping [lo, hi].
   /// Calls f(index, position) for every point binned in a cell overlapping [lo, hi]; the
   /// positions are the ones given at rebuild, stored in cell order (cache-friendly scans).
   template <class F>
@@ -49,14 +48,10 @@ class PointBins {
         for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[k], positions_[k]);
       }
   }
+  /// Calls f(index) for every point binned in a cell overlapping [lo, hi].
   template <class F>
   void forEach(const Vec2& lo, const Vec2& hi, F&& f) const {
-    const CellRange r = grid_.cells(lo, hi);
-    for (int cy = r.y0; cy <= r.y1; ++cy)
-      for (int cx = r.x0; cx <= r.x1; ++cx) {
-        const int c = grid_.index(cx, cy);
-        for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[k]);
-      }
+    forEachWithPosition(lo, hi, [&f](int index, const Vec2&) { f(index); });
   }
 
  private:

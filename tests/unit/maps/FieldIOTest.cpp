@@ -8,6 +8,7 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "TempFolderTest.hpp"
 
 namespace swarmplan {
 namespace {
@@ -25,23 +26,7 @@ std::string errorOf(F&& f) {
 }
 
 /// A fresh folder per test, removed afterwards.
-class FieldIOFiles : public ::testing::Test {
- protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("swarmplan-fieldio-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
-  fs::path dir_;
-};
+class FieldIOFiles : public testing::TempFolderTest {};
 
 const char* kLShapeWithHoles = R"({
   "type": "Feature",

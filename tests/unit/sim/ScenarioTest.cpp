@@ -11,6 +11,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "TempFolderTest.hpp"
 
 namespace swarmplan {
 namespace {
@@ -22,21 +23,8 @@ fs::path sourceRoot() {
   return fs::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
 }
 
-class ScenarioFiles : public ::testing::Test {
+class ScenarioFiles : public testing::TempFolderTest {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    dir_ = fs::path(::testing::TempDir()) /
-           ("swarmplan-scenario-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string write(const std::string& name, const std::string& text) {
-    const fs::path p = dir_ / name;
-    std::ofstream(p) << text;
-    return p.string();
-  }
   /// Loads `text` as a scenario file and returns the error message ("" if it loaded).
   std::string errorOf(const std::string& text) {
     const std::string path = write("bad.yaml", text);
@@ -47,7 +35,6 @@ class ScenarioFiles : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
 };
 
 TEST(Scenario, PresetsGiveNameArenaRoversMinutes) {
