@@ -22,3 +22,9 @@ add_executable(test_strategy_matrix StrategyMatrixTest.cpp)
 target_link_libraries(test_strategy_matrix PRIVATE GTest::gtest_main swarmplan::sim)
 swarmplan_target_options(test_strategy_matrix)
 gtest_discover_tests(test_strategy_matrix DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+
+# The oracle's totals over the same seeds against every other strategy's (whole rounds).
+add_executable(test_oracle_bound OracleBoundTest.cpp)
+target_link_libraries(test_oracle_bound PRIVATE GTest::gtest_main swarmplan::sim)
+swarmplan_target_options(test_oracle_bound)
+gtest_discover_tests(test_oracle_bound DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
