@@ -26,17 +26,9 @@ const Field& requireField(const StrategySetup& setup) {
 
 void PartitionedParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "method", &method, "partition method: sectors, strips or balanced");
-  t.add(p + "swath", &swath, "m", "lawnmower swath width (default: the camera footprint)", 0.05,
-        100);
-  t.add(p + "inset", &inset, "m", "band along the walls and known rocks that is not swept", 0, 100);
+  legs.describe(t, p);
   t.add(p + "zone_clearance", &zoneClearance, "m",
         "clearance round the collection zone that is not swept", 0, 100);
-  t.add(p + "max_leg", &maxLeg, "m", "path legs are split into steps no longer than this", 0.1,
-        1e4);
-  t.add(p + "reach_tolerance", &reachTolerance, "m",
-        "a waypoint given up this close counts as reached", 0, 100);
-  t.add(p + "max_retries", &maxRetries, "", "re-proposals of a waypoint given up farther away", 0,
-        100);
   t.add(p + "peer_timeout", &peerTimeout, "s",
         "a rover silent (no pose broadcast) this long has stopped: re-partition", 0.5, 1e6);
   t.add(p + "sync_delay", &syncDelay, "s",
@@ -98,7 +90,8 @@ struct PartitionedStrategy::Impl {
     } catch (const UnknownNameError& e) {
       throw UnknownNameError(std::string("partitioned: strategy.method: ") + e.what());
     }
-    if (!(p.swath > 0.0) || !(p.maxLeg > 0.0) || !(p.minPartArea > 0.0) || p.inset < 0.0 ||
+    if (!(p.legs.swath > 0.0) || !(p.legs.maxLeg > 0.0) || !(p.minPartArea > 0.0) ||
+        p.legs.inset < 0.0 ||
         p.zoneClearance < 0.0)
       throw InputError(
           "partitioned: swath, max_leg and min_part_area must be > 0, inset and "
@@ -106,8 +99,8 @@ struct PartitionedStrategy::Impl {
     n = std::max(1, setup.swarmSize);
     self = std::clamp(setup.id.value, 0, n - 1);
     starts = swarmathonStartPoses(n);
-    keep = sweep::keepOut(field, p.inset, p.zoneClearance);
-    cursor = sweep::SweepCursor(p.reachTolerance, p.maxRetries);
+    keep = sweep::keepOut(field, p.legs.inset, p.zoneClearance);
+    cursor = sweep::SweepCursor(p.legs.reachTolerance, p.legs.maxRetries);
     lastPose.assign(static_cast<std::size_t>(n), 0.0);
     deadAt.assign(static_cast<std::size_t>(n), kNever);
     createEpoch(0.0);
@@ -169,11 +162,11 @@ struct PartitionedStrategy::Impl {
                                              const std::vector<int>& ids, double t) const {
     PartitionOptions options;
     options.method = method;
-    options.swathWidth = params.swath;
+    options.swathWidth = params.legs.swath;
     SweptArea area;
     area.polygons = keep;
     area.paths = swept;
-    area.pathWidth = params.swath;
+    area.pathWidth = params.legs.swath;
     std::vector<int> chosen = ids;
     for (int attempt = 0; attempt < 2; ++attempt) {
       std::vector<Pose2> poses;
@@ -218,7 +211,8 @@ struct PartitionedStrategy::Impl {
     const auto& mine = epoch.parts[static_cast<std::size_t>(self)];
     if (!mine.empty()) {
       try {
-        epoch.path = sweep::sweepPath(mine, params.swath, params.maxLeg, positionAt(self, t));
+        epoch.path = sweep::sweepPath(mine, params.legs.swath, params.legs.maxLeg,
+                                       positionAt(self, t));
       } catch (const InputError&) {
         // A degenerate piece: nothing to sweep in this epoch.
       }

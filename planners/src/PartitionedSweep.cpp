@@ -3,7 +3,24 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarmplan/planners/SweepLegParams.hpp"
 #include "swarmplan/planners/coverage/Coverage.hpp"
+
+namespace swarmplan {
+
+void SweepLegParams::describe(ParameterTable& t, const std::string& p) {
+  t.add(p + "swath", &swath, "m", "lawnmower swath width (default: the camera footprint)", 0.05,
+        100);
+  t.add(p + "inset", &inset, "m", "band along the walls and known rocks that is not swept", 0, 100);
+  t.add(p + "max_leg", &maxLeg, "m", "path legs are split into steps no longer than this", 0.1,
+        1e4);
+  t.add(p + "reach_tolerance", &reachTolerance, "m",
+        "a waypoint given up this close counts as reached", 0, 100);
+  t.add(p + "max_retries", &maxRetries, "", "re-proposals of a waypoint given up farther away", 0,
+        100);
+}
+
+}  // namespace swarmplan
 
 namespace swarmplan::sweep {
 

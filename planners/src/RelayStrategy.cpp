@@ -39,17 +39,9 @@ void RelayParams::describe(ParameterTable& t, const std::string& p) {
         0.01, 0.99);
   t.add(p + "dropoff_rovers", &dropoffRovers, "", "drop-off rovers at the start (0: N/3 rounded)",
         0, 100000);
-  t.add(p + "swath", &swath, "m", "lawnmower swath width (default: the camera footprint)", 0.05,
-        100);
-  t.add(p + "inset", &inset, "m", "band along the walls and known rocks that is not swept", 0, 100);
+  legs.describe(t, p);
   t.add(p + "zone_clearance", &zoneClearance, "m",
         "random waypoints in the band stay this clear of the collection zone", 0, 100);
-  t.add(p + "max_leg", &maxLeg, "m", "path legs are split into steps no longer than this", 0.1,
-        1e4);
-  t.add(p + "reach_tolerance", &reachTolerance, "m",
-        "a waypoint given up this close counts as reached", 0, 100);
-  t.add(p + "max_retries", &maxRetries, "", "re-proposals of a waypoint given up farther away", 0,
-        100);
   t.add(p + "edge_offset", &edgeOffset, "m", "cubes are left this far inside the band's edge", 0,
         100);
   t.add(p + "pickup_radius", &pickupRadius, "m",
@@ -88,7 +80,8 @@ struct RelayStrategy::Impl {
       : params(p),
         field(requireField(setup)),
         rng(setup.seed, RngCategory::Strategy, static_cast<std::uint64_t>(setup.id.value)) {
-    if (!(p.swath > 0.0) || !(p.maxLeg > 0.0) || p.inset < 0.0 || p.edgeOffset < 0.0)
+    if (!(p.legs.swath > 0.0) || !(p.legs.maxLeg > 0.0) || p.legs.inset < 0.0 ||
+        p.edgeOffset < 0.0)
       throw InputError("relay: swath and max_leg must be > 0, inset and edge_offset >= 0");
     n = std::max(1, setup.swarmSize);
     self = std::clamp(setup.id.value, 0, n - 1);
@@ -99,7 +92,7 @@ struct RelayStrategy::Impl {
     layout = relayLayout(field, n, options);
     bandBox = bounds(layout.band.outer);
     initialSearchRovers = static_cast<int>(layout.searchParts.size());
-    cursor = sweep::SweepCursor(p.reachTolerance, p.maxRetries);
+    cursor = sweep::SweepCursor(p.legs.reachTolerance, p.legs.maxRetries);
     for (const Part& b : layout.bandParts) roster.push_back(b.rover);
     std::sort(roster.begin(), roster.end());
     for (const Part& b : layout.bandParts)
@@ -115,7 +108,7 @@ struct RelayStrategy::Impl {
     // field exactly (the other parts and the band are "swept"), so that the swaths of
     // neighbouring parts meet across their shared cut.
     SweptArea others;
-    others.polygons = sweep::keepOut(field, params.inset, params.zoneClearance);
+    others.polygons = sweep::keepOut(field, params.legs.inset, params.zoneClearance);
     const Part* mine = nullptr;
     for (const Part& s : layout.searchParts) {
       if (s.rover == self) {
@@ -129,12 +122,12 @@ struct RelayStrategy::Impl {
     PartitionOptions options;
     options.method = PartitionMethod::Strips;
     options.heading = 0.0;
-    options.swathWidth = params.swath;
+    options.swathWidth = params.legs.swath;
     try {
       const PartitionPlan region = repartition(field, others, {Pose2{start, 0.0}}, options);
       if (region.parts.empty()) return;
       part = region.parts.front().pieces;
-      cursor.reset(sweep::sweepPath(part, params.swath, params.maxLeg, start));
+      cursor.reset(sweep::sweepPath(part, params.legs.swath, params.legs.maxLeg, start));
     } catch (const InputError&) {
       part = mine->pieces;  // nothing sweepable is left of this part: join the drop-off team
     }
@@ -226,7 +219,7 @@ struct RelayStrategy::Impl {
     for (int i = 0; i < kRandomDraws; ++i) {
       const Vec2 p(rng.uniform(box.min.x(), box.max.x()), rng.uniform(box.min.y(), box.max.y()));
       if (!part.empty() && !inAny(part, p)) continue;
-      if (!field.contains(p) || field.clearance(p) < params.inset) continue;
+      if (!field.contains(p) || field.clearance(p) < params.legs.inset) continue;
       if ((p - zone.centre).lpNorm<Eigen::Infinity>() < keep) continue;
       return p;
     }
@@ -238,7 +231,7 @@ struct RelayStrategy::Impl {
     static const Vec2 offsets[kLookAround] = {
         {0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}};
     const Vec2 p = *task + kLookRadius * offsets[std::min(lookAround, kLookAround - 1)];
-    return field.contains(p) && field.clearance(p) >= params.inset ? p : *task;
+    return field.contains(p) && field.clearance(p) >= params.legs.inset ? p : *task;
   }
 
   SearchProposal dropoffWaypoint(const SearchContext& ctx) {
@@ -248,7 +241,8 @@ struct RelayStrategy::Impl {
       Entry* e = find(*task);
       if (e == nullptr || e->claimant != self) {
         task.reset();
-      } else if (lookAround < kLookAround && (at - lookTarget()).norm() <= params.reachTolerance) {
+      } else if (lookAround < kLookAround &&
+                 (at - lookTarget()).norm() <= params.legs.reachTolerance) {
         // Arrived and no cube was seen on the way in: look round it (pose estimates are off
         // by tens of centimetres), then give it up.
         ++lookAround;
@@ -336,7 +330,7 @@ std::optional<Vec2> RelayStrategy::deliveryPoint(const SearchContext& ctx) {
   const double x = side > 0.0 ? m.bandBox.max.x() - m.params.edgeOffset
                               : m.bandBox.min.x() + m.params.edgeOffset;
   const Box2& f = m.field.bounds();
-  const double margin = m.params.inset + 0.3;
+  const double margin = m.params.legs.inset + 0.3;
   const double y = std::clamp(ctx.pose.position.y(), std::min(f.min.y() + margin, f.max.y()),
                               std::max(f.max.y() - margin, f.min.y()));
   // Clear of cubes already waiting there: a rover driving in would push them away.
@@ -346,7 +340,7 @@ std::optional<Vec2> RelayStrategy::deliveryPoint(const SearchContext& ctx) {
     if (shifted < f.min.y() + margin || shifted > f.max.y() - margin) continue;
     p = Vec2(x, shifted);
   }
-  if (!m.inBand(p) || !m.field.contains(p) || m.field.clearance(p) < m.params.inset)
+  if (!m.inBand(p) || !m.field.contains(p) || m.field.clearance(p) < m.params.legs.inset)
     return std::nullopt;  // an odd field: carry it home instead
   return p;
 }

@@ -129,13 +129,13 @@ double covered(const Field& field, const std::vector<std::vector<Vec2>>& paths,
   for (double x = field.bounds().min.x(); x <= field.bounds().max.x(); x += 0.1)
     for (double y = field.bounds().min.y(); y <= field.bounds().max.y(); y += 0.1) {
       const Vec2 q(x + 0.05, y + 0.05);
-      if (!field.contains(q) || field.clearance(q) < p.inset || q.lpNorm<Eigen::Infinity>() < keep)
+      if (!field.contains(q) || field.clearance(q) < p.legs.inset || q.lpNorm<Eigen::Infinity>() < keep)
         continue;
       ++in;
       bool h = false;
       for (const auto& path : paths)
         for (std::size_t i = 0; i + 1 < path.size() && !h; ++i)
-          h = distanceToSegment(q, path[i], path[i + 1]) <= 0.5 * p.swath + 1e-9;
+          h = distanceToSegment(q, path[i], path[i + 1]) <= 0.5 * p.legs.swath + 1e-9;
       hit += h ? 1 : 0;
     }
   return static_cast<double>(hit) / static_cast<double>(in);
@@ -152,12 +152,12 @@ TEST(PartitionedStrategy, FirstPlanSweepsTheRegionOnePathPerRoverForAnyN) {
       EXPECT_FALSE(e.parts[static_cast<std::size_t>(i)].empty());
       EXPECT_TRUE(sameParts(s.rovers[static_cast<std::size_t>(i)]->epoch(0).parts, e.parts));
       for (const Vec2& w : paths[static_cast<std::size_t>(i)]) {
-        EXPECT_GE(s.field.clearance(w), s.params.inset - 1e-6);
+        EXPECT_GE(s.field.clearance(w), s.params.legs.inset - 1e-6);
         EXPECT_GE(w.lpNorm<Eigen::Infinity>(), 0.5 + s.params.zoneClearance - 1e-6);
       }
       const auto& path = paths[static_cast<std::size_t>(i)];
       for (std::size_t k = 1; k < path.size(); ++k)
-        EXPECT_LE((path[k] - path[k - 1]).norm(), s.params.maxLeg + 1e-9);
+        EXPECT_LE((path[k] - path[k - 1]).norm(), s.params.legs.maxLeg + 1e-9);
     }
     EXPECT_GE(covered(s.field, paths, s.params), 0.97) << n << " rovers";
     // Equal-area parts: path lengths within a third of each other.

@@ -132,7 +132,7 @@ TEST(RelayStrategy, SearchRoversLeaveCubesAtTheBandEdgeAndIgnoreBandCubes) {
   const std::optional<Vec2> de = east->deliveryPoint(at(1, Vec2(6.0, -7.2)));
   ASSERT_TRUE(de.has_value());
   EXPECT_NEAR(de->x(), band.max.x() - p.edgeOffset, 1e-9);
-  EXPECT_GE(f.clearance(*de), p.inset);  // clamped away from the wall
+  EXPECT_GE(f.clearance(*de), p.legs.inset);  // clamped away from the wall
   EXPECT_TRUE(west->wantsCube(w, Vec2(-4.0, 1.0)));
   EXPECT_FALSE(west->wantsCube(w, Vec2(-2.0, 1.0)));  // in the band: for the drop-off rovers
   EXPECT_TRUE(rovers[2]->wantsCube(w, Vec2(-2.0, 1.0)));
@@ -221,7 +221,7 @@ TEST(RelayStrategy, DropoffRoversWorkTheQueueNearestFirstWithClaims) {
                        .waypoint;
     EXPECT_GE(w.x(), band.min.x() - 1e-9);
     EXPECT_LE(w.x(), band.max.x() + 1e-9);
-    EXPECT_GE(f.clearance(w), RelayParams{}.inset - 1e-9);
+    EXPECT_GE(f.clearance(w), RelayParams{}.legs.inset - 1e-9);
   }
 }
 

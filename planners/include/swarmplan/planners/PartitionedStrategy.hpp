@@ -36,17 +36,14 @@
 #include <vector>
 
 #include "swarmplan/planners/SearchStrategy.hpp"
+#include "swarmplan/planners/SweepLegParams.hpp"
 
 namespace swarmplan {
 
 struct PartitionedParams {
   std::string method = "sectors";  ///< partition method: sectors, strips, balanced
-  double swath = 0.47;             ///< m, the camera footprint's width at mid-range
-  double inset = 0.5;              ///< m, band along walls and known rocks left unswept
+  SweepLegParams legs;             ///< swath, inset, max_leg, reach_tolerance, max_retries
   double zoneClearance = 0.5;      ///< m, kept clear round the collection zone
-  double maxLeg = 2.0;             ///< m, path legs are split into steps no longer than this
-  double reachTolerance = 0.8;     ///< m, a give-up this close to a waypoint completes it
-  int maxRetries = 2;              ///< re-proposals of a waypoint given up farther away
   double peerTimeout = 5.0;        ///< s without a PeerPose: that rover has stopped
   double syncDelay = 1.0;          ///< s, a trigger at T is applied from T + this
   double minPartArea = 2.0;        ///< m^2, a re-partition makes at most remainder / this parts

@@ -32,18 +32,15 @@
 #include <vector>
 
 #include "swarmplan/planners/SearchStrategy.hpp"
+#include "swarmplan/planners/SweepLegParams.hpp"
 
 namespace swarmplan {
 
 struct RelayParams {
   double bandFraction = 1.0 / 3.0;  ///< share of the field's width taken by the band
   int dropoffRovers = 0;            ///< 0: N/3 rounded, at least 1
-  double swath = 0.47;              ///< m, lawnmower swath width (camera footprint)
-  double inset = 0.5;               ///< m, band along walls and known rocks left unswept
+  SweepLegParams legs;              ///< swath, inset, max_leg, reach_tolerance, max_retries
   double zoneClearance = 0.5;       ///< m, random band waypoints stay this clear of the zone
-  double maxLeg = 2.0;              ///< m, path legs split into steps no longer than this
-  double reachTolerance = 0.8;      ///< m, a give-up this close to a waypoint completes it
-  int maxRetries = 2;               ///< re-proposals of a waypoint given up farther away
   double edgeOffset = 0.3;          ///< m, cubes are left this far inside the band's edge
   double pickupRadius = 0.5;        ///< m, a drop-off pickup this close takes an entry off
   double claimTimeout = 90.0;       ///< s, a claim not followed by a pickup lapses
