@@ -214,6 +214,15 @@ struct World::Impl {
     int cx, cy;
   };
   std::vector<SonarCell> sonarCells;
+  /// Per column (x) or row (y) of a sonar query: the terms of its cells' tests.
+  struct SonarAxis {
+    double centre;  ///< cell centre minus the apex along this axis
+    double square;  ///< max(|centre| - halfCell, 0)^2
+    double right;   ///< this axis's product in cross(wedgeRight, centre)
+    double left;    ///< this axis's product in cross(centre, wedgeLeft)
+    bool border;    ///< a border column or row of the grid
+  };
+  std::vector<SonarAxis> sonarCols, sonarRows;
   std::vector<CameraCapture> captures;  ///< this tick's camera footprints
 
   Impl(Field f, const WorldParams& p, std::vector<Pose2> starts, std::vector<Vec2> cubePositions,
@@ -500,24 +509,57 @@ void World::Impl::senseSonar(int i, double t) {
   const double wedgeSlack = -(wedgePad + kCellEps);
   const double rightSpan = (std::abs(wedgeRight.x()) + std::abs(wedgeRight.y())) * halfCell;
   const double leftSpan = (std::abs(wedgeLeft.x()) + std::abs(wedgeLeft.y())) * halfCell;
+  // The cell tests are separable: a cell's centre offset from the apex, its distance terms and
+  // the products of the wedge tests depend on its column or on its row alone, so they are
+  // computed once per column and per row. Each value is the same expression as per cell
+  // (0.5 * (min + max) - apex, max(|c| - halfCell, 0)^2, the two products of each cross()), so
+  // every test below gives bitwise what the per-cell geometry gives.
+  sonarCols.resize(static_cast<std::size_t>(std::max(0, cr.x1 - cr.x0 + 1)));
+  sonarRows.resize(static_cast<std::size_t>(std::max(0, cr.y1 - cr.y0 + 1)));
+  auto axisTerms = [&](double lo, double hi, double apexCoord, bool border,
+                       double rightFactor, double leftFactor) {
+    SonarAxis a;
+    a.border = border;
+    a.centre = 0.5 * (lo + hi) - apexCoord;
+    const double m = std::max(std::abs(a.centre) - halfCell, 0.0);
+    a.square = m * m;
+    a.right = rightFactor * a.centre;
+    a.left = leftFactor * a.centre;
+    return a;
+  };
+  for (int cx = cr.x0; cx <= cr.x1; ++cx) {
+    const Box2 box = grid.cellBox(cx, cr.y0);
+    // cross(wedgeRight, c) = wedgeRight.x * c.y - [wedgeRight.y * c.x];
+    // cross(c, wedgeLeft) = [c.x * wedgeLeft.y] - c.y * wedgeLeft.x.
+    sonarCols[static_cast<std::size_t>(cx - cr.x0)] =
+        axisTerms(box.min.x(), box.max.x(), apex.x(), cx <= 0 || cx >= grid.nx() - 1,
+                  wedgeRight.y(), wedgeLeft.y());
+  }
+  for (int cy = cr.y0; cy <= cr.y1; ++cy) {
+    const Box2 box = grid.cellBox(cr.x0, cy);
+    sonarRows[static_cast<std::size_t>(cy - cr.y0)] =
+        axisTerms(box.min.y(), box.max.y(), apex.y(), cy <= 0 || cy >= grid.ny() - 1,
+                  wedgeRight.x(), wedgeLeft.x());
+  }
   sonarCells.clear();
-  for (int cy = cr.y0; cy <= cr.y1; ++cy)
+  for (int cy = cr.y0; cy <= cr.y1; ++cy) {
+    const SonarAxis& row = sonarRows[static_cast<std::size_t>(cy - cr.y0)];
     for (int cx = cr.x0; cx <= cr.x1; ++cx) {
+      const SonarAxis& col = sonarCols[static_cast<std::size_t>(cx - cr.x0)];
       double dist = 0.0;
       // Border cells also hold the points clamped in from outside the grid's box: always
       // scanned, first. (Rover centres stay in the field, inside the box; this is a guard.)
-      if (cx > 0 && cy > 0 && cx < grid.nx() - 1 && cy < grid.ny() - 1) {
-        const Box2 box = grid.cellBox(cx, cy);
-        const Vec2 centre = 0.5 * (box.min + box.max) - apex;
-        dist = (centre.cwiseAbs() - Vec2(halfCell, halfCell)).cwiseMax(0.0).norm();
+      if (!row.border && !col.border) {
+        dist = std::sqrt(col.square + row.square);
         if (dist > reach + kCellEps) continue;
         // The most any point of the cell can score on either wedge test (both are linear).
-        if (wedge && (cross(wedgeRight, centre) + rightSpan < wedgeSlack ||
-                      cross(centre, wedgeLeft) + leftSpan < wedgeSlack))
+        if (wedge && ((row.right - col.right) + rightSpan < wedgeSlack ||
+                      (col.left - row.left) + leftSpan < wedgeSlack))
           continue;
       }
       sonarCells.push_back({dist, cx, cy});
     }
+  }
   std::sort(sonarCells.begin(), sonarCells.end(),
             [](const SonarCell& a, const SonarCell& b) { return a.dist < b.dist; });
   for (const SonarCell& cell : sonarCells) {
