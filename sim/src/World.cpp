@@ -192,6 +192,11 @@ struct World::Impl {
   detail::StaticEdgeGrid edges;
   detail::PointBins roverBins;
   detail::LinkedBins cubeBins;
+  // Contact candidates: rovers by current position in cells of at least the candidate distance,
+  // as per-cell lists (head per cell, next per rover), emptied again after each use.
+  detail::UniformGrid contactGrid;
+  std::vector<int> contactHead, contactNext, contactCell;
+  std::vector<std::pair<int, int>> contactFound;  ///< (bin cell, j) for one rover
   std::vector<Vec2> zoneTags;
   // Sonar geometry relative to the heading (cos, sin pairs), fixed for a run.
   double sonarDirs[3][4] = {};  ///< per cone: left ray (cos, sin), right ray (cos, sin)
@@ -289,6 +294,13 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   roverBins = detail::PointBins(
       detail::UniformGrid(box, std::max(2.0, 4.0 * params.body.contactRadius)));
   cubeBins = detail::LinkedBins(staticGrid, static_cast<int>(cubePositions.size()));
+  // 1 % above the candidate distance of resolveContacts (2.5 contact radii) absorbs rounding;
+  // coarser in a huge field so that the grid stays within about a million cells.
+  contactGrid = detail::UniformGrid(
+      box, std::max(2.5 * params.body.contactRadius * 1.01, box.size().maxCoeff() / 1024.0));
+  contactHead.assign(static_cast<std::size_t>(contactGrid.cellCount()), -1);
+  contactNext.assign(starts.size(), -1);
+  contactCell.assign(starts.size(), 0);
 
   truth.resize(static_cast<std::size_t>(n));
   sim.reserve(static_cast<std::size_t>(n));
@@ -827,15 +839,41 @@ void World::Impl::resolveContacts() {
   // Pairs up to half a radius apart are candidates too: pushes inside a crowd close gaps.
   const double slack = 0.5 * r;
   const double pad = reach + 2.0 * maxMove + slack;
+  // The pairs are those of a scan of the bins of the tick's start over the padded box around
+  // each rover: for rover i, every j > i binned in a cell of that box and nearer than
+  // reach + slack, in the scan's order (bin cell index, then j). They are found here from a
+  // finer grid of the current positions (cells of at least reach + slack, so every such j is
+  // in the 3 x 3 cells around i), kept only if they pass the scan's own tests (its box, its
+  // distance test, the same expressions) and put in the scan's order: the same list, cheaper.
+  const double near2 = (reach + slack) * (reach + slack);
+  const detail::UniformGrid& bins = roverBins.grid();
+  for (int i = 0; i < n; ++i) {  // each list in descending index order
+    const int c = contactGrid.cellOf(truth[i].pose.position);
+    contactCell[i] = c;
+    contactNext[i] = contactHead[c];
+    contactHead[c] = i;
+  }
   pairs.clear();
+  const int fnx = contactGrid.nx(), fny = contactGrid.ny();
   for (int i = 0; i < n; ++i) {
     const Vec2 p = truth[i].pose.position;
-    roverBins.forEach(p - Vec2(pad, pad), p + Vec2(pad, pad), [&](int j) {
-      if (j <= i) return;
-      if ((truth[j].pose.position - p).squaredNorm() < (reach + slack) * (reach + slack))
-        pairs.emplace_back(i, j);
-    });
+    const int fc = contactCell[i];
+    const int fx = fc % fnx, fy = fc / fnx;
+    contactFound.clear();
+    for (int y = std::max(0, fy - 1); y <= std::min(fny - 1, fy + 1); ++y)
+      for (int x = std::max(0, fx - 1); x <= std::min(fnx - 1, fx + 1); ++x)
+        for (int j = contactHead[contactGrid.index(x, y)]; j > i; j = contactNext[j])
+          if ((truth[j].pose.position - p).squaredNorm() < near2)
+            contactFound.emplace_back(roverBins.cellOfItem(j), j);
+    if (contactFound.empty()) continue;
+    const detail::CellRange box = bins.cells(p - Vec2(pad, pad), p + Vec2(pad, pad));
+    std::sort(contactFound.begin(), contactFound.end());
+    for (const auto& [cell, j] : contactFound) {
+      const int cx = cell % bins.nx(), cy = cell / bins.nx();
+      if (cx >= box.x0 && cx <= box.x1 && cy >= box.y0 && cy <= box.y1) pairs.emplace_back(i, j);
+    }
   }
+  for (int i = 0; i < n; ++i) contactHead[contactCell[i]] = -1;
   std::fill(touchedWall.begin(), touchedWall.end(), 0);
   std::fill(touchedRock.begin(), touchedRock.end(), 0);
   for (int iteration = 0; iteration < kContactIterations; ++iteration) {
