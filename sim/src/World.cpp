@@ -847,7 +847,7 @@ void World::Impl::resolveContacts() {
   // distance test, the same expressions) and put in the scan's order: the same list, cheaper.
   const double near2 = (reach + slack) * (reach + slack);
   const detail::UniformGrid& bins = roverBins.grid();
-  for (int i = 0; i < n; ++i) {  // each list in descending index order
+  for (int i = n - 1; i >= 0; --i) {  // each list in ascending index order
     const int c = contactGrid.cellOf(truth[i].pose.position);
     contactCell[i] = c;
     contactNext[i] = contactHead[c];
@@ -856,15 +856,21 @@ void World::Impl::resolveContacts() {
   pairs.clear();
   const int fnx = contactGrid.nx(), fny = contactGrid.ny();
   for (int i = 0; i < n; ++i) {
-    const Vec2 p = truth[i].pose.position;
+    // Rovers leave the lists in index order, so i heads its list and the lists hold only j > i.
     const int fc = contactCell[i];
+    contactHead[fc] = contactNext[i];
+    const Vec2 p = truth[i].pose.position;
     const int fx = fc % fnx, fy = fc / fnx;
+    const int x0 = std::max(0, fx - 1), x1 = std::min(fnx - 1, fx + 1);
+    const int y0 = std::max(0, fy - 1), y1 = std::min(fny - 1, fy + 1);
     contactFound.clear();
-    for (int y = std::max(0, fy - 1); y <= std::min(fny - 1, fy + 1); ++y)
-      for (int x = std::max(0, fx - 1); x <= std::min(fnx - 1, fx + 1); ++x)
-        for (int j = contactHead[contactGrid.index(x, y)]; j > i; j = contactNext[j])
+    for (int y = y0; y <= y1; ++y) {
+      const int* row = contactHead.data() + contactGrid.index(0, y);
+      for (int x = x0; x <= x1; ++x)
+        for (int j = row[x]; j >= 0; j = contactNext[j])
           if ((truth[j].pose.position - p).squaredNorm() < near2)
             contactFound.emplace_back(roverBins.cellOfItem(j), j);
+    }
     if (contactFound.empty()) continue;
     const detail::CellRange box = bins.cells(p - Vec2(pad, pad), p + Vec2(pad, pad));
     std::sort(contactFound.begin(), contactFound.end());
@@ -873,7 +879,6 @@ void World::Impl::resolveContacts() {
       if (cx >= box.x0 && cx <= box.x1 && cy >= box.y0 && cy <= box.y1) pairs.emplace_back(i, j);
     }
   }
-  for (int i = 0; i < n; ++i) contactHead[contactCell[i]] = -1;
   std::fill(touchedWall.begin(), touchedWall.end(), 0);
   std::fill(touchedRock.begin(), touchedRock.end(), 0);
   for (int iteration = 0; iteration < kContactIterations; ++iteration) {
