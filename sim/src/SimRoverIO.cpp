@@ -9,13 +9,30 @@ std::span<const Envelope> SimRoverIO::inbox() const {
   if (inboxPending_) {
     inboxPending_ = false;
     inbox_.clear();
-    if (bus_ != nullptr) bus_->collect(id_, inboxTime_, inbox_, inboxSequenceLimit_);
+    if (bus_ != nullptr) {
+      flushDiscard();
+      bus_->collect(id_, inboxTime_, inbox_, inboxSequenceLimit_);
+    }
   }
   return inbox_;
 }
 
+void SimRoverIO::flushDiscard() const {
+  if (discardOwed_ == 0) return;
+  discardOwed_ = 0;
+  bus_->discard(id_, owedTime_, owedSequenceLimit_);
+}
+
 void SimRoverIO::beginInbox(SimTime now) {
-  if (inboxPending_ && bus_ != nullptr) bus_->discard(id_, inboxTime_, inboxSequenceLimit_);
+  if (inboxPending_ && bus_ != nullptr) {
+    // Unread: owed to the bus, and paid with the next read or after kDiscardEvery ticks. With
+    // time and sequence limits that never decrease, discarding up to the last unread tick puts
+    // the cursor where discarding every tick in turn would (SimBus: the log is in delivery and
+    // sequence order), so only the bus's memory notices the difference.
+    owedTime_ = inboxTime_;
+    owedSequenceLimit_ = inboxSequenceLimit_;
+    if (++discardOwed_ >= kDiscardEvery) flushDiscard();
+  }
   inbox_.clear();
   inboxSequenceLimit_ = bus_ != nullptr ? bus_->published() : 0;
   inboxPending_ = true;

@@ -63,6 +63,12 @@ class SimRoverIO final : public RoverIO {
   mutable bool inboxPending_ = false;  ///< the tick's messages are still on the bus
   SimTime inboxTime_;
   std::uint64_t inboxSequenceLimit_ = 0;  ///< messages published this tick wait for the next
+  /// Unread ticks are discarded from the bus in batches: one discard up to the last of them.
+  static constexpr int kDiscardEvery = 8;
+  void flushDiscard() const;
+  mutable int discardOwed_ = 0;  ///< unread ticks not yet discarded on the bus
+  SimTime owedTime_;
+  std::uint64_t owedSequenceLimit_ = 0;
   VelocityCommand command_;
   std::optional<GripperCommand> gripCommand_;
 };
