@@ -64,10 +64,21 @@ struct GpsDrift {
   /// Starts in the stationary distribution so that statistics do not depend on run time.
   void start(Rng& rng, double sigma) { value = Vec2(rng.normal(0.0, sigma), rng.normal(0.0, sigma)); }
   void advance(Rng& rng, double dt, double sigma, double tau) {
+    const Step s = step(dt, sigma, tau);
+    advance(rng, s);
+  }
+  /// The factors of an advance over dt, for a caller that advances by the same dt many times.
+  struct Step {
+    double phi = 0.0;
+    double innovation = 0.0;
+  };
+  [[nodiscard]] static Step step(double dt, double sigma, double tau) {
     const double phi = tau > 0.0 ? std::exp(-dt / tau) : 0.0;
-    const double innovation = sigma * std::sqrt(std::max(0.0, 1.0 - phi * phi));
-    value = Vec2(phi * value.x() + rng.normal(0.0, innovation),
-                 phi * value.y() + rng.normal(0.0, innovation));
+    return {phi, sigma * std::sqrt(std::max(0.0, 1.0 - phi * phi))};
+  }
+  void advance(Rng& rng, const Step& s) {
+    value = Vec2(s.phi * value.x() + rng.normal(0.0, s.innovation),
+                 s.phi * value.y() + rng.normal(0.0, s.innovation));
   }
 };
 

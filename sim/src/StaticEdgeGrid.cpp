@@ -1,5 +1,6 @@
 #include "StaticEdgeGrid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace swarmplan::detail {
@@ -42,6 +43,13 @@ StaticEdgeGrid::StaticEdgeGrid(const Field& field, const UniformGrid& grid) : gr
       const int c = grid.index(cx, cy);
       summed_[(cy + 1) * w + cx + 1] = start_[c + 1] - start_[c] + summed_[cy * w + cx + 1] +
                                        summed_[(cy + 1) * w + cx] - summed_[cy * w + cx];
+    }
+  near_.assign(static_cast<std::size_t>(grid.cellCount()), 0);
+  for (int cy = 0; cy < ny; ++cy)
+    for (int cx = 0; cx < nx; ++cx) {
+      const CellRange around{std::max(0, cx - 1), std::max(0, cy - 1), std::min(nx - 1, cx + 1),
+                             std::min(ny - 1, cy + 1)};
+      near_[static_cast<std::size_t>(grid.index(cx, cy))] = entriesIn(around) > 0 ? 1 : 0;
     }
 }
 

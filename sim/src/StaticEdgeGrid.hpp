@@ -27,6 +27,14 @@ class StaticEdgeGrid {
 
   [[nodiscard]] const std::vector<Edge>& edges() const { return edges_; }
 
+  /// forEach(p - (h, h), p + (h, h), f) for h up to half a cell, with the common empty case
+  /// answered from p's cell alone (no edge registered in it or its eight neighbours).
+  template <class F>
+  void forEachNear(const Vec2& p, double h, F&& f) {
+    if (h <= 0.5 * grid_.cellSize() && !near_[static_cast<std::size_t>(grid_.cellOf(p))]) return;
+    forEach(p - Vec2(h, h), p + Vec2(h, h), f);
+  }
+
   /// Calls f(const Edge&) once for every edge registered in a cell overlapping [lo, hi].
   template <class F>
   void forEach(const Vec2& lo, const Vec2& hi, F&& f) {
@@ -61,6 +69,7 @@ class StaticEdgeGrid {
   }
 
   std::vector<int> summed_;  ///< (nx + 1) x (ny + 1): entries in the cells below and left
+  std::vector<std::uint8_t> near_;  ///< per cell: entries in the 3 x 3 cells around it
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;
 };

@@ -22,6 +22,8 @@ class UniformGrid {
     nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / cellSize)));
     ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cellSize)));
     inverse_ = 1.0 / cellSize;
+    nxd_ = nx_;
+    nyd_ = ny_;
   }
 
   [[nodiscard]] int nx() const { return nx_; }
@@ -30,9 +32,11 @@ class UniformGrid {
   [[nodiscard]] double cellSize() const { return cellSize_; }
 
   [[nodiscard]] int column(double x) const {
-    return clampedFloor((x - origin_.x()) * inverse_, nx_);
+    return clampedFloor((x - origin_.x()) * inverse_, nx_, nxd_);
   }
-  [[nodiscard]] int row(double y) const { return clampedFloor((y - origin_.y()) * inverse_, ny_); }
+  [[nodiscard]] int row(double y) const {
+    return clampedFloor((y - origin_.y()) * inverse_, ny_, nyd_);
+  }
   [[nodiscard]] int cellOf(const Vec2& p) const { return row(p.y()) * nx_ + column(p.x()); }
   [[nodiscard]] int index(int cx, int cy) const { return cy * nx_ + cx; }
   /// The cells overlapping the box [lo, hi].
@@ -48,8 +52,9 @@ class UniformGrid {
  private:
   /// clamp(floor(v), 0, n - 1) without a call to floor (the hot path of every lookup): within
   /// [0, n) truncation is floor; below and above, the clamp decides. NaN goes to n - 1.
-  [[nodiscard]] static int clampedFloor(double v, int n) {
-    if (!(v < static_cast<double>(n))) return n - 1;
+  /// `nd` is n as a double (kept, not converted per call).
+  [[nodiscard]] static int clampedFloor(double v, int n, double nd) {
+    if (!(v < nd)) return n - 1;
     if (!(v >= 0.0)) return 0;
     return static_cast<int>(v);
   }
@@ -59,6 +64,7 @@ class UniformGrid {
   double inverse_ = 1.0;
   int nx_ = 1;
   int ny_ = 1;
+  double nxd_ = 1.0, nyd_ = 1.0;
 };
 
 }  // namespace swarmplan::detail

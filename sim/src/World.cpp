@@ -204,6 +204,8 @@ struct World::Impl {
   double sonarArcPad = 0.0;     ///< sagitta between arc samples
   double sonarAims[3][2] = {};  ///< per cone: aim (cos, sin)
   double cameraTanHalfFov = 0.0;
+  double cameraZoneReach = 0.0;  ///< a frame may see a zone tag only this near the zone's centre
+  detail::GpsDrift::Step gpsStep;  ///< the drift's factors over one GPS period
 
   long ticks = 0;
   int collected = 0;
@@ -276,6 +278,10 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     const SonarParams& sp = params.sonar;
     const double aims[3] = {sp.sideAngle, 0.0, -sp.sideAngle};
     cameraTanHalfFov = std::tan(0.5 * params.camera.horizontalFov);
+    cameraZoneReach = params.camera.farRange * std::sqrt(1.0 + cameraTanHalfFov * cameraTanHalfFov) +
+                      0.75 * field.zone().side;
+    gpsStep = detail::GpsDrift::step(Schedule(params.gps.rate).period, params.gps.driftSigma,
+                                     params.gps.driftTau);
     for (int k = 0; k < 3; ++k) {
       sonarAims[k][0] = std::cos(aims[k]);
       sonarAims[k][1] = std::sin(aims[k]);
@@ -422,8 +428,7 @@ void World::Impl::sense(double t) {
       imu.stamp = SimTime{t};
     }
     if (r.gps.due(t)) {
-      if (t > 0.0) r.gpsDrift.advance(r.sensorRng, r.gps.period, params.gps.driftSigma,
-                                      params.gps.driftTau);
+      if (t > 0.0) r.gpsDrift.advance(r.sensorRng, gpsStep);
       const double s = params.gps.noiseSigma;
       const Vec2 noise = s > 0.0 ? Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s))
                                  : Vec2(0.0, 0.0);
@@ -627,7 +632,7 @@ void World::Impl::captureFrame(int i, double t) {
   });
   // Zone tags: skip the loop unless the footprint can reach the zone.
   const CollectionZone& zone = field.zone();
-  const double reach = cp.farRange * std::sqrt(1.0 + tanHalf * tanHalf) + 0.75 * zone.side;
+  const double reach = cameraZoneReach;
   if ((pose.position - zone.centre).squaredNorm() <= reach * reach) {
     for (const Vec2& tag : zoneTags) {
       const Vec2 rel = frame.toLocal(tag);
@@ -778,7 +783,7 @@ void World::Impl::integrate(double dt) {
 
 bool World::Impl::clearOfStatic(const Vec2& p, double radius) {
   bool clear = true;
-  edges.forEach(p - Vec2(radius, radius), p + Vec2(radius, radius), [&](const detail::Edge& e) {
+  edges.forEachNear(p, radius, [&](const detail::Edge& e) {
     if (clear && distanceToSegment(p, e.a, e.b) < radius) clear = false;
   });
   return clear;
@@ -802,7 +807,7 @@ bool World::Impl::resolveStatic(Vec2& p, bool& wall, bool& rock) {
     bool moved = false;
     bool inside = true;  // computed lazily: only when an edge is too close
     bool insideKnown = false;
-    edges.forEach(p - Vec2(r, r), p + Vec2(r, r), [&](const detail::Edge& e) {
+    edges.forEachNear(p, r, [&](const detail::Edge& e) {
       const Vec2 c = closestPointOnSegment(p, e.a, e.b);
       const Vec2 v = p - c;
       const double d = v.norm();
