@@ -558,7 +558,9 @@ void World::Impl::senseSonar(int i, double t) {
         axisTerms(box.min.y(), box.max.y(), apex.y(), cy <= 0 || cy >= grid.ny() - 1,
                   wedgeRight.x(), wedgeLeft.x());
   }
-  sonarCells.clear();
+  if (sonarCells.size() < sonarCols.size() * sonarRows.size())
+    sonarCells.resize(sonarCols.size() * sonarRows.size());
+  std::size_t cellCount = 0;
   for (int cy = cr.y0; cy <= cr.y1; ++cy) {
     const SonarAxis& row = sonarRows[static_cast<std::size_t>(cy - cr.y0)];
     for (int cx = cr.x0; cx <= cr.x1; ++cx) {
@@ -574,12 +576,24 @@ void World::Impl::senseSonar(int i, double t) {
                       (col.left - row.left) + leftSpan < wedgeSlack))
           continue;
       }
-      sonarCells.push_back({dist, cx, cy});
+      sonarCells[cellCount++] = {dist, cx, cy};
     }
   }
-  std::sort(sonarCells.begin(), sonarCells.end(),
-            [](const SonarCell& a, const SonarCell& b) { return a.dist < b.dist; });
-  for (const SonarCell& cell : sonarCells) {
+  // By distance. Up to 16 cells std::sort is a plain insertion sort, which is stable: this is
+  // the same (stable) order without the call; beyond, std::sort itself.
+  if (cellCount <= 16) {
+    for (std::size_t k = 1; k < cellCount; ++k) {
+      const SonarCell cell = sonarCells[k];
+      std::size_t at = k;
+      for (; at > 0 && cell.dist < sonarCells[at - 1].dist; --at) sonarCells[at] = sonarCells[at - 1];
+      sonarCells[at] = cell;
+    }
+  } else {
+    std::sort(sonarCells.begin(), sonarCells.begin() + static_cast<std::ptrdiff_t>(cellCount),
+              [](const SonarCell& a, const SonarCell& b) { return a.dist < b.dist; });
+  }
+  for (std::size_t k = 0; k < cellCount; ++k) {
+    const SonarCell& cell = sonarCells[k];
     const double bound = std::min(std::max({best[0], best[1], best[2]}), sp.maxRange);
     if (cell.dist - r > bound + kCellEps) break;
     roverBins.forEachInCell(cell.cx, cell.cy, seeRover);
