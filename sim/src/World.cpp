@@ -50,6 +50,9 @@ struct RoverFrame {
 /// wrapAngle() with its common case inline: for radians + pi in [0, 2 pi) the fmod is exact
 /// (returns its argument), so this is bitwise the same value without the call.
 inline double wrapYaw(double radians) {
+  // |radians| <= 3 puts radians + pi in [0.14, 6.15], inside that case and away from its
+  // -pi corner, with one test.
+  if (std::abs(radians) <= 3.0) return (radians + kPi) - kPi;
   const double shifted = radians + kPi;
   if (shifted >= 0.0 && shifted < 2.0 * kPi) {
     const double a = shifted - kPi;

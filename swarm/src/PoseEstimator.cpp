@@ -12,6 +12,9 @@ namespace {
 /// (returns its argument), so this is bitwise the same value without the call (as the World's
 /// wrapYaw). Everything else, NaN and infinities included, goes to wrapAngle().
 inline double wrap(double radians) {
+  // |radians| <= 3 puts radians + pi in [0.14, 6.15], inside that case and away from its
+  // -pi corner, with one test.
+  if (std::abs(radians) <= 3.0) return (radians + kPi) - kPi;
   const double shifted = radians + kPi;
   if (shifted >= 0.0 && shifted < 2.0 * kPi) {
     const double a = shifted - kPi;
@@ -43,6 +46,7 @@ void PoseEstimator::record(double t) {
     history_[historyHead_].pose = pose_;
     return;
   }
+  if (historySize_ > 0 && !(t > history_[historyHead_].t)) increasing_ = false;
   historyHead_ = (historyHead_ + 1) % kHistory;
   history_[historyHead_] = {t, pose_};
   if (historySize_ < kHistory) ++historySize_;
@@ -91,22 +95,37 @@ void PoseEstimator::update(SimTime now, const OdometryReading& odometry, const I
 
 Pose2 PoseEstimator::poseAt(SimTime t) const {
   const double ts = t.seconds;
-  std::size_t newer = historyHead_;
-  if (ts >= history_[newer].t) return history_[newer].pose;
-  for (std::size_t k = 1; k < historySize_; ++k) {
-    const std::size_t older = (historyHead_ + kHistory - k) % kHistory;
-    const Sample& a = history_[older];
-    if (ts >= a.t) {
-      const Sample& b = history_[newer];
-      const double f = (ts - a.t) / (b.t - a.t);
-      Pose2 p;
-      p.position = a.pose.position + f * (b.pose.position - a.pose.position);
-      p.yaw = wrap(a.pose.yaw + f * wrap(b.pose.yaw - a.pose.yaw));
-      return p;
+  const std::size_t head = historyHead_;
+  if (ts >= history_[head].t) return history_[head].pose;
+  // The sample k steps before the newest.
+  auto back = [&](std::size_t k) -> const Sample& {
+    return history_[(head + kHistory - k) % kHistory];
+  };
+  // The answer is the first k >= 1, scanning back from the newest, whose sample is at or
+  // before ts (then interpolated towards the sample after it), or the oldest sample if none.
+  std::size_t k = 1;
+  if (increasing_ && historySize_ > 2) {
+    // The times increase strictly, so "at or before ts" holds from the answer on and not
+    // before it: start from where evenly spaced samples would put it and step to it.
+    const double guess = (history_[head].t - ts) / (history_[head].t - back(1).t);
+    if (guess >= 1.0 && guess < static_cast<double>(historySize_ - 1))
+      k = static_cast<std::size_t>(guess);
+    if (ts >= back(k).t) {
+      while (k > 1 && ts >= back(k - 1).t) --k;
+    } else {
+      while (k < historySize_ - 1 && !(ts >= back(k).t)) ++k;
     }
-    newer = older;
+  } else {
+    while (k < historySize_ && !(ts >= back(k).t)) ++k;
   }
-  return history_[newer].pose;
+  if (k >= historySize_ || !(ts >= back(k).t)) return back(historySize_ - 1).pose;
+  const Sample& a = back(k);
+  const Sample& b = back(k - 1);
+  const double f = (ts - a.t) / (b.t - a.t);
+  Pose2 p;
+  p.position = a.pose.position + f * (b.pose.position - a.pose.position);
+  p.yaw = wrap(a.pose.yaw + f * wrap(b.pose.yaw - a.pose.yaw));
+  return p;
 }
 
 }  // namespace swarmplan

@@ -56,6 +56,7 @@ class PoseEstimator {
   std::array<Sample, kHistory> history_{};
   std::size_t historySize_ = 0;
   std::size_t historyHead_ = 0;  ///< index of the newest sample
+  bool increasing_ = true;       ///< every sample's time above the one before (lets poseAt jump)
 };
 
 }  // namespace swarmplan
