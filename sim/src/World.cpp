@@ -497,24 +497,49 @@ void World::Impl::senseSonar(int i, double t) {
   });
   // The bins were rebuilt after this tick's integration and contacts, so their positions are
   // the rovers' current ones.
+  const double r2 = r * r;
   auto seeRover = [&](int j, const Vec2& other) {
     if (j == i) return;
     const Vec2 q = other - apex;
     const double d2 = q.squaredNorm();
     if (d2 > reach2) return;
+    // cross(cones[2].right, q) and cross(q, cones[0].left), as the wedge test computes them.
+    double wedgeRightCross = 0.0, wedgeLeftCross = 0.0;
     if (wedge) {
+      wedgeRightCross = cross(wedgeRight, q);
+      wedgeLeftCross = cross(q, wedgeLeft);
       // Beyond either outer ray's line by more than a body (plus a margin far above rounding):
       // the disc misses the union of the cones, so every cone would report kNoHit.
-      if (cross(wedgeRight, q) < -wedgePad || cross(q, wedgeLeft) < -wedgePad) return;
+      if (wedgeRightCross < -wedgePad || wedgeLeftCross < -wedgePad) return;
     } else if (conesFaceForward && q.dot(fwd) < -r) {
       // Behind the apex by more than a body: outside every cone (they span less than +-90 deg).
       return;
     }
     // No point of this disc is nearer than `lower`: skip cones that already see something nearer.
     const double lower = std::sqrt(d2) - r;
-    for (int k = 0; k < 3; ++k)
-      if (lower < best[k])
-        best[k] = std::min(best[k], detail::coneDiscDistance(cones[k], other, r));
+    for (int k = 0; k < 3; ++k) {
+      if (!(lower < best[k])) continue;
+      // detail::coneDiscDistance(cones[k], other, r), step by step with the values at hand
+      // (q, d2, sqrt(d2) - r and the wedge's crosses are its own expressions): bitwise it.
+      const detail::SonarCone& cone = cones[k];
+      double d;
+      if (d2 <= r2) {
+        d = 0.0;
+      } else if ((wedge && k == 2 ? wedgeRightCross : cross(cone.right, q)) >= 0.0 &&
+                 (wedge && k == 0 ? wedgeLeftCross : cross(q, cone.left)) >= 0.0) {
+        d = lower;
+      } else {
+        d = detail::kNoHit;
+        for (const Vec2* ray : {&cone.left, &cone.right}) {
+          const double tr = q.dot(*ray);
+          if (tr <= 0.0) continue;
+          const double perp2 = d2 - tr * tr;
+          if (perp2 > r2) continue;
+          d = std::min(d, tr - std::sqrt(r2 - perp2));
+        }
+      }
+      best[k] = std::min(best[k], d);
+    }
   };
   // Nearest cells first. The cells of the box that may hold a rover in range and in the wedge
   // are visited by their distance from the apex; once a cell is farther, less a body, than
