@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#if defined(__GLIBC__)
+#include <math.h>  // sincos
+#endif
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -32,7 +35,17 @@ constexpr int kStaticPasses = 4;
 // Spots tried on each side of a pushed cube's exit point before it may touch another cube.
 constexpr int kPushLanes = 8;
 
-Vec2 heading(double yaw) { return Vec2(std::cos(yaw), std::sin(yaw)); }
+/// (cos, sin) of yaw. glibc's sincos runs the code of its sin and cos, so one call gives
+/// bitwise their values (GCC merges such pairs itself where it sees both).
+Vec2 heading(double yaw) {
+#if defined(__GLIBC__)
+  double s, c;
+  ::sincos(yaw, &s, &c);
+  return Vec2(c, s);
+#else
+  return Vec2(std::cos(yaw), std::sin(yaw));
+#endif
+}
 /// A pose's frame with its cosine and sine computed once, for many points.
 struct RoverFrame {
   Vec2 origin;
