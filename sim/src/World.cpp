@@ -211,7 +211,7 @@ struct World::Impl {
   // Contact candidates: rovers by current position in cells of at least the candidate distance,
   // as per-cell lists (head per cell, next per rover), emptied again after each use.
   detail::UniformGrid contactGrid;
-  std::vector<int> contactHead, contactNext, contactCell;
+  std::vector<int> contactHead, contactNext, contactCell, contactColumn, contactRow;
   std::vector<std::pair<int, int>> contactFound;  ///< (bin cell, j) for one rover
   std::vector<Vec2> zoneTags;
   // Sonar geometry relative to the heading (cos, sin pairs), fixed for a run.
@@ -323,6 +323,8 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   contactHead.assign(static_cast<std::size_t>(contactGrid.cellCount()), -1);
   contactNext.assign(starts.size(), -1);
   contactCell.assign(starts.size(), 0);
+  contactColumn.assign(starts.size(), 0);
+  contactRow.assign(starts.size(), 0);
 
   truth.resize(static_cast<std::size_t>(n));
   sim.reserve(static_cast<std::size_t>(n));
@@ -458,7 +460,7 @@ void World::Impl::sense(double t) {
       if (f.captured.seconds + params.camera.latency > t + kTimeEps) break;
       rio.cameraFrame().captured = f.captured;
       rio.cameraFrame().tags.assign(f.tags.begin(), f.tags.end());
-      r.pendingHead = (r.pendingHead + 1) % r.pending.size();
+      if (++r.pendingHead == r.pending.size()) r.pendingHead = 0;
       --r.pendingCount;
     }
     rio.setGripper(r.gripper);
@@ -655,10 +657,13 @@ void World::Impl::senseSonar(int i, double t) {
 void World::Impl::captureFrame(int i, double t) {
   RoverSim& r = sim[i];
   if (r.pendingCount == r.pending.size()) {  // cannot happen with the ring's size; stay safe
-    r.pendingHead = (r.pendingHead + 1) % r.pending.size();
+    if (++r.pendingHead == r.pending.size()) r.pendingHead = 0;
     --r.pendingCount;
   }
-  CameraFrame& f = r.pending[(r.pendingHead + r.pendingCount) % r.pending.size()];
+  // The ring's slot after the last pending frame (head + count, wrapped once: count < size).
+  std::size_t slot = r.pendingHead + r.pendingCount;
+  if (slot >= r.pending.size()) slot -= r.pending.size();
+  CameraFrame& f = r.pending[slot];
   ++r.pendingCount;
   f.captured = SimTime{t};
   f.tags.clear();
@@ -908,8 +913,12 @@ void World::Impl::resolveContacts() {
   const double near2 = (reach + slack) * (reach + slack);
   const detail::UniformGrid& bins = roverBins.grid();
   for (int i = n - 1; i >= 0; --i) {  // each list in ascending index order
-    const int c = contactGrid.cellOf(truth[i].pose.position);
+    const Vec2& p = truth[i].pose.position;
+    const int cx = contactGrid.column(p.x()), cy = contactGrid.row(p.y());
+    const int c = contactGrid.index(cx, cy);
     contactCell[i] = c;
+    contactColumn[i] = cx;
+    contactRow[i] = cy;
     contactNext[i] = contactHead[c];
     contactHead[c] = i;
   }
@@ -920,7 +929,7 @@ void World::Impl::resolveContacts() {
     const int fc = contactCell[i];
     contactHead[fc] = contactNext[i];
     const Vec2 p = truth[i].pose.position;
-    const int fx = fc % fnx, fy = fc / fnx;
+    const int fx = contactColumn[i], fy = contactRow[i];
     const int x0 = std::max(0, fx - 1), x1 = std::min(fnx - 1, fx + 1);
     const int y0 = std::max(0, fy - 1), y1 = std::min(fny - 1, fy + 1);
     contactFound.clear();
