@@ -31,8 +31,13 @@ class StaticEdgeGrid {
   /// answered from p's cell alone (no edge registered in it or its eight neighbours).
   template <class F>
   void forEachNear(const Vec2& p, double h, F&& f) {
-    if (h <= 0.5 * grid_.cellSize() && !near_[static_cast<std::size_t>(grid_.cellOf(p))]) return;
+    if (noneNear(p, h)) return;
     forEach(p - Vec2(h, h), p + Vec2(h, h), f);
+  }
+  /// True when forEachNear(p, h, f) would surely call f for no edge (h up to half a cell; false
+  /// means "maybe").
+  [[nodiscard]] bool noneNear(const Vec2& p, double h) const {
+    return h <= 0.5 * grid_.cellSize() && !near_[static_cast<std::size_t>(grid_.cellOf(p))];
   }
 
   /// Calls f(const Edge&) once for every edge registered in a cell overlapping [lo, hi].

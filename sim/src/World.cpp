@@ -459,7 +459,8 @@ void World::Impl::sense(double t) {
       CameraFrame& f = r.pending[r.pendingHead];
       if (f.captured.seconds + params.camera.latency > t + kTimeEps) break;
       rio.cameraFrame().captured = f.captured;
-      rio.cameraFrame().tags.assign(f.tags.begin(), f.tags.end());
+      // A swap, not a copy: the slot is free now and the next capture into it clears it.
+      rio.cameraFrame().tags.swap(f.tags);
       if (++r.pendingHead == r.pending.size()) r.pendingHead = 0;
       --r.pendingCount;
     }
@@ -983,7 +984,9 @@ void World::Impl::resolveContacts() {
     if (!overlapped) break;  // the final wall and rock pass below is all that is left
     for (int i = 0; i < n; ++i) {
       bool wall = false, rock = false;
-      resolveStatic(truth[i].pose.position, wall, rock);
+      // Far from walls and rocks resolveStatic() finds nothing to do: skip the call.
+      if (!edges.noneNear(truth[i].pose.position, r))
+        resolveStatic(truth[i].pose.position, wall, rock);
       touchedWall[i] |= static_cast<std::uint8_t>(wall);
       touchedRock[i] |= static_cast<std::uint8_t>(rock);
     }
@@ -993,7 +996,7 @@ void World::Impl::resolveContacts() {
   for (int i = 0; i < n; ++i) {
     bool wall = false, rock = false;
     Vec2& p = truth[i].pose.position;
-    if (!resolveStatic(p, wall, rock)) p = sim[i].previous.position;
+    if (!edges.noneNear(p, r) && !resolveStatic(p, wall, rock)) p = sim[i].previous.position;
     contacts.wall += touchedWall[i] | static_cast<std::uint8_t>(wall);
     const long rockContact = touchedRock[i] | static_cast<std::uint8_t>(rock);
     contacts.rock += rockContact;
