@@ -49,9 +49,11 @@ class LinkedBins {
   template <class F>
   void forEach(const Vec2& lo, const Vec2& hi, F&& f) const {
     const CellRange r = grid_.cells(lo, hi);
-    for (int cy = r.y0; cy <= r.y1; ++cy)
+    for (int cy = r.y0; cy <= r.y1; ++cy) {
+      const int* row = head_.data() + grid_.index(0, cy);
       for (int cx = r.x0; cx <= r.x1; ++cx)
-        for (int i = head_[grid_.index(cx, cy)]; i >= 0; i = next_[i]) f(i);
+        for (int i = row[cx]; i >= 0; i = next_[i]) f(i);
+    }
   }
 
  private:

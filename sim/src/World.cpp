@@ -575,8 +575,10 @@ void World::Impl::senseSonar(int i, double t) {
   // computed once per column and per row. Each value is the same expression as per cell
   // (0.5 * (min + max) - apex, max(|c| - halfCell, 0)^2, the two products of each cross()), so
   // every test below gives bitwise what the per-cell geometry gives.
-  sonarCols.resize(static_cast<std::size_t>(std::max(0, cr.x1 - cr.x0 + 1)));
-  sonarRows.resize(static_cast<std::size_t>(std::max(0, cr.y1 - cr.y0 + 1)));
+  const std::size_t columns = static_cast<std::size_t>(std::max(0, cr.x1 - cr.x0 + 1));
+  const std::size_t rows = static_cast<std::size_t>(std::max(0, cr.y1 - cr.y0 + 1));
+  if (sonarCols.size() < columns) sonarCols.resize(columns);  // grown once, then reused
+  if (sonarRows.size() < rows) sonarRows.resize(rows);
   auto axisTerms = [&](double lo, double hi, double apexCoord, bool border,
                        double rightFactor, double leftFactor) {
     SonarAxis a;
@@ -602,8 +604,7 @@ void World::Impl::senseSonar(int i, double t) {
         axisTerms(box.min.y(), box.max.y(), apex.y(), cy <= 0 || cy >= grid.ny() - 1,
                   wedgeRight.x(), wedgeLeft.x());
   }
-  if (sonarCells.size() < sonarCols.size() * sonarRows.size())
-    sonarCells.resize(sonarCols.size() * sonarRows.size());
+  if (sonarCells.size() < columns * rows) sonarCells.resize(columns * rows);
   std::size_t cellCount = 0;
   for (int cy = cr.y0; cy <= cr.y1; ++cy) {
     const SonarAxis& row = sonarRows[static_cast<std::size_t>(cy - cr.y0)];
