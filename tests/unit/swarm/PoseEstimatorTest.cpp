@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/swarm/PoseEstimator.hpp"
@@ -109,4 +110,55 @@ TEST(PoseEstimator, HistoryAnswersWhereTheRoverWasAndFollowsReanchors) {
   EXPECT_NEAR(est.pose().position.y(), 2.0, 1e-12);
   EXPECT_NEAR(est.poseAt(SimTime{0.5}).position.y(), 2.0, 1e-12);
   EXPECT_NEAR(est.poseAt(SimTime{0.5}).position.x(), 0.5, 1e-12);
+}
+
+TEST(PoseEstimator, PoseAtInterpolatesItsLast64SamplesWhateverTheirSpacing) {
+  // Irregular update times (repeats included) over more updates than the history holds; the
+  // pose after each update is the sample for its time. poseAt() must give the linear
+  // interpolation between the two samples around the asked time, clamped to the oldest kept.
+  PoseEstimator est(LocalisationParams{}, Pose2{{0.0, 0.0}, 0.0});
+  OdometryReading odo;
+  ImuReading imu;
+  struct Sample {
+    double t;
+    Pose2 pose;
+  };
+  std::vector<Sample> samples{{0.0, est.pose()}};
+  const double steps[] = {0.1, 0.1, 0.05, 0.3, 0.0, 0.1, 0.2, 0.02, 0.1};
+  double t = 0.0;
+  for (int k = 0; k < 150; ++k) {
+    t += steps[k % 9];
+    // A turning path with changing speed, so that neighbouring samples are not on one line.
+    odo.pose.position += Vec2(0.05 * std::cos(0.3 * k), 0.05 * std::sin(0.3 * k)) * (1 + k % 4);
+    odo.pose.yaw = wrapAngle(odo.pose.yaw + 0.4);
+    odo.stamp = imu.stamp = SimTime{t};
+    imu.yaw = odo.pose.yaw;
+    est.update(SimTime{t}, odo, imu, std::nullopt);
+    if (samples.back().t == t) samples.back().pose = est.pose();
+    else samples.push_back({t, est.pose()});
+  }
+  const std::size_t keep = PoseEstimator::kHistory;
+  const std::vector<Sample> kept(samples.end() - static_cast<std::ptrdiff_t>(keep), samples.end());
+  auto expected = [&](double q) {
+    if (q >= kept.back().t) return kept.back().pose;
+    for (std::size_t k = kept.size() - 1; k-- > 0;) {
+      if (q < kept[k].t) continue;
+      const double f = (q - kept[k].t) / (kept[k + 1].t - kept[k].t);
+      Pose2 p;
+      p.position = kept[k].pose.position + f * (kept[k + 1].pose.position - kept[k].pose.position);
+      p.yaw = wrapAngle(kept[k].pose.yaw + f * wrapAngle(kept[k + 1].pose.yaw - kept[k].pose.yaw));
+      return p;
+    }
+    return kept.front().pose;
+  };
+  int checked = 0;
+  for (double q = kept.front().t - 0.5; q <= t + 0.5; q += 0.013) {
+    const Pose2 got = est.poseAt(SimTime{q});
+    const Pose2 want = expected(q);
+    ASSERT_NEAR(got.position.x(), want.position.x(), 1e-12) << "at t = " << q;
+    ASSERT_NEAR(got.position.y(), want.position.y(), 1e-12) << "at t = " << q;
+    ASSERT_NEAR(got.yaw, want.yaw, 1e-12) << "at t = " << q;
+    ++checked;
+  }
+  EXPECT_GT(checked, 500);
 }
