@@ -164,7 +164,7 @@ void thousand100m(benchmark::State& state, double simSeconds) {
 void BM_Thousand100m(benchmark::State& state) { thousand100m(state, 60.0); }
 BENCHMARK(BM_Thousand100m)->Unit(benchmark::kMillisecond)->Iterations(3);
 // The first 10 s alone (the densest crowd), short enough for callgrind's instruction counts:
-//   valgrind --tool=callgrind --toggle-collect='swarmplan::World::tick()'
+//   valgrind --tool=callgrind --toggle-collect='*World::runUntil*'
 //     ./build/bench/bench_world --benchmark_filter=BM_Thousand100mFirst10s (one line)
 void BM_Thousand100mFirst10s(benchmark::State& state) { thousand100m(state, 10.0); }
 BENCHMARK(BM_Thousand100mFirst10s)->Unit(benchmark::kMillisecond)->Iterations(1);
