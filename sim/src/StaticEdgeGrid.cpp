@@ -53,4 +53,18 @@ StaticEdgeGrid::StaticEdgeGrid(const Field& field, const UniformGrid& grid) : gr
     }
 }
 
+void StaticEdgeGrid::prepareReach(double h) {
+  // A box within h of p spans the cells of p's column and row give or take ceil(h / size),
+  // and one more for the rounding of the cell lookups.
+  const int reach = static_cast<int>(std::ceil(h / grid_.cellSize())) + 1;
+  const int nx = grid_.nx(), ny = grid_.ny();
+  within_.assign(static_cast<std::size_t>(grid_.cellCount()), 0);
+  for (int cy = 0; cy < ny; ++cy)
+    for (int cx = 0; cx < nx; ++cx) {
+      const CellRange around{std::max(0, cx - reach), std::max(0, cy - reach),
+                             std::min(nx - 1, cx + reach), std::min(ny - 1, cy + reach)};
+      within_[static_cast<std::size_t>(grid_.index(cx, cy))] = entriesIn(around) > 0 ? 1 : 0;
+    }
+}
+
 }  // namespace swarmplan::detail

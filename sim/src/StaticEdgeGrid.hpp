@@ -40,6 +40,14 @@ class StaticEdgeGrid {
     return h <= 0.5 * grid_.cellSize() && !near_[static_cast<std::size_t>(grid_.cellOf(p))];
   }
 
+  /// Prepares noneWithin() for boxes reaching up to h from their point (any h >= 0).
+  void prepareReach(double h);
+  /// True when no edge is registered in any cell of a box within the prepared reach of p
+  /// (forEach over such a box calls f for no edge); false means "maybe".
+  [[nodiscard]] bool noneWithin(const Vec2& p) const {
+    return !within_.empty() && !within_[static_cast<std::size_t>(grid_.cellOf(p))];
+  }
+
   /// Calls f(const Edge&) once for every edge registered in a cell overlapping [lo, hi].
   template <class F>
   void forEach(const Vec2& lo, const Vec2& hi, F&& f) {
@@ -75,6 +83,7 @@ class StaticEdgeGrid {
 
   std::vector<int> summed_;  ///< (nx + 1) x (ny + 1): entries in the cells below and left
   std::vector<std::uint8_t> near_;  ///< per cell: entries in the 3 x 3 cells around it
+  std::vector<std::uint8_t> within_;  ///< per cell: entries within the prepared reach
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;
 };

@@ -313,6 +313,8 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     sonarArcPad = sp.maxRange * (1.0 - std::cos(0.5 * step));
   }
   edges = detail::StaticEdgeGrid(field, staticGrid);
+  // The sonar's box reaches maxRange plus its pad from the apex (senseSonar).
+  edges.prepareReach(params.sonar.maxRange + sonarArcPad + params.body.contactRadius + 1e-3);
   roverBins = detail::PointBins(
       detail::UniformGrid(box, std::max(2.0, 4.0 * params.body.contactRadius)));
   cubeBins = detail::LinkedBins(staticGrid, static_cast<int>(cubePositions.size()));
@@ -508,9 +510,12 @@ void World::Impl::senseSonar(int i, double t) {
   const double wedgePad = r + 1e-6;
 
   double best[3] = {detail::kNoHit, detail::kNoHit, detail::kNoHit};
-  edges.forEach(lo, hi, [&](const detail::Edge& e) {
-    for (int k = 0; k < 3; ++k) best[k] = std::min(best[k], detail::coneSegmentDistance(cones[k], e.a, e.b));
-  });
+  if (!edges.noneWithin(apex)) {  // far from walls and rocks: nothing to query
+    edges.forEach(lo, hi, [&](const detail::Edge& e) {
+      for (int k = 0; k < 3; ++k)
+        best[k] = std::min(best[k], detail::coneSegmentDistance(cones[k], e.a, e.b));
+    });
+  }
   // The bins were rebuilt after this tick's integration and contacts, so their positions are
   // the rovers' current ones.
   const double r2 = r * r;
