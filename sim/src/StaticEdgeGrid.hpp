@@ -37,7 +37,8 @@ class StaticEdgeGrid {
   /// True when forEachNear(p, h, f) would surely call f for no edge (h up to half a cell; false
   /// means "maybe").
   [[nodiscard]] bool noneNear(const Vec2& p, double h) const {
-    return h <= 0.5 * grid_.cellSize() && !near_[static_cast<std::size_t>(grid_.cellOf(p))];
+    return h <= 0.5 * grid_.cellSize() && !near_.empty() &&
+           !near_[static_cast<std::size_t>(grid_.cellOf(p))];
   }
 
   /// Prepares noneWithin() for boxes reaching up to h from their point (any h >= 0).
