@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#if defined(__GLIBC__)
+#include <math.h>  // sincos
+#endif
 #include <limits>
 #include <sstream>
 #include <utility>
@@ -32,7 +35,17 @@ constexpr int kStaticPasses = 4;
 // Spots tried on each side of a pushed cube's exit point before it may touch another cube.
 constexpr int kPushLanes = 8;
 
-Vec2 heading(double yaw) { return Vec2(std::cos(yaw), std::sin(yaw)); }
+/// (cos, sin) of yaw. glibc's sincos runs the code of its sin and cos, so one call gives
+/// bitwise their values (GCC merges such pairs itself where it sees both).
+Vec2 heading(double yaw) {
+#if defined(__GLIBC__)
+  double s, c;
+  ::sincos(yaw, &s, &c);
+  return Vec2(c, s);
+#else
+  return Vec2(std::cos(yaw), std::sin(yaw));
+#endif
+}
 /// A pose's frame with its cosine and sine computed once, for many points.
 struct RoverFrame {
   Vec2 origin;
@@ -50,6 +63,9 @@ struct RoverFrame {
 /// wrapAngle() with its common case inline: for radians + pi in [0, 2 pi) the fmod is exact
 /// (returns its argument), so this is bitwise the same value without the call.
 inline double wrapYaw(double radians) {
+  // |radians| <= 3 puts radians + pi in [0.14, 6.15], inside that case and away from its
+  // -pi corner, with one test.
+  if (std::abs(radians) <= 3.0) return (radians + kPi) - kPi;
   const double shifted = radians + kPi;
   if (shifted >= 0.0 && shifted < 2.0 * kPi) {
     const double a = shifted - kPi;
@@ -192,6 +208,11 @@ struct World::Impl {
   detail::StaticEdgeGrid edges;
   detail::PointBins roverBins;
   detail::LinkedBins cubeBins;
+  // Contact candidates: rovers by current position in cells of at least the candidate distance,
+  // as per-cell lists (head per cell, next per rover), emptied again after each use.
+  detail::UniformGrid contactGrid;
+  std::vector<int> contactHead, contactNext, contactCell, contactColumn, contactRow;
+  std::vector<std::pair<int, int>> contactFound;  ///< (bin cell, j) for one rover
   std::vector<Vec2> zoneTags;
   // Sonar geometry relative to the heading (cos, sin pairs), fixed for a run.
   double sonarDirs[3][4] = {};  ///< per cone: left ray (cos, sin), right ray (cos, sin)
@@ -199,6 +220,8 @@ struct World::Impl {
   double sonarArcPad = 0.0;     ///< sagitta between arc samples
   double sonarAims[3][2] = {};  ///< per cone: aim (cos, sin)
   double cameraTanHalfFov = 0.0;
+  double cameraZoneReach = 0.0;  ///< a frame may see a zone tag only this near the zone's centre
+  detail::GpsDrift::Step gpsStep;  ///< the drift's factors over one GPS period
 
   long ticks = 0;
   int collected = 0;
@@ -214,6 +237,15 @@ struct World::Impl {
     int cx, cy;
   };
   std::vector<SonarCell> sonarCells;
+  /// Per column (x) or row (y) of a sonar query: the terms of its cells' tests.
+  struct SonarAxis {
+    double centre;  ///< cell centre minus the apex along this axis
+    double square;  ///< max(|centre| - halfCell, 0)^2
+    double right;   ///< this axis's product in cross(wedgeRight, centre)
+    double left;    ///< this axis's product in cross(centre, wedgeLeft)
+    bool border;    ///< a border column or row of the grid
+  };
+  std::vector<SonarAxis> sonarCols, sonarRows;
   std::vector<CameraCapture> captures;  ///< this tick's camera footprints
 
   Impl(Field f, const WorldParams& p, std::vector<Pose2> starts, std::vector<Vec2> cubePositions,
@@ -262,6 +294,10 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     const SonarParams& sp = params.sonar;
     const double aims[3] = {sp.sideAngle, 0.0, -sp.sideAngle};
     cameraTanHalfFov = std::tan(0.5 * params.camera.horizontalFov);
+    cameraZoneReach = params.camera.farRange * std::sqrt(1.0 + cameraTanHalfFov * cameraTanHalfFov) +
+                      0.75 * field.zone().side;
+    gpsStep = detail::GpsDrift::step(Schedule(params.gps.rate).period, params.gps.driftSigma,
+                                     params.gps.driftTau);
     for (int k = 0; k < 3; ++k) {
       sonarAims[k][0] = std::cos(aims[k]);
       sonarAims[k][1] = std::sin(aims[k]);
@@ -277,9 +313,20 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     sonarArcPad = sp.maxRange * (1.0 - std::cos(0.5 * step));
   }
   edges = detail::StaticEdgeGrid(field, staticGrid);
+  // The sonar's box reaches maxRange plus its pad from the apex (senseSonar).
+  edges.prepareReach(params.sonar.maxRange + sonarArcPad + params.body.contactRadius + 1e-3);
   roverBins = detail::PointBins(
       detail::UniformGrid(box, std::max(2.0, 4.0 * params.body.contactRadius)));
   cubeBins = detail::LinkedBins(staticGrid, static_cast<int>(cubePositions.size()));
+  // 1 % above the candidate distance of resolveContacts (2.5 contact radii) absorbs rounding;
+  // coarser in a huge field so that the grid stays within about a million cells.
+  contactGrid = detail::UniformGrid(
+      box, std::max(2.5 * params.body.contactRadius * 1.01, box.size().maxCoeff() / 1024.0));
+  contactHead.assign(static_cast<std::size_t>(contactGrid.cellCount()), -1);
+  contactNext.assign(starts.size(), -1);
+  contactCell.assign(starts.size(), 0);
+  contactColumn.assign(starts.size(), 0);
+  contactRow.assign(starts.size(), 0);
 
   truth.resize(static_cast<std::size_t>(n));
   sim.reserve(static_cast<std::size_t>(n));
@@ -401,8 +448,7 @@ void World::Impl::sense(double t) {
       imu.stamp = SimTime{t};
     }
     if (r.gps.due(t)) {
-      if (t > 0.0) r.gpsDrift.advance(r.sensorRng, r.gps.period, params.gps.driftSigma,
-                                      params.gps.driftTau);
+      if (t > 0.0) r.gpsDrift.advance(r.sensorRng, gpsStep);
       const double s = params.gps.noiseSigma;
       const Vec2 noise = s > 0.0 ? Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s))
                                  : Vec2(0.0, 0.0);
@@ -415,8 +461,9 @@ void World::Impl::sense(double t) {
       CameraFrame& f = r.pending[r.pendingHead];
       if (f.captured.seconds + params.camera.latency > t + kTimeEps) break;
       rio.cameraFrame().captured = f.captured;
-      rio.cameraFrame().tags.assign(f.tags.begin(), f.tags.end());
-      r.pendingHead = (r.pendingHead + 1) % r.pending.size();
+      // A swap, not a copy: the slot is free now and the next capture into it clears it.
+      rio.cameraFrame().tags.swap(f.tags);
+      if (++r.pendingHead == r.pending.size()) r.pendingHead = 0;
       --r.pendingCount;
     }
     rio.setGripper(r.gripper);
@@ -463,29 +510,57 @@ void World::Impl::senseSonar(int i, double t) {
   const double wedgePad = r + 1e-6;
 
   double best[3] = {detail::kNoHit, detail::kNoHit, detail::kNoHit};
-  edges.forEach(lo, hi, [&](const detail::Edge& e) {
-    for (int k = 0; k < 3; ++k) best[k] = std::min(best[k], detail::coneSegmentDistance(cones[k], e.a, e.b));
-  });
+  if (!edges.noneWithin(apex)) {  // far from walls and rocks: nothing to query
+    edges.forEach(lo, hi, [&](const detail::Edge& e) {
+      for (int k = 0; k < 3; ++k)
+        best[k] = std::min(best[k], detail::coneSegmentDistance(cones[k], e.a, e.b));
+    });
+  }
   // The bins were rebuilt after this tick's integration and contacts, so their positions are
   // the rovers' current ones.
+  const double r2 = r * r;
   auto seeRover = [&](int j, const Vec2& other) {
     if (j == i) return;
     const Vec2 q = other - apex;
     const double d2 = q.squaredNorm();
     if (d2 > reach2) return;
+    // cross(cones[2].right, q) and cross(q, cones[0].left), as the wedge test computes them.
+    double wedgeRightCross = 0.0, wedgeLeftCross = 0.0;
     if (wedge) {
+      wedgeRightCross = cross(wedgeRight, q);
+      wedgeLeftCross = cross(q, wedgeLeft);
       // Beyond either outer ray's line by more than a body (plus a margin far above rounding):
       // the disc misses the union of the cones, so every cone would report kNoHit.
-      if (cross(wedgeRight, q) < -wedgePad || cross(q, wedgeLeft) < -wedgePad) return;
+      if (wedgeRightCross < -wedgePad || wedgeLeftCross < -wedgePad) return;
     } else if (conesFaceForward && q.dot(fwd) < -r) {
       // Behind the apex by more than a body: outside every cone (they span less than +-90 deg).
       return;
     }
     // No point of this disc is nearer than `lower`: skip cones that already see something nearer.
     const double lower = std::sqrt(d2) - r;
-    for (int k = 0; k < 3; ++k)
-      if (lower < best[k])
-        best[k] = std::min(best[k], detail::coneDiscDistance(cones[k], other, r));
+    for (int k = 0; k < 3; ++k) {
+      if (!(lower < best[k])) continue;
+      // detail::coneDiscDistance(cones[k], other, r), step by step with the values at hand
+      // (q, d2, sqrt(d2) - r and the wedge's crosses are its own expressions): bitwise it.
+      const detail::SonarCone& cone = cones[k];
+      double d;
+      if (d2 <= r2) {
+        d = 0.0;
+      } else if ((wedge && k == 2 ? wedgeRightCross : cross(cone.right, q)) >= 0.0 &&
+                 (wedge && k == 0 ? wedgeLeftCross : cross(q, cone.left)) >= 0.0) {
+        d = lower;
+      } else {
+        d = detail::kNoHit;
+        for (const Vec2* ray : {&cone.left, &cone.right}) {
+          const double tr = q.dot(*ray);
+          if (tr <= 0.0) continue;
+          const double perp2 = d2 - tr * tr;
+          if (perp2 > r2) continue;
+          d = std::min(d, tr - std::sqrt(r2 - perp2));
+        }
+      }
+      best[k] = std::min(best[k], d);
+    }
   };
   // Nearest cells first. The cells of the box that may hold a rover in range and in the wedge
   // are visited by their distance from the apex; once a cell is farther, less a body, than
@@ -500,27 +575,75 @@ void World::Impl::senseSonar(int i, double t) {
   const double wedgeSlack = -(wedgePad + kCellEps);
   const double rightSpan = (std::abs(wedgeRight.x()) + std::abs(wedgeRight.y())) * halfCell;
   const double leftSpan = (std::abs(wedgeLeft.x()) + std::abs(wedgeLeft.y())) * halfCell;
-  sonarCells.clear();
-  for (int cy = cr.y0; cy <= cr.y1; ++cy)
+  // The cell tests are separable: a cell's centre offset from the apex, its distance terms and
+  // the products of the wedge tests depend on its column or on its row alone, so they are
+  // computed once per column and per row. Each value is the same expression as per cell
+  // (0.5 * (min + max) - apex, max(|c| - halfCell, 0)^2, the two products of each cross()), so
+  // every test below gives bitwise what the per-cell geometry gives.
+  const std::size_t columns = static_cast<std::size_t>(std::max(0, cr.x1 - cr.x0 + 1));
+  const std::size_t rows = static_cast<std::size_t>(std::max(0, cr.y1 - cr.y0 + 1));
+  if (sonarCols.size() < columns) sonarCols.resize(columns);  // grown once, then reused
+  if (sonarRows.size() < rows) sonarRows.resize(rows);
+  auto axisTerms = [&](double lo, double hi, double apexCoord, bool border,
+                       double rightFactor, double leftFactor) {
+    SonarAxis a;
+    a.border = border;
+    a.centre = 0.5 * (lo + hi) - apexCoord;
+    const double m = std::max(std::abs(a.centre) - halfCell, 0.0);
+    a.square = m * m;
+    a.right = rightFactor * a.centre;
+    a.left = leftFactor * a.centre;
+    return a;
+  };
+  for (int cx = cr.x0; cx <= cr.x1; ++cx) {
+    const Box2 box = grid.cellBox(cx, cr.y0);
+    // cross(wedgeRight, c) = wedgeRight.x * c.y - [wedgeRight.y * c.x];
+    // cross(c, wedgeLeft) = [c.x * wedgeLeft.y] - c.y * wedgeLeft.x.
+    sonarCols[static_cast<std::size_t>(cx - cr.x0)] =
+        axisTerms(box.min.x(), box.max.x(), apex.x(), cx <= 0 || cx >= grid.nx() - 1,
+                  wedgeRight.y(), wedgeLeft.y());
+  }
+  for (int cy = cr.y0; cy <= cr.y1; ++cy) {
+    const Box2 box = grid.cellBox(cr.x0, cy);
+    sonarRows[static_cast<std::size_t>(cy - cr.y0)] =
+        axisTerms(box.min.y(), box.max.y(), apex.y(), cy <= 0 || cy >= grid.ny() - 1,
+                  wedgeRight.x(), wedgeLeft.x());
+  }
+  if (sonarCells.size() < columns * rows) sonarCells.resize(columns * rows);
+  std::size_t cellCount = 0;
+  for (int cy = cr.y0; cy <= cr.y1; ++cy) {
+    const SonarAxis& row = sonarRows[static_cast<std::size_t>(cy - cr.y0)];
     for (int cx = cr.x0; cx <= cr.x1; ++cx) {
+      const SonarAxis& col = sonarCols[static_cast<std::size_t>(cx - cr.x0)];
       double dist = 0.0;
       // Border cells also hold the points clamped in from outside the grid's box: always
       // scanned, first. (Rover centres stay in the field, inside the box; this is a guard.)
-      if (cx > 0 && cy > 0 && cx < grid.nx() - 1 && cy < grid.ny() - 1) {
-        const Box2 box = grid.cellBox(cx, cy);
-        const Vec2 centre = 0.5 * (box.min + box.max) - apex;
-        dist = (centre.cwiseAbs() - Vec2(halfCell, halfCell)).cwiseMax(0.0).norm();
+      if (!row.border && !col.border) {
+        dist = std::sqrt(col.square + row.square);
         if (dist > reach + kCellEps) continue;
         // The most any point of the cell can score on either wedge test (both are linear).
-        if (wedge && (cross(wedgeRight, centre) + rightSpan < wedgeSlack ||
-                      cross(centre, wedgeLeft) + leftSpan < wedgeSlack))
+        if (wedge && ((row.right - col.right) + rightSpan < wedgeSlack ||
+                      (col.left - row.left) + leftSpan < wedgeSlack))
           continue;
       }
-      sonarCells.push_back({dist, cx, cy});
+      sonarCells[cellCount++] = {dist, cx, cy};
     }
-  std::sort(sonarCells.begin(), sonarCells.end(),
-            [](const SonarCell& a, const SonarCell& b) { return a.dist < b.dist; });
-  for (const SonarCell& cell : sonarCells) {
+  }
+  // By distance. Up to 16 cells std::sort is a plain insertion sort, which is stable: this is
+  // the same (stable) order without the call; beyond, std::sort itself.
+  if (cellCount <= 16) {
+    for (std::size_t k = 1; k < cellCount; ++k) {
+      const SonarCell cell = sonarCells[k];
+      std::size_t at = k;
+      for (; at > 0 && cell.dist < sonarCells[at - 1].dist; --at) sonarCells[at] = sonarCells[at - 1];
+      sonarCells[at] = cell;
+    }
+  } else {
+    std::sort(sonarCells.begin(), sonarCells.begin() + static_cast<std::ptrdiff_t>(cellCount),
+              [](const SonarCell& a, const SonarCell& b) { return a.dist < b.dist; });
+  }
+  for (std::size_t k = 0; k < cellCount; ++k) {
+    const SonarCell& cell = sonarCells[k];
     const double bound = std::min(std::max({best[0], best[1], best[2]}), sp.maxRange);
     if (cell.dist - r > bound + kCellEps) break;
     roverBins.forEachInCell(cell.cx, cell.cy, seeRover);
@@ -541,10 +664,13 @@ void World::Impl::senseSonar(int i, double t) {
 void World::Impl::captureFrame(int i, double t) {
   RoverSim& r = sim[i];
   if (r.pendingCount == r.pending.size()) {  // cannot happen with the ring's size; stay safe
-    r.pendingHead = (r.pendingHead + 1) % r.pending.size();
+    if (++r.pendingHead == r.pending.size()) r.pendingHead = 0;
     --r.pendingCount;
   }
-  CameraFrame& f = r.pending[(r.pendingHead + r.pendingCount) % r.pending.size()];
+  // The ring's slot after the last pending frame (head + count, wrapped once: count < size).
+  std::size_t slot = r.pendingHead + r.pendingCount;
+  if (slot >= r.pending.size()) slot -= r.pending.size();
+  CameraFrame& f = r.pending[slot];
   ++r.pendingCount;
   f.captured = SimTime{t};
   f.tags.clear();
@@ -573,7 +699,7 @@ void World::Impl::captureFrame(int i, double t) {
   });
   // Zone tags: skip the loop unless the footprint can reach the zone.
   const CollectionZone& zone = field.zone();
-  const double reach = cp.farRange * std::sqrt(1.0 + tanHalf * tanHalf) + 0.75 * zone.side;
+  const double reach = cameraZoneReach;
   if ((pose.position - zone.centre).squaredNorm() <= reach * reach) {
     for (const Vec2& tag : zoneTags) {
       const Vec2 rel = frame.toLocal(tag);
@@ -724,7 +850,7 @@ void World::Impl::integrate(double dt) {
 
 bool World::Impl::clearOfStatic(const Vec2& p, double radius) {
   bool clear = true;
-  edges.forEach(p - Vec2(radius, radius), p + Vec2(radius, radius), [&](const detail::Edge& e) {
+  edges.forEachNear(p, radius, [&](const detail::Edge& e) {
     if (clear && distanceToSegment(p, e.a, e.b) < radius) clear = false;
   });
   return clear;
@@ -748,7 +874,7 @@ bool World::Impl::resolveStatic(Vec2& p, bool& wall, bool& rock) {
     bool moved = false;
     bool inside = true;  // computed lazily: only when an edge is too close
     bool insideKnown = false;
-    edges.forEach(p - Vec2(r, r), p + Vec2(r, r), [&](const detail::Edge& e) {
+    edges.forEachNear(p, r, [&](const detail::Edge& e) {
       const Vec2 c = closestPointOnSegment(p, e.a, e.b);
       const Vec2 v = p - c;
       const double d = v.norm();
@@ -785,14 +911,49 @@ void World::Impl::resolveContacts() {
   // Pairs up to half a radius apart are candidates too: pushes inside a crowd close gaps.
   const double slack = 0.5 * r;
   const double pad = reach + 2.0 * maxMove + slack;
+  // The pairs are those of a scan of the bins of the tick's start over the padded box around
+  // each rover: for rover i, every j > i binned in a cell of that box and nearer than
+  // reach + slack, in the scan's order (bin cell index, then j). They are found here from a
+  // finer grid of the current positions (cells of at least reach + slack, so every such j is
+  // in the 3 x 3 cells around i), kept only if they pass the scan's own tests (its box, its
+  // distance test, the same expressions) and put in the scan's order: the same list, cheaper.
+  const double near2 = (reach + slack) * (reach + slack);
+  const detail::UniformGrid& bins = roverBins.grid();
+  for (int i = n - 1; i >= 0; --i) {  // each list in ascending index order
+    const Vec2& p = truth[i].pose.position;
+    const int cx = contactGrid.column(p.x()), cy = contactGrid.row(p.y());
+    const int c = contactGrid.index(cx, cy);
+    contactCell[i] = c;
+    contactColumn[i] = cx;
+    contactRow[i] = cy;
+    contactNext[i] = contactHead[c];
+    contactHead[c] = i;
+  }
   pairs.clear();
+  const int fnx = contactGrid.nx(), fny = contactGrid.ny();
   for (int i = 0; i < n; ++i) {
+    // Rovers leave the lists in index order, so i heads its list and the lists hold only j > i.
+    const int fc = contactCell[i];
+    contactHead[fc] = contactNext[i];
     const Vec2 p = truth[i].pose.position;
-    roverBins.forEach(p - Vec2(pad, pad), p + Vec2(pad, pad), [&](int j) {
-      if (j <= i) return;
-      if ((truth[j].pose.position - p).squaredNorm() < (reach + slack) * (reach + slack))
-        pairs.emplace_back(i, j);
-    });
+    const int fx = contactColumn[i], fy = contactRow[i];
+    const int x0 = std::max(0, fx - 1), x1 = std::min(fnx - 1, fx + 1);
+    const int y0 = std::max(0, fy - 1), y1 = std::min(fny - 1, fy + 1);
+    contactFound.clear();
+    for (int y = y0; y <= y1; ++y) {
+      const int* row = contactHead.data() + contactGrid.index(0, y);
+      for (int x = x0; x <= x1; ++x)
+        for (int j = row[x]; j >= 0; j = contactNext[j])
+          if ((truth[j].pose.position - p).squaredNorm() < near2)
+            contactFound.emplace_back(roverBins.cellOfItem(j), j);
+    }
+    if (contactFound.empty()) continue;
+    const detail::CellRange box = bins.cells(p - Vec2(pad, pad), p + Vec2(pad, pad));
+    std::sort(contactFound.begin(), contactFound.end());
+    for (const auto& [cell, j] : contactFound) {
+      const int cx = cell % bins.nx(), cy = cell / bins.nx();
+      if (cx >= box.x0 && cx <= box.x1 && cy >= box.y0 && cy <= box.y1) pairs.emplace_back(i, j);
+    }
   }
   std::fill(touchedWall.begin(), touchedWall.end(), 0);
   std::fill(touchedRock.begin(), touchedRock.end(), 0);
@@ -829,7 +990,9 @@ void World::Impl::resolveContacts() {
     if (!overlapped) break;  // the final wall and rock pass below is all that is left
     for (int i = 0; i < n; ++i) {
       bool wall = false, rock = false;
-      resolveStatic(truth[i].pose.position, wall, rock);
+      // Far from walls and rocks resolveStatic() finds nothing to do: skip the call.
+      if (!edges.noneNear(truth[i].pose.position, r))
+        resolveStatic(truth[i].pose.position, wall, rock);
       touchedWall[i] |= static_cast<std::uint8_t>(wall);
       touchedRock[i] |= static_cast<std::uint8_t>(rock);
     }
@@ -839,7 +1002,7 @@ void World::Impl::resolveContacts() {
   for (int i = 0; i < n; ++i) {
     bool wall = false, rock = false;
     Vec2& p = truth[i].pose.position;
-    if (!resolveStatic(p, wall, rock)) p = sim[i].previous.position;
+    if (!edges.noneNear(p, r) && !resolveStatic(p, wall, rock)) p = sim[i].previous.position;
     contacts.wall += touchedWall[i] | static_cast<std::uint8_t>(wall);
     const long rockContact = touchedRock[i] | static_cast<std::uint8_t>(rock);
     contacts.rock += rockContact;

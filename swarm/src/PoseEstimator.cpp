@@ -1,12 +1,37 @@
 #include "swarmplan/swarm/PoseEstimator.hpp"
 
 #include <cmath>
+#if defined(__GLIBC__)
+#include <math.h>  // sincos
+#endif
 
 namespace swarmplan {
 
 namespace {
+/// wrapAngle() with its common case inline: for radians + pi in [0, 2 pi) the fmod is exact
+/// (returns its argument), so this is bitwise the same value without the call (as the World's
+/// wrapYaw). Everything else, NaN and infinities included, goes to wrapAngle().
+inline double wrap(double radians) {
+  // |radians| <= 3 puts radians + pi in [0.14, 6.15], inside that case and away from its
+  // -pi corner, with one test.
+  if (std::abs(radians) <= 3.0) return (radians + kPi) - kPi;
+  const double shifted = radians + kPi;
+  if (shifted >= 0.0 && shifted < 2.0 * kPi) {
+    const double a = shifted - kPi;
+    return a == -kPi ? kPi : a;
+  }
+  return wrapAngle(radians);
+}
 Vec2 rotate(const Vec2& v, double yaw) {
-  const double c = std::cos(yaw), s = std::sin(yaw);
+  double c, s;
+#if defined(__GLIBC__)
+  // One call for both: glibc's sincos runs the code of its sin and cos, so the values are
+  // bitwise theirs (GCC already merges the pair where it can see it; this says so everywhere).
+  ::sincos(yaw, &s, &c);
+#else
+  c = std::cos(yaw);
+  s = std::sin(yaw);
+#endif
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 }  // namespace
@@ -21,6 +46,7 @@ void PoseEstimator::record(double t) {
     history_[historyHead_].pose = pose_;
     return;
   }
+  if (historySize_ > 0 && !(t > history_[historyHead_].t)) increasing_ = false;
   historyHead_ = (historyHead_ + 1) % kHistory;
   history_[historyHead_] = {t, pose_};
   if (historySize_ < kHistory) ++historySize_;
@@ -31,19 +57,19 @@ void PoseEstimator::update(SimTime now, const OdometryReading& odometry, const I
   const double oldYaw = pose_.yaw;
   if (haveOdometry_) {
     // Body-frame increment of the odometry, replayed along the estimated heading.
-    const double dYawOdo = wrapAngle(odometry.pose.yaw - lastOdometry_.yaw);
+    const double dYawOdo = wrap(odometry.pose.yaw - lastOdometry_.yaw);
     const Vec2 body = rotate(odometry.pose.position - lastOdometry_.position,
                              -(lastOdometry_.yaw + 0.5 * dYawOdo));
-    pose_.yaw = wrapAngle(pose_.yaw + dYawOdo);
+    pose_.yaw = wrap(pose_.yaw + dYawOdo);
     if (imu.stamp.seconds > lastImuStamp_) {
       lastImuStamp_ = imu.stamp.seconds;
-      pose_.yaw = wrapAngle(pose_.yaw + params_.imuWeight * wrapAngle(imu.yaw - pose_.yaw));
+      pose_.yaw = wrap(pose_.yaw + params_.imuWeight * wrap(imu.yaw - pose_.yaw));
     }
-    const double midYaw = oldYaw + 0.5 * wrapAngle(pose_.yaw - oldYaw);
+    const double midYaw = oldYaw + 0.5 * wrap(pose_.yaw - oldYaw);
     pose_.position += rotate(body, midYaw);
   } else if (imu.stamp.seconds > lastImuStamp_) {
     lastImuStamp_ = imu.stamp.seconds;
-    pose_.yaw = wrapAngle(pose_.yaw + params_.imuWeight * wrapAngle(imu.yaw - pose_.yaw));
+    pose_.yaw = wrap(pose_.yaw + params_.imuWeight * wrap(imu.yaw - pose_.yaw));
   }
   haveOdometry_ = true;
   lastOdometry_ = odometry.pose;
@@ -69,22 +95,37 @@ void PoseEstimator::update(SimTime now, const OdometryReading& odometry, const I
 
 Pose2 PoseEstimator::poseAt(SimTime t) const {
   const double ts = t.seconds;
-  std::size_t newer = historyHead_;
-  if (ts >= history_[newer].t) return history_[newer].pose;
-  for (std::size_t k = 1; k < historySize_; ++k) {
-    const std::size_t older = (historyHead_ + kHistory - k) % kHistory;
-    const Sample& a = history_[older];
-    if (ts >= a.t) {
-      const Sample& b = history_[newer];
-      const double f = (ts - a.t) / (b.t - a.t);
-      Pose2 p;
-      p.position = a.pose.position + f * (b.pose.position - a.pose.position);
-      p.yaw = wrapAngle(a.pose.yaw + f * wrapAngle(b.pose.yaw - a.pose.yaw));
-      return p;
+  const std::size_t head = historyHead_;
+  if (ts >= history_[head].t) return history_[head].pose;
+  // The sample k steps before the newest.
+  auto back = [&](std::size_t k) -> const Sample& {
+    return history_[(head + kHistory - k) % kHistory];
+  };
+  // The answer is the first k >= 1, scanning back from the newest, whose sample is at or
+  // before ts (then interpolated towards the sample after it), or the oldest sample if none.
+  std::size_t k = 1;
+  if (increasing_ && historySize_ > 2) {
+    // The times increase strictly, so "at or before ts" holds from the answer on and not
+    // before it: start from where evenly spaced samples would put it and step to it.
+    const double guess = (history_[head].t - ts) / (history_[head].t - back(1).t);
+    if (guess >= 1.0 && guess < static_cast<double>(historySize_ - 1))
+      k = static_cast<std::size_t>(guess);
+    if (ts >= back(k).t) {
+      while (k > 1 && ts >= back(k - 1).t) --k;
+    } else {
+      while (k < historySize_ - 1 && !(ts >= back(k).t)) ++k;
     }
-    newer = older;
+  } else {
+    while (k < historySize_ && !(ts >= back(k).t)) ++k;
   }
-  return history_[newer].pose;
+  if (k >= historySize_ || !(ts >= back(k).t)) return back(historySize_ - 1).pose;
+  const Sample& a = back(k);
+  const Sample& b = back(k - 1);
+  const double f = (ts - a.t) / (b.t - a.t);
+  Pose2 p;
+  p.position = a.pose.position + f * (b.pose.position - a.pose.position);
+  p.yaw = wrap(a.pose.yaw + f * wrap(b.pose.yaw - a.pose.yaw));
+  return p;
 }
 
 }  // namespace swarmplan
