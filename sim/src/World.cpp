@@ -60,19 +60,6 @@ struct RoverFrame {
     return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
   }
 };
-/// wrapAngle() with its common case inline: for radians + pi in [0, 2 pi) the fmod is exact
-/// (returns its argument), so this is bitwise the same value without the call.
-inline double wrapYaw(double radians) {
-  // |radians| <= 3 puts radians + pi in [0.14, 6.15], inside that case and away from its
-  // -pi corner, with one test.
-  if (std::abs(radians) <= 3.0) return (radians + kPi) - kPi;
-  const double shifted = radians + kPi;
-  if (shifted >= 0.0 && shifted < 2.0 * kPi) {
-    const double a = shifted - kPi;
-    return a == -kPi ? kPi : a;
-  }
-  return wrapAngle(radians);
-}
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -440,7 +427,7 @@ void World::Impl::sense(double t) {
       // The bias starts at 0 on the first reading and walks between readings.
       if (t > 0.0) r.imuBias.advance(r.sensorRng, r.imu.period, params.imu.yawDriftRate);
       ImuReading& imu = rio.imuReading();
-      imu.yaw = wrapYaw(rt.pose.yaw + r.imuBias.value +
+      imu.yaw = wrapAngleFast(rt.pose.yaw + r.imuBias.value +
                         (params.imu.yawNoiseSigma > 0.0
                              ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma)
                              : 0.0));
@@ -832,7 +819,7 @@ void World::Impl::integrate(double dt) {
     // The exact arc of constant (v, w) over the tick.
     const double yaw0 = rt.pose.yaw;
     const double yaw1 = yaw0 + w * dt;
-    const double wrapped = wrapYaw(yaw1);
+    const double wrapped = wrapAngleFast(yaw1);
     if (std::abs(w) > 1e-9) {
       const double radius = v / w;
       const Vec2 h1 = heading(yaw1);
@@ -1102,7 +1089,7 @@ void World::Impl::updateOdometryAndCarried() {
     // The motion that happened, in the frame of the rover at the tick's start, with
     // multiplicative slip noise; odometry integrates it from the true start pose.
     const Vec2 local = RoverFrame(r.previous.position, prevFwd[i]).toLocal(rt.pose.position);
-    const double turn = wrapYaw(rt.pose.yaw - r.previous.yaw);
+    const double turn = wrapAngleFast(rt.pose.yaw - r.previous.yaw);
     rt.distance += local.norm();
     const double ls = op.linearNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.linearNoise) : 1.0;
     const double as = op.angularNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.angularNoise) : 1.0;
@@ -1111,7 +1098,7 @@ void World::Impl::updateOdometryAndCarried() {
     const double c = std::cos(r.odometryPose.yaw), s = std::sin(r.odometryPose.yaw);
     r.odometryPose.position += Vec2(c * measured.x() - s * measured.y(),
                                     s * measured.x() + c * measured.y());
-    r.odometryPose.yaw = wrapYaw(r.odometryPose.yaw + measuredTurn);
+    r.odometryPose.yaw = wrapAngleFast(r.odometryPose.yaw + measuredTurn);
     OdometryReading& odo = io[i].odometryReading();
     odo.linearVelocity = measured.x() / dt;
     odo.angularVelocity = measuredTurn / dt;

@@ -8,20 +8,6 @@
 namespace swarmplan {
 
 namespace {
-/// wrapAngle() with its common case inline: for radians + pi in [0, 2 pi) the fmod is exact
-/// (returns its argument), so this is bitwise the same value without the call (as the World's
-/// wrapYaw). Everything else, NaN and infinities included, goes to wrapAngle().
-inline double wrap(double radians) {
-  // |radians| <= 3 puts radians + pi in [0.14, 6.15], inside that case and away from its
-  // -pi corner, with one test.
-  if (std::abs(radians) <= 3.0) return (radians + kPi) - kPi;
-  const double shifted = radians + kPi;
-  if (shifted >= 0.0 && shifted < 2.0 * kPi) {
-    const double a = shifted - kPi;
-    return a == -kPi ? kPi : a;
-  }
-  return wrapAngle(radians);
-}
 Vec2 rotate(const Vec2& v, double yaw) {
   double c, s;
 #if defined(__GLIBC__)
@@ -57,19 +43,21 @@ void PoseEstimator::update(SimTime now, const OdometryReading& odometry, const I
   const double oldYaw = pose_.yaw;
   if (haveOdometry_) {
     // Body-frame increment of the odometry, replayed along the estimated heading.
-    const double dYawOdo = wrap(odometry.pose.yaw - lastOdometry_.yaw);
+    const double dYawOdo = wrapAngleFast(odometry.pose.yaw - lastOdometry_.yaw);
     const Vec2 body = rotate(odometry.pose.position - lastOdometry_.position,
                              -(lastOdometry_.yaw + 0.5 * dYawOdo));
-    pose_.yaw = wrap(pose_.yaw + dYawOdo);
+    pose_.yaw = wrapAngleFast(pose_.yaw + dYawOdo);
     if (imu.stamp.seconds > lastImuStamp_) {
       lastImuStamp_ = imu.stamp.seconds;
-      pose_.yaw = wrap(pose_.yaw + params_.imuWeight * wrap(imu.yaw - pose_.yaw));
+      pose_.yaw =
+          wrapAngleFast(pose_.yaw + params_.imuWeight * wrapAngleFast(imu.yaw - pose_.yaw));
     }
-    const double midYaw = oldYaw + 0.5 * wrap(pose_.yaw - oldYaw);
+    const double midYaw = oldYaw + 0.5 * wrapAngleFast(pose_.yaw - oldYaw);
     pose_.position += rotate(body, midYaw);
   } else if (imu.stamp.seconds > lastImuStamp_) {
     lastImuStamp_ = imu.stamp.seconds;
-    pose_.yaw = wrap(pose_.yaw + params_.imuWeight * wrap(imu.yaw - pose_.yaw));
+    pose_.yaw =
+        wrapAngleFast(pose_.yaw + params_.imuWeight * wrapAngleFast(imu.yaw - pose_.yaw));
   }
   haveOdometry_ = true;
   lastOdometry_ = odometry.pose;
@@ -124,7 +112,7 @@ Pose2 PoseEstimator::poseAt(SimTime t) const {
   const double f = (ts - a.t) / (b.t - a.t);
   Pose2 p;
   p.position = a.pose.position + f * (b.pose.position - a.pose.position);
-  p.yaw = wrap(a.pose.yaw + f * wrap(b.pose.yaw - a.pose.yaw));
+  p.yaw = wrapAngleFast(a.pose.yaw + f * wrapAngleFast(b.pose.yaw - a.pose.yaw));
   return p;
 }
 

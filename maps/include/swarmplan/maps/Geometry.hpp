@@ -40,6 +40,20 @@ inline constexpr double kPi = 3.14159265358979323846;
 
 /// Wraps an angle to (-pi, pi].
 [[nodiscard]] double wrapAngle(double radians);
+/// wrapAngle() with its common case inline, for hot loops: for radians + pi in [0, 2 pi) the
+/// fmod is exact (returns its argument), so this is bitwise the same value without the call.
+/// Everything else, NaN and infinities included, goes to wrapAngle().
+[[nodiscard]] inline double wrapAngleFast(double radians) {
+  // |radians| <= 3 puts radians + pi in [0.14, 6.15], inside that case and away from its
+  // -pi corner, with one test.
+  if (radians <= 3.0 && radians >= -3.0) return (radians + kPi) - kPi;
+  const double shifted = radians + kPi;
+  if (shifted >= 0.0 && shifted < 2.0 * kPi) {
+    const double a = shifted - kPi;
+    return a == -kPi ? kPi : a;
+  }
+  return wrapAngle(radians);
+}
 [[nodiscard]] inline double cross(const Vec2& a, const Vec2& b) {
   return a.x() * b.y() - a.y() * b.x();
 }
