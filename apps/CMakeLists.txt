@@ -49,6 +49,7 @@ add_library(swarmplan_cli STATIC
   swarmplan/MapCommand.cpp
   swarmplan/PathCommand.cpp
   swarmplan/OutputDir.cpp
+  swarmplan/StagedFiles.cpp
 )
 target_include_directories(swarmplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/swarmplan)
 target_link_libraries(swarmplan_cli PUBLIC swarmplan::experiment swarmplan::render swarmplan::sim swarmplan::planners

@@ -14,9 +14,8 @@
 #include <utility>
 #include <vector>
 
-#include <unistd.h>  // close
-
 #include "Commands.hpp"
+#include "StagedFiles.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/planners/plan/Export.hpp"
@@ -61,58 +60,6 @@ std::string perRoverPath(const std::string& out, int rover) {
       .string();
 }
 
-// Files written all or nothing: each into a temporary beside its target; commit() renames
-// them all into place, and the destructor removes whatever was not committed.
-class StagedFiles {
- public:
-  StagedFiles() = default;
-  StagedFiles(const StagedFiles&) = delete;
-  StagedFiles& operator=(const StagedFiles&) = delete;
-  ~StagedFiles() {
-    for (const auto& [tmp, target] : staged_) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-    }
-  }
-  void add(const std::string& target, const std::string& content) {
-    std::string tmp = target + ".tmp-XXXXXX";
-    const int fd = ::mkstemp(tmp.data());
-    if (fd < 0)
-      throw InputError(target + ": cannot create a temporary file: " +
-                       std::error_code(errno, std::generic_category()).message());
-    ::close(fd);
-    staged_.emplace_back(tmp, target);
-    writeFileAtomic(tmp, content);  // flushed, mode 0644; renamed over the target in commit()
-  }
-  /// Renames every temporary over its target. A target that is a folder is refused before
-  /// anything moves; if a rename still fails, the targets this commit created are removed
-  /// again (a file that existed before keeps the new content: POSIX has no atomic multi-file
-  /// rename).
-  void commit() {
-    for (const auto& [tmp, target] : staged_) {
-      std::error_code ec;
-      if (fs::is_directory(target, ec))
-        throw InputError(target + ": is a directory, not a file");
-    }
-    std::vector<std::string> created;
-    for (auto& [tmp, target] : staged_) {
-      std::error_code ec;
-      const bool existed = fs::exists(target, ec);
-      fs::rename(tmp, target, ec);
-      if (ec) {
-        const std::string why = ec.message();
-        for (const std::string& c : created) fs::remove(c, ec);
-        throw InputError(target + ": cannot move the output into place: " + why);
-      }
-      if (!existed) created.push_back(target);
-      tmp.clear();  // nothing left to remove
-    }
-  }
-
- private:
-  std::vector<std::pair<std::string, std::string>> staged_;  // temporary, target
-};
-
 void runExport(const ExportArgs& a) {
   const ExportFormat format = parseExportFormat(a.format);
   const std::optional<int> rover = parseRover(a.rover);
@@ -145,7 +92,7 @@ void runExport(const ExportArgs& a) {
     for (int r : selected) outputs.emplace_back(perRoverPath(a.out, r), exportPlan(plan, format, {r}, options));
   }
   StagedFiles files;
-  for (const auto& [path, content] : outputs) files.add(path, content);
+  for (const auto& [path, content] : outputs) files.write(path, content);
   files.commit();
   for (const auto& [path, content] : outputs)
     std::cout << "wrote " << path << " (" << toString(format) << ", " << content.size()

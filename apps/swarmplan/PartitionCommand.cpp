@@ -17,9 +17,9 @@
 #include <utility>
 #include <vector>
 
-#include <unistd.h>  // close
 
 #include "Commands.hpp"
+#include "StagedFiles.hpp"
 #include "SeedOption.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
@@ -70,18 +70,6 @@ auto parseNamed(const std::string& option, const std::string& value, Parse parse
 
 void requireFinite(const std::string& option, double v) {
   if (!std::isfinite(v)) throw InputError(option + ": expected a finite number");
-}
-
-// Creates an empty, uniquely named file beside `target` (TARGET.tmp-XXXXXX + suffix) to be
-// written and later renamed over `target`; the same folder, so the rename stays atomic.
-std::string reserveTemporary(const std::string& target, const std::string& suffix) {
-  std::string name = target + ".tmp-XXXXXX" + suffix;
-  const int fd = ::mkstemps(name.data(), static_cast<int>(suffix.size()));
-  if (fd < 0)
-    throw InputError(target + ": cannot create a temporary file: " +
-                     std::error_code(errno, std::generic_category()).message());
-  ::close(fd);
-  return name;
 }
 
 void printSummary(const Plan& plan, const Field& field, std::ostream& out) {
@@ -171,50 +159,18 @@ void runPartition(const PartitionArgs& a) {
   const std::string planText = planToJson(plan);
   const std::string geoText = a.geojson.empty() ? std::string() : planToGeoJson(plan);
 
-  // All or nothing: every output is first written to a temporary beside its target, and the
-  // temporaries are renamed into place only when all of them were written. On failure they
-  // are removed and files that existed before keep their contents.
-  std::vector<std::pair<std::string, std::string>> staged;  // temporary, target
-  auto removeStaged = [&] {
-    for (const auto& [tmp, target] : staged) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-    }
-  };
-  try {
-    if (!a.picture.empty()) {
-      PlanPictureOptions picture;
-      picture.starts = partition.starts;
-      // The temporary keeps the extension: the picture's format follows it.
-      const std::string ext = fs::path(a.picture).extension().string();
-      const std::string tmp = reserveTemporary(a.picture, ext);
-      staged.emplace_back(tmp, a.picture);
-      savePlanPicture(plan, tmp, picture);
-    }
-    {
-      const std::string tmp = reserveTemporary(a.out, "");
-      staged.emplace_back(tmp, a.out);
-      writeFileAtomic(tmp, planText);
-    }
-    if (!a.geojson.empty()) {
-      const std::string tmp = reserveTemporary(a.geojson, "");
-      staged.emplace_back(tmp, a.geojson);
-      writeFileAtomic(tmp, geoText);
-    }
-  } catch (...) {
-    removeStaged();
-    throw;
+  // All or nothing (StagedFiles): files that existed before keep their contents on failure.
+  StagedFiles files;
+  if (!a.picture.empty()) {
+    PlanPictureOptions picture;
+    picture.starts = partition.starts;
+    // The temporary keeps the extension: the picture's format follows it.
+    savePlanPicture(plan, files.reserve(a.picture, fs::path(a.picture).extension().string()),
+                    picture);
   }
-  std::vector<std::string> written;
-  for (const auto& [tmp, target] : staged) {
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-      removeStaged();
-      throw InputError(target + ": cannot move the output into place: " + ec.message());
-    }
-    written.push_back(target);
-  }
+  files.write(a.out, planText);
+  if (!a.geojson.empty()) files.write(a.geojson, geoText);
+  const std::vector<std::string> written = files.commit();
 
   printSummary(plan, field, std::cout);
   std::cout << "wrote";

@@ -20,9 +20,9 @@
 #include <vector>
 
 #include <nlohmann/json.hpp>
-#include <unistd.h>  // close
 
 #include "Commands.hpp"
+#include "StagedFiles.hpp"
 #include "SeedOption.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
@@ -64,18 +64,6 @@ Vec2 parsePoint(const std::string& option, const std::string& text) {
   if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos)
     throw InputError(option + " '" + text + "': expected X,Y in metres, e.g. 1.5,-2");
   return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
-}
-
-// Creates an empty, uniquely named file beside `target` to be written and later renamed over
-// it (the same folder, so the rename is atomic); `suffix` keeps the extension.
-std::string reserveTemporary(const std::string& target, const std::string& suffix) {
-  std::string name = target + ".tmp-XXXXXX" + suffix;
-  const int fd = ::mkstemps(name.data(), static_cast<int>(suffix.size()));
-  if (fd < 0)
-    throw InputError(target + ": cannot create a temporary file: " +
-                     std::error_code(errno, std::generic_category()).message());
-  ::close(fd);
-  return name;
 }
 
 std::string pathGeoJson(const PathResult& r, const Field& field, const PathPlannerOptions& o,
@@ -206,37 +194,14 @@ void runPath(const PathArgs& a) {
             << " waypoints\n";
 
   const std::string geo = pathGeoJson(r, field, options, seed);
-  std::vector<std::pair<std::string, std::string>> staged;  // temporary, target
-  auto removeStaged = [&] {
-    for (const auto& [tmp, target] : staged) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-    }
-  };
-  try {
-    if (!a.picture.empty()) {
-      const std::string ext = fs::path(a.picture).extension().string();
-      const std::string tmp = reserveTemporary(a.picture, ext);
-      staged.emplace_back(tmp, a.picture);
-      drawPath(tmp, field, r, options, from, to);
-    }
-    const std::string tmp = reserveTemporary(a.out, "");
-    staged.emplace_back(tmp, a.out);
-    writeFileAtomic(tmp, geo);
-  } catch (...) {
-    removeStaged();
-    throw;
-  }
+  StagedFiles files;
+  if (!a.picture.empty())  // the temporary keeps the extension: the picture's format follows it
+    drawPath(files.reserve(a.picture, fs::path(a.picture).extension().string()), field, r,
+             options, from, to);
+  files.write(a.out, geo);
+  const std::vector<std::string> written = files.commit();
   std::cout << "wrote";
-  for (const auto& [tmp, target] : staged) {
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-      removeStaged();
-      throw InputError(target + ": cannot move the output into place: " + ec.message());
-    }
-    std::cout << " " << target;
-  }
+  for (const std::string& target : written) std::cout << " " << target;
   std::cout << "\n";
 }
 
