@@ -7,7 +7,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -25,6 +24,7 @@
 #include "TopicProfile.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/sim/World.hpp"
 
@@ -46,14 +46,6 @@ struct SimRosOptions {
   std::string summary;
   std::vector<std::string> cutOdometry;
 };
-
-std::uint64_t parseSeed(const std::string& text) {
-  std::uint64_t value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
-    throw InputError("--seed '" + text + "': the seed must be an integer in [0, 2^64)");
-  return value;
-}
 
 // "NAME:SECONDS" -> (NAME, SECONDS)
 std::pair<std::string, double> parseCut(const std::string& text) {
@@ -127,7 +119,7 @@ int run(const SimRosOptions& o, const CLI::App& app) {
     if (o.rovers < 1) throw InputError("--rovers: at least 1 rover is needed");
     scenario.rovers = o.rovers;
   }
-  if (!o.seed.empty()) scenario.seed = parseSeed(o.seed);
+  if (!o.seed.empty()) scenario.seed = parseSeedOption(o.seed);
   if (!o.noise.empty()) {
     applyNoiseProfile(scenario.world, o.noise);
     scenario.noise = o.noise;

@@ -10,10 +10,10 @@
 #include <string>
 
 #include "Commands.hpp"
-#include "SeedOption.hpp"
 #include "swarmplan/maps/CoverageGrid.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/maps/SharedMap.hpp"
 #include "swarmplan/render/CoveragePicture.hpp"
 

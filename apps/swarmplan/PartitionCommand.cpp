@@ -20,10 +20,10 @@
 
 #include "Commands.hpp"
 #include "StagedFiles.hpp"
-#include "SeedOption.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
 #include "swarmplan/render/NumberText.hpp"
 #include "swarmplan/render/PlanPicture.hpp"

@@ -23,9 +23,9 @@
 
 #include "Commands.hpp"
 #include "StagedFiles.hpp"
-#include "SeedOption.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/planners/path/PathPlanner.hpp"
 #include "swarmplan/render/Canvas.hpp"
 #include "swarmplan/render/NumberText.hpp"

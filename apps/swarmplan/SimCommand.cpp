@@ -12,9 +12,9 @@
 
 #include "Commands.hpp"
 #include "OutputDir.hpp"
-#include "SeedOption.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/render/CoveragePicture.hpp"
 #include "swarmplan/render/RunPicture.hpp"

@@ -3,7 +3,6 @@
 // BehaviourController with the strategy, exactly as runSimulation builds them; the Bus is one
 // shared topic. Each tick (driver.rate, ROS time) a rover with fresh odometry is stepped and a
 // stale one is sent stop.
-#include <charconv>
 #include <iostream>
 #include <memory>
 
@@ -12,21 +11,10 @@
 #include "RosBus.hpp"
 #include "RosModes.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
 
 namespace swarmplan::ros1 {
-
-namespace {
-
-std::uint64_t parseSeed(const std::string& text) {
-  std::uint64_t value = 0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size())
-    throw InputError("--seed '" + text + "': the seed must be an integer in [0, 2^64)");
-  return value;
-}
-
-}  // namespace
 
 int runRosStrategyMode(const RosStrategyOptions& o) {
   const TopicProfile profile = parseTopicProfile(o.profile);
@@ -39,7 +27,7 @@ int runRosStrategyMode(const RosStrategyOptions& o) {
   DriverSettings settings{loadScenario(o.scenario), {}, {}};
   settings.scenario.rovers = static_cast<int>(names.size());
   settings.scenario.strategy = o.strategy;
-  if (!o.seed.empty()) settings.scenario.seed = parseSeed(o.seed);
+  if (!o.seed.empty()) settings.scenario.seed = parseSeedOption(o.seed);
   applyParams(o.params, settings, &entry);
   const Scenario& scenario = settings.scenario;
   const std::vector<Pose2> starts = scenario.resolvedStartPoses();

@@ -1,6 +1,7 @@
 #pragma once
-// parseSeedOption: the text of a --seed option as an unsigned 64-bit seed. CLI11 would wrap
-// "-1" around to 2^64 - 1; here it is an error, as is anything but a plain decimal integer.
+// parseSeedOption: the text of a --seed option as an unsigned 64-bit seed, for every
+// executable (swarmplan, swarmplan-rover, swarmplan-sim-ros). CLI11 would wrap "-1" around to
+// 2^64 - 1; here it is an error, as is anything but a plain decimal integer.
 
 #include <charconv>
 #include <cstdint>
@@ -8,7 +9,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 
-namespace swarmplan::cli {
+namespace swarmplan {
 
 inline std::uint64_t parseSeedOption(const std::string& text) {
   std::uint64_t value = 0;
@@ -21,4 +22,4 @@ inline std::uint64_t parseSeedOption(const std::string& text) {
   return value;
 }
 
-}  // namespace swarmplan::cli
+}  // namespace swarmplan
