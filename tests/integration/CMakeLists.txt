@@ -20,6 +20,7 @@ set_tests_properties(integration.mavlink_upload PROPERTIES LABELS integration TI
 # the sanitizers).
 add_executable(test_strategy_matrix StrategyMatrixTest.cpp)
 target_link_libraries(test_strategy_matrix PRIVATE GTest::gtest_main swarmplan::sim)
+target_include_directories(test_strategy_matrix PRIVATE ${PROJECT_SOURCE_DIR}/tests/unit)
 swarmplan_target_options(test_strategy_matrix)
 gtest_discover_tests(test_strategy_matrix DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
 

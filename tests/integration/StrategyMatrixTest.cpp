@@ -9,6 +9,7 @@
 #include <tuple>
 #include <vector>
 
+#include "sim/CubesAccountedFor.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/sim/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
@@ -36,26 +37,7 @@ TEST_P(StrategyMatrix, RunsToTheEndWithCubesConserved) {
   const RunResult r = runSimulation(s, registry, o);
   EXPECT_NEAR(r.simSeconds, 180.0, 1e-6);
   ASSERT_EQ(r.rovers, rovers);
-  ASSERT_EQ(static_cast<int>(r.finalCubes.size()), r.cubesTotal);
-  int field = 0, carried = 0, collected = 0;
-  for (const CubeTruth& c : r.finalCubes) {
-    switch (c.state) {
-      case CubeState::Field:
-        ++field;
-        EXPECT_TRUE(r.field->contains(c.position)) << c.position.transpose();
-        break;
-      case CubeState::Carried:
-        ++carried;
-        break;
-      case CubeState::Collected:
-        ++collected;
-        EXPECT_TRUE(r.field->zone().contains(c.position)) << c.position.transpose();
-        break;
-    }
-  }
-  EXPECT_EQ(field + carried + collected, r.cubesTotal);
-  EXPECT_LE(carried, rovers);
-  EXPECT_EQ(collected, r.collected);
+  testing::expectCubesAccountedFor(r);
   // Every rover was driven (stopped rovers and dead controllers would stand still).
   for (const RoverStats& st : r.roverStats) EXPECT_GT(st.distance, 1.0) << "rover " << st.id;
 }

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "CubesAccountedFor.hpp"
 #include "WorldTestSupport.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/sim/Simulation.hpp"
@@ -66,27 +67,7 @@ class ForagingStrategy : public ::testing::TestWithParam<std::string> {};
 TEST_P(ForagingStrategy, CollectsCubesAndConservesThem) {
   const StrategyRegistry registry = builtinStrategies();
   const RunResult r = runSimulation(prelimRound(GetParam(), 21, 8.0), registry, lean());
-  ASSERT_EQ(static_cast<int>(r.finalCubes.size()), r.cubesTotal);
-  int field = 0, carried = 0, collected = 0;
-  for (const CubeTruth& c : r.finalCubes) {
-    switch (c.state) {
-      case CubeState::Field:
-        ++field;
-        EXPECT_TRUE(r.field->contains(c.position));
-        EXPECT_FALSE(r.field->zone().contains(c.position));
-        break;
-      case CubeState::Carried:
-        ++carried;
-        break;
-      case CubeState::Collected:
-        ++collected;
-        EXPECT_TRUE(r.field->zone().contains(c.position));
-        break;
-    }
-  }
-  EXPECT_EQ(field + carried + collected, r.cubesTotal);
-  EXPECT_LE(carried, r.rovers);
-  EXPECT_EQ(collected, r.collected);
+  testing::expectCubesAccountedFor(r);
   EXPECT_GE(r.collected, 5) << GetParam() << " collected " << r.collected << " in 8 min";
   // Carried home, not only pushed in: every rover picks cubes up and releases them in the zone
   // (at most the ones it picked up).
