@@ -104,17 +104,6 @@ std::vector<std::vector<Vec2>> ownPaths(const Swarm& s, int e) {
   return out;
 }
 
-bool sameParts(const std::vector<std::vector<PolygonWithHoles>>& a,
-               const std::vector<std::vector<PolygonWithHoles>>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].size() != b[i].size()) return false;
-    for (std::size_t k = 0; k < a[i].size(); ++k)
-      if (a[i][k].outer != b[i][k].outer || a[i][k].holes != b[i][k].holes) return false;
-  }
-  return true;
-}
-
 double pathLength(const std::vector<Vec2>& p) {
   double l = 0.0;
   for (std::size_t i = 1; i < p.size(); ++i) l += (p[i] - p[i - 1]).norm();
@@ -150,7 +139,7 @@ TEST(PartitionedStrategy, FirstPlanSweepsTheRegionOnePathPerRoverForAnyN) {
     for (int i = 0; i < n; ++i) {
       EXPECT_FALSE(paths[static_cast<std::size_t>(i)].empty()) << n << " rovers, rover " << i;
       EXPECT_FALSE(e.parts[static_cast<std::size_t>(i)].empty());
-      EXPECT_TRUE(sameParts(s.rovers[static_cast<std::size_t>(i)]->epoch(0).parts, e.parts));
+      EXPECT_TRUE(s.rovers[static_cast<std::size_t>(i)]->epoch(0).parts == e.parts);
       for (const Vec2& w : paths[static_cast<std::size_t>(i)]) {
         EXPECT_GE(s.field.clearance(w), s.params.legs.inset - 1e-6);
         EXPECT_GE(w.lpNorm<Eigen::Infinity>(), 0.5 + s.params.zoneClearance - 1e-6);
@@ -205,7 +194,7 @@ TEST(PartitionedStrategy, ASilentRoverIsDetectedAndItsRestIsSweptByTheOthers) {
     EXPECT_FALSE(e.parts[static_cast<std::size_t>(i)].empty());
     EXPECT_FALSE(e.path.empty());
   }
-  EXPECT_TRUE(sameParts(s.rovers[0]->epoch(1).parts, s.rovers[2]->epoch(1).parts));
+  EXPECT_TRUE(s.rovers[0]->epoch(1).parts == s.rovers[2]->epoch(1).parts);
   // The new paths and everything already driven sweep the region again.
   const std::vector<std::vector<Vec2>> secondPlan = {s.rovers[0]->epoch(1).path,
                                                      s.rovers[2]->epoch(1).path};
@@ -245,7 +234,7 @@ TEST(PartitionedStrategy, AFinishedRoverStartsTheSameRepartitionEverywhere) {
   for (int i : {1, 2}) {
     ASSERT_GE(s.rovers[static_cast<std::size_t>(i)]->epochCount(), 2);
     EXPECT_EQ(s.rovers[static_cast<std::size_t>(i)]->epoch(1).time, e.time);
-    EXPECT_TRUE(sameParts(s.rovers[static_cast<std::size_t>(i)]->epoch(1).parts, e.parts));
+    EXPECT_TRUE(s.rovers[static_cast<std::size_t>(i)]->epoch(1).parts == e.parts);
   }
   // Everyone alive gets a part of what the slow rovers had left.
   for (int i = 0; i < 3; ++i) {

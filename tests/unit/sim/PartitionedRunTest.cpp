@@ -33,17 +33,6 @@ Scenario emptyField(int rovers, double minutes) {
 
 // The region the strategy sweeps: at least `inset` from the walls, outside the zone grown by
 // its clearance.
-bool sameParts(const std::vector<std::vector<PolygonWithHoles>>& a,
-               const std::vector<std::vector<PolygonWithHoles>>& b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    if (a[i].size() != b[i].size()) return false;
-    for (std::size_t k = 0; k < a[i].size(); ++k)
-      if (a[i][k].outer != b[i][k].outer || a[i][k].holes != b[i][k].holes) return false;
-  }
-  return true;
-}
-
 SweepGrid regionGrid(const Field& field) {
   const double keep = 0.5 * field.zone().side + kZoneClearance;
   return SweepGrid(field.bounds(), 0.1, [&](const Vec2& p) {
@@ -71,7 +60,7 @@ TEST(PartitionedRun, SweepsAnEmptyField) {
     EXPECT_GE(common, 2);
     for (int e = 0; e < common; ++e) {
       EXPECT_EQ(a.epoch(e).time, b.epoch(e).time) << "epoch " << e;
-      EXPECT_TRUE(sameParts(a.epoch(e).parts, b.epoch(e).parts)) << "epoch " << e;
+      EXPECT_TRUE(a.epoch(e).parts == b.epoch(e).parts) << "epoch " << e;
     }
   }
 }
@@ -104,7 +93,7 @@ TEST(PartitionedRun, OthersSweepTheUnsweptPartOfAStoppedRover) {
   EXPECT_FALSE(a.epoch(silent).parts[0].empty());
   EXPECT_FALSE(a.epoch(silent).parts[2].empty());
   ASSERT_GT(c.epochCount(), silent);
-  EXPECT_TRUE(sameParts(a.epoch(silent).parts, c.epoch(silent).parts));
+  EXPECT_TRUE(a.epoch(silent).parts == c.epoch(silent).parts);
 
   // Rover 1's first part (its planned path, swath-wide) that it had not swept before it
   // stopped: the others sweep it. Points near the stopped rover itself cannot be reached.

@@ -24,6 +24,9 @@ using Ring = std::vector<Vec2>;
 struct PolygonWithHoles {
   Ring outer;
   std::vector<Ring> holes;
+
+  /// The same vertices in the same order (no geometric equivalence).
+  friend bool operator==(const PolygonWithHoles&, const PolygonWithHoles&) = default;
 };
 
 /// Axis-aligned box.
