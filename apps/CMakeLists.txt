@@ -11,6 +11,41 @@ target_include_directories(swarmplan_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/r
 target_link_libraries(swarmplan_render PUBLIC swarmplan::sim PRIVATE PkgConfig::CAIRO)
 swarmplan_target_options(swarmplan_render)
 
+# The replay viewer (docs/VIEWER.md): pages that embed the web files of viewer/web/, which
+# cmake/EmbedViewer.cmake turns into a source at build time.
+find_package(ZLIB REQUIRED)
+set(viewer_web_files
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/web/page.html
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/web/viewer.css
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/web/data.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/web/draw.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/web/run.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/web/plan.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/web/sweep.js
+  ${CMAKE_CURRENT_SOURCE_DIR}/viewer/web/main.js
+)
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer/ViewerAssets.cpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/viewer
+  COMMAND ${CMAKE_COMMAND} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/viewer/ViewerAssets.cpp
+          "-DFILES=${viewer_web_files}" -P ${PROJECT_SOURCE_DIR}/cmake/EmbedViewer.cmake
+  DEPENDS ${viewer_web_files} ${PROJECT_SOURCE_DIR}/cmake/EmbedViewer.cmake
+  COMMENT "Embedding the replay viewer's web files"
+  VERBATIM)
+add_library(swarmplan_viewer
+  viewer/src/PageColumns.cpp
+  viewer/src/TraceTable.cpp
+  viewer/src/ReplayFile.cpp
+  viewer/src/ViewerPages.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer/ViewerAssets.cpp
+)
+add_library(swarmplan::viewer ALIAS swarmplan_viewer)
+target_include_directories(swarmplan_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/viewer/include
+                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/viewer/src)
+target_link_libraries(swarmplan_viewer PUBLIC swarmplan::sim swarmplan::planners
+                      PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
+swarmplan_target_options(swarmplan_viewer)
+
 # The experiment runner (`swarmplan sweep`): grid, runs.csv, worker threads, MPI ranks,
 # statistics. MPI is optional at build time; its types stay in experiment/src/Cluster.cpp.
 find_package(MPI COMPONENTS CXX QUIET)
@@ -48,11 +83,12 @@ add_library(swarmplan_cli STATIC
   swarmplan/SweepCommand.cpp
   swarmplan/MapCommand.cpp
   swarmplan/PathCommand.cpp
+  swarmplan/ViewCommand.cpp
   swarmplan/OutputDir.cpp
   swarmplan/StagedFiles.cpp
 )
 target_include_directories(swarmplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/swarmplan)
-target_link_libraries(swarmplan_cli PUBLIC swarmplan::experiment swarmplan::render swarmplan::sim swarmplan::planners
+target_link_libraries(swarmplan_cli PUBLIC swarmplan::experiment swarmplan::render swarmplan::viewer swarmplan::sim swarmplan::planners
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 # summary.json and --version report the project's version.
 target_compile_definitions(swarmplan_cli PUBLIC SWARMPLAN_VERSION="${PROJECT_VERSION}")

@@ -8,6 +8,7 @@ add_library(swarmplan_sim
   src/SimBus.cpp
   src/SimRoverIO.cpp
   src/TraceRecorder.cpp
+  src/ReplayRecorder.cpp
   src/Simulation.cpp
   src/WorldCubeOracle.cpp
 )

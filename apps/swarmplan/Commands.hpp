@@ -18,6 +18,7 @@ void addExportCommand(CLI::App& app);
 void addSweepCommand(CLI::App& app);
 void addMapCommand(CLI::App& app);
 void addPathCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 /// Exit code of `swarmplan path` when no path was found (docs/PATHS.md).
 inline constexpr int kExitNoPath = 3;

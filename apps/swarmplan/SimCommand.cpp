@@ -12,6 +12,7 @@
 
 #include "Commands.hpp"
 #include "OutputDir.hpp"
+#include "RunReplayPage.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/maps/SeedOption.hpp"
@@ -19,9 +20,11 @@
 #include "swarmplan/render/CoveragePicture.hpp"
 #include "swarmplan/render/RunPicture.hpp"
 #include "swarmplan/sim/CubeLayout.hpp"
+#include "swarmplan/sim/ReplayRecorder.hpp"
 #include "swarmplan/sim/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 #include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/viewer/ReplayFile.hpp"
 
 #ifndef SWARMPLAN_VERSION
 #define SWARMPLAN_VERSION "unknown"
@@ -45,6 +48,7 @@ struct SimOptions {
   std::string seed;
   std::string out;
   bool picture = false;
+  bool replay = false;
   std::vector<std::string> params;
   std::vector<std::string> failures;
 
@@ -229,14 +233,26 @@ void runSimCommand(const SimOptions& o) {
   RunOptions runOptions;
   runOptions.recordTrace = true;
   runOptions.recordTracks = o.picture;
+  ReplayRecorder replay;
+  if (o.replay) {
+    runOptions.observers.push_back(&replay);
+    runOptions.recordMapUpdates = true;
+  }
   // The only clock read in swarmplan: how long the run took, for summary.json.
   const auto started = std::chrono::steady_clock::now();
   const RunResult run = runSimulation(scenario, strategies, runOptions);
   const double wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  out.write("summary.json", summaryJson(run, scenario, entry, wallSeconds).dump(2) + "\n");
+  const std::string summary = summaryJson(run, scenario, entry, wallSeconds).dump(2) + "\n";
+  out.write("summary.json", summary);
   out.write("trace.csv", run.trace);
+  if (o.replay) {
+    replay.addMapUpdates(run.mapUpdates, *run.map);
+    out.write("replay.bin", viewer::encodeReplay(replay.log()));
+    out.write("replay.html",
+              runReplayPage(summary, run.trace, "trace.csv", *run.field, &replay.log()));
+  }
   // The shared map and the coverage grid, so that `swarmplan map --run DIR` can draw them again.
   const CoverageScene scene = CoverageScene::ofRun(run);
   if (run.map) run.map->save(out.file("map.bt").string());
@@ -257,7 +273,8 @@ void runSimCommand(const SimOptions& o) {
             << "camera coverage " << 100.0 * run.coverage << "% of the free area\n"
             << "results in " << out.target().string()
             << "/ (summary.json, trace.csv, map.bt, coverage.json"
-            << (o.picture ? ", run.png, coverage.png" : "") << ")\n";
+            << (o.picture ? ", run.png, coverage.png" : "")
+            << (o.replay ? ", replay.bin, replay.html" : "") << ")\n";
 }
 
 }  // namespace
@@ -271,7 +288,9 @@ void addSimCommand(CLI::App& app) {
       "`swarmplan scenarios --parameters` (world, behaviour, arena) and `swarmplan strategies`\n"
       "(strategy.*). Writes DIR/summary.json, DIR/trace.csv, DIR/map.bt (the shared map, OctoMap)\n"
       "and DIR/coverage.json (camera coverage); with --picture also DIR/run.png and\n"
-      "DIR/coverage.png (`swarmplan map --run DIR` draws the latter again);\n"
+      "DIR/coverage.png (`swarmplan map --run DIR` draws the latter again); with --replay\n"
+      "also DIR/replay.bin and DIR/replay.html, a page that plays the round in a browser\n"
+      "(docs/VIEWER.md; `swarmplan view --run DIR` makes it again);\n"
       "on any error nothing is written and an existing DIR is left as it was.");
   SimOptions& o = *options;
   sim->add_option("--scenario", o.scenario,
@@ -299,6 +318,9 @@ void addSimCommand(CLI::App& app) {
       ->required();
   sim->add_flag("--picture", o.picture,
                 "also draw the round into DIR/run.png and its coverage into DIR/coverage.png");
+  sim->add_flag("--replay", o.replay,
+                "also write DIR/replay.html, a self-contained page that plays the round, and the "
+                "data it is made of, DIR/replay.bin (docs/VIEWER.md)");
   sim->add_option("--param", o.params,
                   "name=value, repeatable: set any scenario parameter, or strategy.NAME=VALUE "
                   "for the strategy's own")

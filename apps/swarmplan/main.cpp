@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   swarmplan::cli::addSweepCommand(app);
   swarmplan::cli::addMapCommand(app);
   swarmplan::cli::addPathCommand(app);
+  swarmplan::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -211,6 +211,10 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   if (options.recordTrace) world.addObserver(&trace);
   sampler.sample(world, true);
   if (options.recordTrace) trace.record(world);
+  for (WorldObserver* observer : options.observers) {
+    world.addObserver(observer);
+    observer->afterTick(world);
+  }
 
   world.runUntil(SimTime{scenario.minutes * 60.0});
   sampler.sample(world, true);  // the end, if it is not on the interval grid

@@ -31,7 +31,10 @@ struct RunOptions {
   bool recordTracks = true;    ///< fill RunResult::tracks (for pictures)
   double trackInterval = 1.0;  ///< s between track samples
   double scoreInterval = 10.0; ///< s between collected_over_time samples
-  bool recordMapUpdates = false;  ///< fill RunResult::mapUpdates (tests, debugging)
+  bool recordMapUpdates = false;  ///< fill RunResult::mapUpdates (tests, debugging, replay)
+  /// More observers (the replay recorder), after the simulation's own; each also sees the
+  /// world once before the first tick (t = 0). They must not outlive the call's use of them.
+  std::vector<WorldObserver*> observers;
 };
 
 struct RunResult {
