@@ -93,7 +93,9 @@ TEST(ReplayRecorder, CubeEventsReplayToTheEndStateAndTheTraceScore) {
     const CubeTruth& c = r.run.finalCubes[i];
     EXPECT_EQ(state[i] == ReplayLog::CubeCode::Carried, c.state == CubeState::Carried) << i;
     EXPECT_EQ(state[i] == ReplayLog::CubeCode::Collected, c.state == CubeState::Collected) << i;
-    if (c.state != CubeState::Carried) EXPECT_LE((where[i] - c.position).norm(), 0.005 + 1e-9) << i;
+    if (c.state != CubeState::Carried) {
+      EXPECT_LE((where[i] - c.position).norm(), 0.005 + 1e-9) << i;
+    }
   }
   EXPECT_TRUE(pushedSeen) << "rovers push loose cubes in four minutes";
 }
