@@ -54,6 +54,7 @@ async function runPage(meta) {
     box.checked = on;
     box.addEventListener('change', () => {
       toggles[key] = box.checked;
+      if (key === 'visited' || key === 'obstacles') repaintMap();
       redraw();
     });
     toggles[key] = on;
@@ -107,32 +108,51 @@ async function runPage(meta) {
       c.vt ?? [],
       () => {
         covLayer.image.data.fill(0);
+        covLayer.cells = 0;
         covLayer.dirty = true;
       },
       (i) => {
         const k = 4 * (c.vr[i] * covLayer.canvas.width + c.vc[i]);
         covLayer.image.data.set(heatColour(c.vv[i]), k);
+        covLayer.cells = (covLayer.cells ?? 0) + 1;
         covLayer.dirty = true;
       });
   const fb = ringBounds([meta.field.outer]);
   const mres = meta.map?.resolution ?? 0.1;
   const mc0 = Math.floor(fb.x0 / mres) - 1, mr0 = Math.floor(fb.y0 / mres) - 1;
   const mapCols = Math.ceil(fb.x1 / mres) + 1 - mc0, mapRows = Math.ceil(fb.y1 / mres) + 1 - mr0;
-  const visitedLayer = layer(mapCols, mapRows), obstacleLayer = layer(mapCols, mapRows);
+  // Both layers of the shared map in one picture (one drawImage a frame): bit 1 visited,
+  // bit 2 obstacle per cell; the toggles choose what is painted.
+  const mapLayer = layer(mapCols, mapRows);
+  const mapState = new Uint8Array(mapCols * mapRows);
+  const paintMapCell = (k) => {
+    const s = mapState[k];
+    const colour = s & 2 && toggles.obstacles ? [200, 0, 0, 200] :
+        s & 1 && toggles.visited              ? [60, 110, 220, 70] :
+                                                [0, 0, 0, 0];
+    mapLayer.image.data.set(colour, 4 * k);
+  };
+  const repaintMap = () => {
+    for (let k = 0; k < mapState.length; ++k)
+      if (mapState[k]) paintMapCell(k);
+    mapLayer.dirty = true;
+  };
   const mapReplay = eventReplayer(
       c.mt ?? [],
       () => {
-        visitedLayer.image.data.fill(0);
-        obstacleLayer.image.data.fill(0);
-        visitedLayer.dirty = obstacleLayer.dirty = true;
+        mapState.fill(0);
+        mapLayer.image.data.fill(0);
+        mapLayer.cells = 0;
+        mapLayer.dirty = true;
       },
       (i) => {
         const col = c.mc[i] - mc0, row = c.mr[i] - mr0;
         if (col < 0 || row < 0 || col >= mapCols || row >= mapRows) return;
-        const target = c.ml[i] === 1 ? obstacleLayer : visitedLayer;
-        target.image.data.set(
-            c.ml[i] === 1 ? [200, 0, 0, 200] : [60, 110, 220, 70], 4 * (row * mapCols + col));
-        target.dirty = true;
+        const k = row * mapCols + col;
+        if (!mapState[k]) mapLayer.cells = (mapLayer.cells ?? 0) + 1;
+        mapState[k] |= c.ml[i] === 1 ? 2 : 1;
+        paintMapCell(k);
+        mapLayer.dirty = true;
       });
   const cubeCount = meta.cubes;
   const cube = {
@@ -210,14 +230,12 @@ async function runPage(meta) {
     view.apply(ctx);
     ctx.imageSmoothingEnabled = false;
     drawField(ctx, view, meta.field);
-    if (cov && toggles.coverage)
+    if (cov && toggles.coverage && covLayer.cells)
       drawLayer(
           ctx, covLayer, cov.origin[0], cov.origin[1], cov.cols * cov.resolution,
           cov.rows * cov.resolution);
-    if (toggles.visited)
-      drawLayer(ctx, visitedLayer, mc0 * mres, mr0 * mres, mapCols * mres, mapRows * mres);
-    if (toggles.obstacles)
-      drawLayer(ctx, obstacleLayer, mc0 * mres, mr0 * mres, mapCols * mres, mapRows * mres);
+    if ((toggles.visited || toggles.obstacles) && mapLayer.cells)
+      drawLayer(ctx, mapLayer, mc0 * mres, mr0 * mres, mapCols * mres, mapRows * mres);
     drawZone(ctx, view, meta.field.zone);
 
     const poses = [];
