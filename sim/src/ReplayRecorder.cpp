@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <unordered_set>
+#include <iterator>
+#include <utility>
 
 namespace swarmplan {
 
@@ -136,22 +137,65 @@ void ReplayRecorder::sample(const World& world, double t) {
 }
 
 void ReplayRecorder::addMapUpdates(const std::vector<MapUpdate>& updates, const SharedMap& map) {
+  // The updates are applied again, batch by batch, to a map of the same kind, and its layers
+  // compared at every frame: whatever SharedMap makes of an update (a cell marked, an
+  // obstacle cleared), the log follows it.
   const double res = map.resolution();
   log_.mapResolution = res;
-  std::unordered_set<std::uint64_t> seen;
-  for (const MapUpdate& u : updates) {
-    const Vec2 c = map.cellCentre(u.point);
-    const int col = static_cast<int>(std::floor(c.x() / res));
-    const int row = static_cast<int>(std::floor(c.y() / res));
-    const int layer = u.kind == MapUpdate::Kind::Obstacle ? 1 : 0;
-    // Keys stay within +-32768 cells (SharedMap's limits).
-    const std::uint64_t key = (static_cast<std::uint64_t>(col + 65536) * 262144U +
-                               static_cast<std::uint64_t>(row + 65536)) *
-                                  2U +
-                              static_cast<std::uint64_t>(layer);
-    if (!seen.insert(key).second) continue;
-    log_.mapCells.push_back({static_cast<double>(u.batch) * log_.tick, layer, col, row, 1});
+  SharedMap replay(res);
+  using Cells = std::vector<std::pair<int, int>>;
+  Cells layers[2];
+  std::vector<Vec2> centres;
+  auto cellsOf = [&](int layer) {
+    centres.clear();
+    if (layer == 0)
+      replay.visited(centres);
+    else
+      replay.obstacles(centres);
+    Cells out;
+    out.reserve(centres.size());
+    for (const Vec2& c : centres)
+      out.emplace_back(static_cast<int>(std::floor(c.x() / res)),
+                       static_cast<int>(std::floor(c.y() / res)));
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  auto compare = [&](double t) {
+    for (int layer = 0; layer < 2; ++layer) {
+      Cells now = cellsOf(layer);
+      Cells added, removed;
+      std::set_difference(now.begin(), now.end(), layers[layer].begin(), layers[layer].end(),
+                          std::back_inserter(added));
+      std::set_difference(layers[layer].begin(), layers[layer].end(), now.begin(), now.end(),
+                          std::back_inserter(removed));
+      for (const auto& [col, row] : added) log_.mapCells.push_back({t, layer, col, row, 1});
+      for (const auto& [col, row] : removed) log_.mapCells.push_back({t, layer, col, row, 0});
+      layers[layer] = std::move(now);
+    }
+  };
+  std::size_t frame = 0;
+  bool pending = false;
+  for (std::size_t i = 0; i < updates.size();) {
+    const std::uint64_t batch = updates[i].batch;
+    const double t = static_cast<double>(batch) * log_.tick;
+    // Frames before this batch see what was applied so far.
+    while (frame < log_.frames.size() && log_.frames[frame] + 1e-9 < t) {
+      if (pending) compare(log_.frames[frame]);
+      pending = false;
+      ++frame;
+    }
+    for (; i < updates.size() && updates[i].batch == batch; ++i) {
+      if (updates[i].kind == MapUpdate::Kind::Obstacle)
+        replay.queueObstacle(updates[i].from, updates[i].point);
+      else
+        replay.queueVisited(updates[i].from, updates[i].point);
+    }
+    replay.apply();
+    pending = true;
   }
+  if (pending)
+    compare(frame < log_.frames.size() ? log_.frames[frame]
+                                       : static_cast<double>(updates.back().batch) * log_.tick);
 }
 
 ReplayLog ReplayRecorder::take() {

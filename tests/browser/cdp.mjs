@@ -65,7 +65,8 @@ class Connection {
   }
   on(listener) { this.listeners.push(listener); }
 
-  /// A new page of `width` x `height` CSS pixels; returns {send, evaluate, events}.
+  /// A new page of `width` x `height` CSS pixels in front (a page behind it gets no animation
+  /// frames); returns {send, evaluate, waitFor, screenshot, events, close}.
   async newPage(width, height) {
     const { targetId } = await this.send('Target.createTarget', { url: 'about:blank' });
     const { sessionId } = await this.send('Target.attachToTarget', { targetId, flatten: true });
@@ -89,7 +90,8 @@ class Connection {
       }
     };
     const screenshot = async () => decodePng(Buffer.from((await send('Page.captureScreenshot', { format: 'png' })).data, 'base64'));
-    return { send, evaluate, waitFor, screenshot, events };
+    const close = () => this.send('Target.closeTarget', { targetId });
+    return { send, evaluate, waitFor, screenshot, events, close };
   }
 }
 

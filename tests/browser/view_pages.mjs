@@ -77,6 +77,17 @@ try {
           `#t=${frame.t} (${label}): score ${await score()} = trace ${frame.rows[0].collected}`);
   }
 
+  // Opened at a moment: the page starts there.
+  const opened = await browser.newPage(1300, 1100);
+  await opened.send('Page.navigate', { url: `${runUrl}#t=${mid.t}` });
+  await opened.waitFor("document.body && document.body.dataset.ready === '1'");
+  check(await opened.evaluate('document.body.dataset.time') === String(mid.t) &&
+        Number(await opened.evaluate("document.getElementById('score').textContent")) === mid.rows[0].collected,
+        `opened at #t=${mid.t}: shows t = ${await opened.evaluate('document.body.dataset.time')}, score = trace ${mid.rows[0].collected}`);
+  check(pageErrors(opened.events).length === 0, 'run page opened at a moment: no console errors');
+  await opened.close();
+  await page.send('Page.bringToFront');
+
   // Rovers where trace.csv puts them, at a moment when they are apart.
   const apart = frames.filter((f) => f.rows.every((a, i) => f.rows.every((b, j) => i === j || Math.hypot(a.x - b.x, a.y - b.y) > 1.2)));
   const shot = apart[Math.floor(apart.length / 2)] ?? mid;

@@ -149,8 +149,9 @@ async function runPage(meta) {
         const col = c.mc[i] - mc0, row = c.mr[i] - mr0;
         if (col < 0 || row < 0 || col >= mapCols || row >= mapRows) return;
         const k = row * mapCols + col;
-        if (!mapState[k]) mapLayer.cells = (mapLayer.cells ?? 0) + 1;
-        mapState[k] |= c.ml[i] === 1 ? 2 : 1;
+        const bit = c.ml[i] === 1 ? 2 : 1;  // value 0: the cell left the layer
+        mapState[k] = c.mv[i] ? mapState[k] | bit : mapState[k] & ~bit;
+        mapLayer.cells = (mapLayer.cells ?? 0) + 1;
         paintMapCell(k);
         mapLayer.dirty = true;
       });

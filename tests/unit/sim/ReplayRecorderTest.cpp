@@ -1,12 +1,14 @@
 // ReplayRecorder: recording changes nothing (same trace); its events, replayed, give the run's
 // end state: cube states and positions as World has them, the collected count of every trace
-// frame, each rover's counters, the coverage levels of the run's own grid, and as many map
-// cells as the shared map holds.
+// frame, each rover's counters, the coverage levels of the run's own grid, and the shared
+// map's cells.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "swarmplan/planners/StrategyRegistry.hpp"
@@ -136,13 +138,32 @@ TEST(ReplayRecorder, CoverageAndMapCellsReplayToTheRunsGrids) {
     }
   EXPECT_GT(seen, 100);
 
-  std::size_t visited = 0, obstacles = 0;
-  for (const auto& e : r.log.mapCells) (e.layer == 0 ? visited : obstacles) += 1;
-  EXPECT_EQ(visited, r.run.map->visitedCells());
-  EXPECT_EQ(obstacles, r.run.map->obstacleCells());
-  EXPECT_GT(obstacles, 0U);
+  // The map's cells, replayed (value 1 enters, 0 leaves), are the map's at the end.
+  std::set<std::pair<int, int>> layers[2];
+  for (const auto& e : r.log.mapCells) {
+    ASSERT_TRUE(e.layer == 0 || e.layer == 1);
+    if (e.value == 1)
+      EXPECT_TRUE(layers[e.layer].emplace(e.col, e.row).second) << "entered twice";
+    else
+      EXPECT_EQ(layers[e.layer].erase({e.col, e.row}), 1U) << "left without entering";
+  }
+  const double res = r.run.map->resolution();
+  std::vector<Vec2> centres[2];
+  r.run.map->visited(centres[0]);
+  r.run.map->obstacles(centres[1]);
+  for (int layer = 0; layer < 2; ++layer) {
+    std::set<std::pair<int, int>> expected;
+    for (const Vec2& c : centres[layer])
+      expected.emplace(static_cast<int>(std::floor(c.x() / res)),
+                       static_cast<int>(std::floor(c.y() / res)));
+    EXPECT_EQ(layers[layer], expected) << "layer " << layer;
+  }
+  EXPECT_GT(layers[1].size(), 0U);
   for (std::size_t i = 1; i < r.log.mapCells.size(); ++i)
     EXPECT_LE(r.log.mapCells[i - 1].t, r.log.mapCells[i].t);
+  // Every change at a frame time.
+  for (const auto& e : r.log.mapCells)
+    EXPECT_TRUE(std::binary_search(r.log.frames.begin(), r.log.frames.end(), e.t)) << e.t;
 }
 
 }  // namespace

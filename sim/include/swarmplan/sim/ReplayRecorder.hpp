@@ -2,8 +2,8 @@
 // ReplayRecorder: a WorldObserver that records what a replay page shows beyond trace.csv
 // (docs/VIEWER.md): cube states and positions, the rovers' counters and the camera coverage
 // heat map, each on change and at the trace's sample times (WorldParams::traceInterval, the
-// same k * interval grid as TraceRecorder), and, after the run, the shared map's cells in the
-// order they first entered the visited and obstacle layers (addMapUpdates, from
+// same k * interval grid as TraceRecorder), and, after the run, the shared map's cells as they
+// enter and leave the visited and obstacle layers, at the same times (addMapUpdates, from
 // RunOptions::recordMapUpdates). Times are simulated seconds; positions field-frame metres.
 // Observing never changes the world, so a run's trace is the same with or without it.
 // Pass it in RunOptions::observers. Not thread-safe; one recorder per run.
@@ -33,8 +33,9 @@ struct ReplayLog {
     int rover = 0;
     int pickups = 0, failedGrabs = 0, dropoffs = 0;
   };
-  /// A cell of a grid reached a new value: a map cell (layer 0 visited, 1 obstacle; value 1)
-  /// or a coverage cell (layer 2; value = its heat level, 1 + floor(log2(count)), at most 15).
+  /// A cell of a grid reached a new value: a map cell (layer 0 visited, 1 obstacle; value 1
+  /// when it enters the layer, 0 when it leaves it) or a coverage cell (layer 2; value = its heat
+  /// level, 1 + floor(log2(count)), at most 15).
   struct CellEvent {
     double t = 0.0;
     int layer = 0;
@@ -66,8 +67,10 @@ class ReplayRecorder final : public WorldObserver {
 
   /// runSimulation calls it once before the first tick (t = 0) and after every tick.
   void afterTick(const World& world) override;
-  /// Adds the map's cells from a run's RunResult::mapUpdates (batch b was applied after tick
-  /// b, at b * tick) in the map's own cells (`map.cellCentre`).
+  /// Adds the map's cell changes from a run's RunResult::mapUpdates (batch b was applied after
+  /// tick b, at b * tick): they are applied again to a SharedMap of `map`'s resolution and its
+  /// layers compared at every frame (events at the first frame at or after the change).
+  /// Call after the run.
   void addMapUpdates(const std::vector<MapUpdate>& updates, const SharedMap& map);
 
   [[nodiscard]] const ReplayLog& log() const { return log_; }
