@@ -128,7 +128,7 @@ async function runPage(meta) {
   const paintMapCell = (k) => {
     const s = mapState[k];
     const colour = s & 2 && toggles.obstacles ? [200, 0, 0, 200] :
-        s & 1 && toggles.visited              ? [60, 110, 220, 70] :
+        s & 1 && toggles.visited              ? [40, 90, 220, 120] :
                                                 [0, 0, 0, 0];
     mapLayer.image.data.set(colour, 4 * k);
   };
@@ -405,6 +405,8 @@ async function runPage(meta) {
     if (chartMap) setTime(chartMap.toX(e.offsetX * chart.width / chart.clientWidth));
   });
   document.addEventListener('keydown', (e) => {
+    // The seek bar moves itself with the arrows; other inputs keep their keys.
+    if (e.target === seek && e.key.startsWith('Arrow')) return;
     if (e.target.tagName === 'INPUT' && e.target.type !== 'checkbox' && e.target.type !== 'range')
       return;
     if (e.key === ' ') {
