@@ -3,6 +3,13 @@ add_library(swarmplan_sim
   src/CubeLayout.cpp
   src/Scenario.cpp
   src/World.cpp
+  src/world/CameraModel.cpp
+  src/world/ContactSolver.cpp
+  src/world/CubePusher.cpp
+  src/world/CubeStore.cpp
+  src/world/GripperModel.cpp
+  src/world/SonarModel.cpp
+  src/world/StaticObstacles.cpp
   src/StaticEdgeGrid.cpp
   src/SensorModels.cpp
   src/SimBus.cpp

@@ -76,6 +76,19 @@ void ParameterTable::set(const std::string& name, const std::string& text) {
   }
 }
 
+void ParameterTable::requireInRange() const {
+  for (const Entry& e : entries_) {
+    double v = 0.0;
+    if (auto* d = std::get_if<double*>(&e.value)) v = **d;
+    else if (auto* i = std::get_if<int*>(&e.value)) v = **i;
+    else continue;
+    if (v >= e.min && v <= e.max) continue;
+    std::ostringstream os;
+    os << e.name << ": must be in [" << e.min << ", " << e.max << "], got " << v;
+    throw InputError(os.str());
+  }
+}
+
 std::string ParameterTable::get(const std::string& name) const {
   const Entry* e = find(name);
   if (e == nullptr) throw UnknownNameError("unknown parameter '" + name + "'");

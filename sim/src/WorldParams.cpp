@@ -1,6 +1,7 @@
 #include "swarmplan/sim/WorldParams.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "swarmplan/maps/Errors.hpp"
 
@@ -129,6 +130,27 @@ void WorldParams::describe(ParameterTable& t, const std::string& p) {
   bus.describe(t, p + "bus.");
   map.describe(t, p + "map.");
   coverage.describe(t, p + "coverage.");
+}
+
+void WorldParams::validate() const {
+  WorldParams copy = *this;  // describe() binds fields by pointer, so a copy keeps this const
+  ParameterTable table;
+  copy.describe(table);
+  table.requireInRange();
+  auto text = [](double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  };
+  if (sonar.minRange > sonar.maxRange)
+    throw InputError("sonar.min_range: must not exceed sonar.max_range (" + text(sonar.minRange) +
+                     " > " + text(sonar.maxRange) + ")");
+  // The cone geometry needs a half-angle below 90 degrees (the table's bound is inclusive).
+  if (!(sonar.halfCone < 0.5 * kPi))
+    throw InputError("sonar.half_cone: must be below pi/2, got " + text(sonar.halfCone));
+  if (camera.farRange < camera.nearRange)
+    throw InputError("camera.far_range: must not be below camera.near_range, got " +
+                     text(camera.farRange));
 }
 
 void applyNoiseProfile(WorldParams& params, const std::string& profile) {

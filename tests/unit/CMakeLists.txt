@@ -12,6 +12,8 @@ foreach(module maps planners swarm sim render mavlink experiment)
     swarmplan_test(test_${module} ${sources})
   endif()
 endforeach()
+# The World's components (sim/src/world/) are internal to sim; their tests include them.
+target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 # The exporters' golden files (regenerated only on purpose: tests/unit/planners/ExportTest.cpp).
 target_compile_definitions(test_planners PRIVATE
                            SWARMPLAN_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/planners/golden")

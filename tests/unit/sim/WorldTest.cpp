@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <variant>
 
 #include "WorldTestSupport.hpp"
 #include "swarmplan/maps/Errors.hpp"
@@ -403,6 +404,7 @@ TEST(World, BadParametersAreNamedAsTheParameterTableNamesThem) {
       {"gripper.success_probability", [](WorldParams& p) { p.gripper.successProbability = 2.0; }},
       {"gps.noise_sigma", [](WorldParams& p) { p.gps.noiseSigma = -0.1; }},
       {"cubes.size", [](WorldParams& p) { p.cubes.size = 0.0; }},
+      {"sonar.rate", [](WorldParams& p) { p.sonar.rate = 0.0; }},
   };
   for (const auto& [name, breakIt] : cases) {
     WorldParams p = idealParams();
@@ -417,6 +419,46 @@ TEST(World, BadParametersAreNamedAsTheParameterTableNamesThem) {
       EXPECT_EQ(std::string(e.what()).rfind(name + ":", 0), 0u) << e.what();
     }
   }
+}
+
+}  // namespace
+}  // namespace swarmplan
+
+namespace swarmplan {
+namespace {
+using namespace swarmplan::testing;
+
+TEST(World, RefusesEveryValueTheParameterTableRefuses) {
+  // One table of ranges: a value just outside any numeric parameter's range, set in code, is
+  // refused by the World as `--param` would refuse it, and the message names the parameter.
+  ParameterTable names;
+  WorldParams reference;
+  reference.describe(names);
+  int checked = 0;
+  for (const ParameterTable::Entry& entry : names.entries()) {
+    for (const bool below : {true, false}) {
+      const double bound = below ? entry.min : entry.max;
+      if (std::abs(bound) >= 1e300) continue;
+      WorldParams p = idealParams();
+      ParameterTable table;
+      p.describe(table);
+      const double outside = below ? bound - std::max(1.0, std::abs(bound)) : bound * 2.0 + 1.0;
+      for (const ParameterTable::Entry& e : table.entries()) {
+        if (e.name != entry.name) continue;
+        if (auto* d = std::get_if<double*>(&e.value)) **d = outside;
+        else if (auto* i = std::get_if<int*>(&e.value)) **i = static_cast<int>(outside);
+      }
+      EXPECT_THROW(table.set(entry.name, table.get(entry.name)), InputError) << entry.name;
+      try {
+        World(squareField(5.0), p, {{Vec2(1.5, 0), 0}}, {}, 1);
+        ADD_FAILURE() << entry.name << " = " << outside << ": no exception";
+      } catch (const InputError& e) {
+        EXPECT_EQ(std::string(e.what()).rfind(entry.name + ":", 0), 0u) << e.what();
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 50);
 }
 
 }  // namespace

@@ -22,6 +22,12 @@ inline Field squareField(double side, std::vector<Ring> rocks = {}, double zoneS
   return Field::create("test", std::move(region), CollectionZone{Vec2::Zero(), zoneSide}, "test");
 }
 
+/// The box the World's spatial grids cover: the field's bounds padded by 1 m (the components'
+/// tests build their grids over it as the World does).
+inline Box2 worldBox(const Field& field) {
+  return {field.bounds().min - Vec2(1.0, 1.0), field.bounds().max + Vec2(1.0, 1.0)};
+}
+
 /// Every noise, drift and grab failure off.
 inline WorldParams idealParams() {
   WorldParams p;

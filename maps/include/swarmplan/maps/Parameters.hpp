@@ -38,6 +38,10 @@ class ParameterTable {
   /// The current value as text (numbers with round-trip precision).
   [[nodiscard]] std::string get(const std::string& name) const;
   [[nodiscard]] const std::vector<Entry>& entries() const { return entries_; }
+  /// Throws InputError for the first numeric parameter whose current value lies outside its
+  /// range (or is not a number), the message starting with its name: "sonar.rate: must be in
+  /// [0.001, 10000], got 0". The one place where values set in code meet the ranges.
+  void requireInRange() const;
 
  private:
   const Entry* find(const std::string& name) const;

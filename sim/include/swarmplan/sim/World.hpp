@@ -7,7 +7,6 @@
 // contact is counted by kind. Spatial hashing keeps a rover-step's cost flat from 3 to 3,000
 // rovers. Not thread-safe; independent Worlds may run in parallel.
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -17,31 +16,12 @@
 #include "swarmplan/maps/RoverId.hpp"
 #include "swarmplan/maps/SimTime.hpp"
 #include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/sim/WorldState.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 
 namespace swarmplan {
 
 class SimBus;
-
-enum class CubeState { Field, Carried, Collected };
-
-struct CubeTruth {
-  Vec2 position;
-  CubeState state = CubeState::Field;  ///< Collected: centre inside the zone, not carried
-  int carrier = -1;                    ///< rover index while carried
-};
-
-struct RoverTruth {
-  Pose2 pose;
-  double linearVelocity = 0.0;
-  double angularVelocity = 0.0;
-  int carriedCube = -1;
-  double distance = 0.0;  ///< m driven
-  int pickups = 0;        ///< successful grabs
-  int failedGrabs = 0;
-  int dropoffs = 0;       ///< cubes released inside the zone
-  bool stopped = false;   ///< failed (RoverFailure): no longer stepped, sends nothing
-};
 
 /// A rover that stops for good at time `at` (s): from the first tick at or after it, its
 /// controller is no longer stepped, its wheels stop, its gripper stays as it is (a held cube
@@ -50,21 +30,6 @@ struct RoverTruth {
 struct RoverFailure {
   int rover = 0;
   double at = 0.0;
-};
-
-struct ContactCounts {
-  long wall = 0;  ///< rover-tick pairs in contact with a wall
-  long rock = 0;
-  long rover = 0; ///< rover-rover pairs in contact per tick
-  long rockWhileCarrying = 0;  ///< rover-tick pairs in contact with a rock while holding a cube
-};
-
-/// A camera frame captured in the last tick: the true ground footprint of the rover's camera
-/// (a trapezoid from camera.near_range to camera.far_range ahead, field frame), corners in
-/// ring order (near left, near right, far right, far left).
-struct CameraCapture {
-  int rover = 0;
-  std::array<Vec2, 4> footprint;
 };
 
 /// Receives every tick's state; the trace recorder and the picture's track sampler use it.

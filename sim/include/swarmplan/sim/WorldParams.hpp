@@ -136,6 +136,11 @@ struct WorldParams {
   CoverageParams coverage;
 
   void describe(ParameterTable& t, const std::string& prefix = "");
+  /// Throws InputError naming the first parameter outside its range in the ParameterTable
+  /// (describe()), or the first of two that contradict each other (sonar.min_range above
+  /// sonar.max_range, camera.far_range below camera.near_range). The World calls it; the
+  /// ranges live only in describe().
+  void validate() const;
 };
 
 /// "swarmathon" (the defaults) or "ideal" (every noise and drift set to zero, grabs always

@@ -1,0 +1,121 @@
+// SonarModel on its own: walls and rovers seen at their true distance from the apex, nothing
+// in range reads the maximum, noise stays within [min, max], and the nearest-first scan of the
+// rover bins gives bitwise the minimum over every rover and edge (the brute force).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "SensorModels.hpp"
+#include "WorldTestSupport.hpp"
+#include "world/RoverFrame.hpp"
+#include "world/SonarModel.hpp"
+
+namespace swarmplan {
+namespace {
+
+using testing::squareField;
+
+/// The model with its edge grid and rover bins, as the World sets them up.
+struct SonarScene {
+  Field field;
+  SonarParams params;
+  double radius = 0.2;
+  detail::SonarModel model;
+  detail::StaticEdgeGrid edges;
+  detail::PointBins bins;
+  std::vector<Vec2> rovers;
+
+  SonarScene(Field f, SonarParams p, std::vector<Vec2> positions)
+      : field(std::move(f)), params(p), rovers(std::move(positions)) {
+    const Box2 box = testing::worldBox(field);
+    model = detail::SonarModel(params, radius);
+    edges = detail::StaticEdgeGrid(field, detail::UniformGrid(box, 1.0));
+    edges.prepareReach(model.queryReach());
+    bins = detail::PointBins(detail::UniformGrid(box, 2.0));
+    bins.rebuild(static_cast<int>(rovers.size()), [&](int i) { return rovers[i]; });
+  }
+  SonarReadings read(int self, double yaw, std::uint64_t seed = 1) {
+    Rng rng(seed, RngCategory::Sensors, 0);
+    SonarReadings out;
+    model.read(self, rovers[self], detail::heading(yaw), edges, bins, rng, SimTime{0.0}, out);
+    return out;
+  }
+};
+
+SonarParams noiseFree() {
+  SonarParams p;
+  p.noiseSigma = 0.0;
+  return p;
+}
+
+TEST(SonarModel, AWallAheadReadsItsDistanceFromTheApexInEveryCone) {
+  // The east wall at x = 5; the rover at x = 3.5 facing east: 1.5 - mount offset in all cones.
+  SonarScene s(squareField(10.0), noiseFree(), {Vec2(3.5, 0.0)});
+  const SonarReadings r = s.read(0, 0.0);
+  for (double range : r.range) EXPECT_NEAR(range, 1.5 - s.params.mountOffset, 1e-12);
+}
+
+TEST(SonarModel, NothingInRangeReadsTheMaximumExactly) {
+  SonarScene s(squareField(20.0), noiseFree(), {Vec2(0.0, 0.0)});
+  const SonarReadings r = s.read(0, 0.0);
+  for (double range : r.range) EXPECT_EQ(range, s.params.maxRange);
+}
+
+TEST(SonarModel, AnotherRoverIsSeenAsItsContactDisc) {
+  // A rover 1.5 m straight ahead: the centre cone reads the distance to its disc.
+  SonarScene s(squareField(20.0), noiseFree(), {Vec2(0.0, 0.0), Vec2(1.5, 0.0)});
+  const SonarReadings r = s.read(0, 0.0);
+  EXPECT_NEAR(r.range[1], 1.5 - s.params.mountOffset - s.radius, 1e-12);
+  // Seen from the other side, the first rover is behind: the other reads nothing.
+  const SonarReadings back = s.read(1, 0.0);
+  for (double range : back.range) EXPECT_EQ(range, s.params.maxRange);
+}
+
+TEST(SonarModel, NoisyReadingsStayWithinTheReportedRange) {
+  SonarParams p;
+  p.noiseSigma = 0.5;  // large, so that clamping matters
+  SonarScene s(squareField(10.0), p, {Vec2(4.5, 0.0)});
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const SonarReadings r = s.read(0, 0.0, seed);
+    for (double range : r.range) {
+      EXPECT_GE(range, p.minRange);
+      EXPECT_LE(range, p.maxRange);
+    }
+  }
+}
+
+TEST(SonarModel, TheNearestFirstScanEqualsTheMinimumOverEverything) {
+  // A crowd of rovers and a rock: the model's readings must be bitwise the brute-force minimum
+  // over every edge and every other rover's disc, for every rover and many headings.
+  const Ring rock = squareRing(Vec2(2.0, -1.0), 0.8);
+  Rng layout(7, RngCategory::Layout, 0);
+  std::vector<Vec2> rovers;
+  while (rovers.size() < 60) {
+    const Vec2 p(layout.uniform(-4.5, 4.5), layout.uniform(-4.5, 4.5));
+    if ((p - Vec2(2.0, -1.0)).cwiseAbs().maxCoeff() > 0.7) rovers.push_back(p);
+  }
+  SonarScene s(squareField(10.0, {rock}), noiseFree(), rovers);
+  const double aims[3] = {s.params.sideAngle, 0.0, -s.params.sideAngle};
+  for (int i = 0; i < static_cast<int>(rovers.size()); ++i) {
+    const double yaw = layout.uniform(-kPi, kPi);
+    const SonarReadings r = s.read(i, yaw);
+    const Vec2 apex = rovers[i] + s.params.mountOffset * detail::heading(yaw);
+    for (int k = 0; k < 3; ++k) {
+      const detail::SonarCone cone = detail::makeCone(apex, yaw + aims[k], s.params.halfCone);
+      double best = detail::kNoHit;
+      for (const detail::Edge& e : s.edges.edges())
+        best = std::min(best, detail::coneSegmentDistance(cone, e.a, e.b));
+      for (int j = 0; j < static_cast<int>(rovers.size()); ++j)
+        if (j != i) best = std::min(best, detail::coneDiscDistance(cone, rovers[j], s.radius));
+      const double expected = best > s.params.maxRange
+                                  ? s.params.maxRange
+                                  : std::clamp(best, s.params.minRange, s.params.maxRange);
+      EXPECT_NEAR(r.range[k], expected, 1e-12) << "rover " << i << " cone " << k;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace swarmplan
