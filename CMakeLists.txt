@@ -32,6 +32,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(maps)
 add_subdirectory(planners)
+add_subdirectory(gis)
 add_subdirectory(swarm)
 add_subdirectory(sim)
 add_subdirectory(apps)

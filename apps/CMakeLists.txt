@@ -50,9 +50,11 @@ add_library(swarmplan_cli STATIC
   swarmplan/PathCommand.cpp
   swarmplan/OutputDir.cpp
   swarmplan/StagedFiles.cpp
+  swarmplan/FieldOptions.cpp
 )
 target_include_directories(swarmplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/swarmplan)
 target_link_libraries(swarmplan_cli PUBLIC swarmplan::experiment swarmplan::render swarmplan::sim swarmplan::planners
+                      swarmplan::gis
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 # summary.json and --version report the project's version.
 target_compile_definitions(swarmplan_cli PUBLIC SWARMPLAN_VERSION="${PROJECT_VERSION}")

@@ -4,6 +4,7 @@ add_library(swarmplan_maps
   src/Arena.cpp
   src/Parameters.cpp
   src/FieldIO.cpp
+  src/KmlFieldReader.cpp
   src/SharedMap.cpp
   src/CoverageGrid.cpp
 )

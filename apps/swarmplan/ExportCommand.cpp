@@ -66,9 +66,6 @@ void runExport(const ExportArgs& a) {
   if (a.out.empty()) throw InputError("--out: empty file name");
   ExportOptions options;
   if (!a.datum.empty()) options.datum = parseDatum(a.datum);
-  if (needsDatum(format) && !options.datum)
-    throw InputError("--format " + toString(format) +
-                     " needs --datum LAT,LON[,ALT] (the WGS84 position of the field origin)");
   if (a.speedOpt->count() > 0) {
     if (!(std::isfinite(a.speed) && a.speed > 0.0))
       throw InputError("--speed: must be a finite number > 0 m/s");
@@ -77,6 +74,12 @@ void runExport(const ExportArgs& a) {
   options.plannedSpeed = DriveParams{}.cruiseSpeed;
 
   const Plan plan = planFromJson(readTextFile(a.plan), a.plan);
+  // A plan of a geographic field carries its datum; --datum overrides it.
+  if (!options.datum) options.datum = plan.datum;
+  if (needsDatum(format) && !options.datum)
+    throw InputError("--format " + toString(format) +
+                     " needs --datum LAT,LON[,ALT] (the WGS84 position of the field origin; "
+                     "plans of geographic fields carry their own)");
   std::vector<int> selected;
   if (rover) {
     selected.push_back(*rover);
@@ -116,9 +119,10 @@ void addExportCommand(CLI::App& app) {
   cmd->add_option("--format", args->format, "output format: " + formats)->required();
   cmd->add_option("--rover", args->rover, "rover index, or all")->capture_default_str();
   cmd->add_option("--datum", args->datum,
-                  "WGS84 position of the field origin: LAT,LON[,ALT] in degrees and metres; "
-                  "required by qgc-plan, qgc-wpl and kml, makes geojson geographic, not used "
-                  "by csv and ros-path");
+                  "WGS84 position of the field origin: LAT,LON[,ALT] in degrees and metres "
+                  "(default: the plan's own, stored for a geographic field); required by "
+                  "qgc-plan, qgc-wpl and kml, makes geojson geographic, not used by csv and "
+                  "ros-path");
   args->speedOpt = cmd->add_option(
       "--speed", args->speed,
       "commanded ground speed in m/s: a DO_CHANGE_SPEED item (qgc-plan, qgc-wpl) and "

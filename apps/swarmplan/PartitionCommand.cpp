@@ -19,6 +19,7 @@
 
 
 #include "Commands.hpp"
+#include "FieldOptions.hpp"
 #include "StagedFiles.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
@@ -34,7 +35,7 @@ namespace swarmplan::cli {
 namespace {
 
 struct PartitionArgs {
-  std::string field;
+  FieldArgs field;
   int rovers = 0;
   std::string method = "sectors";
   double swath = 0.0;
@@ -91,9 +92,12 @@ void printSummary(const Plan& plan, const Field& field, std::ostream& out) {
     if (i < plan.paths.size()) {
       const CoveragePath& path = plan.paths[i];
       out << ", path " << fixedText(path.length, 1) << " m, " << path.turns << " turns, covered "
-          << fixedText(100.0 * path.certificate.coveredFraction, 1) << " %";
+          << fixedText(100.0 * path.certificate.coveredFraction, 1) << " % ("
+          << fixedText(100.0 * coveredOfReachable(path.certificate), 1) << " % of the reachable)";
     }
     out << (p.connected ? "" : ", disconnected") << "\n";
+    if (i < plan.paths.size() && !plan.paths[i].certificate.left.empty())
+      out << "    left: " << plan.paths[i].certificate.left << "\n";
   }
 }
 
@@ -121,12 +125,13 @@ void runPartition(const PartitionArgs& a) {
   const CoveragePattern pattern = parseNamed(
       "--pattern", a.pattern, [](const std::string& s) { return parseCoveragePattern(s); });
 
-  const Field field = loadField(a.field, parseSeedOption(a.seed));
+  const LoadedField loaded = loadFieldArgs(a.field, parseSeedOption(a.seed));
+  const Field& field = loaded.field;
 
   int rovers = ArenaPreset{}.rovers;
   // A preset, named directly or through a YAML `preset:` key, gives its own rover count.
   for (const ArenaPreset& p : arenaPresets())
-    if (p.name == a.field || p.name == field.name()) rovers = p.rovers;
+    if (p.name == a.field.field || p.name == field.name()) rovers = p.rovers;
   if (a.roversOpt->count() > 0) rovers = a.rovers;
   if (rovers < 1) throw InputError("--rovers: must be at least 1, got " + std::to_string(rovers));
 
@@ -151,11 +156,12 @@ void runPartition(const PartitionArgs& a) {
   partition.method = method;
   partition.heading = coverage.heading;
   partition.swathWidth = coverage.swathWidth;
-  // The rules' start poses, around wherever this field's zone is.
+  // The rules' start poses, around wherever this field's zone is (its home without a zone).
   partition.starts = swarmathonStartPoses(rovers);
-  for (Pose2& s : partition.starts) s.position += field.zone().centre;
+  for (Pose2& s : partition.starts) s.position += field.home();
 
-  const Plan plan = makePlan(field, rovers, partition, coverage);
+  Plan plan = makePlan(field, rovers, partition, coverage);
+  plan.datum = loaded.datum;
   const std::string planText = planToJson(plan);
   const std::string geoText = a.geojson.empty() ? std::string() : planToGeoJson(plan);
 
@@ -172,6 +178,7 @@ void runPartition(const PartitionArgs& a) {
   if (!a.geojson.empty()) files.write(a.geojson, geoText);
   const std::vector<std::string> written = files.commit();
 
+  printDatum(loaded, std::cout);
   printSummary(plan, field, std::cout);
   std::cout << "wrote";
   for (const std::string& p : written) std::cout << " " << p;
@@ -186,10 +193,7 @@ void addPartitionCommand(CLI::App& app) {
       "partition",
       "Split a field among N rovers (equal areas, one part each), plan a coverage path in each "
       "part and write plan.json (docs/PLAN_FORMAT.md).");
-  cmd->add_option("--field", args->field,
-                  "field preset (see `swarmplan scenarios`) or file "
-                  "(.geojson, .json, .yaml)")
-      ->required();
+  addFieldOptions(*cmd, args->field);
   args->roversOpt =
       cmd->add_option("--rovers", args->rovers, "number of rovers (default: the preset's, else 3)");
   cmd->add_option("--method", args->method, "partition method: strips, sectors or balanced")
@@ -210,7 +214,8 @@ void addPartitionCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--out", args->out, "plan file to write")->capture_default_str();
   cmd->add_option("--geojson", args->geojson,
-                  "also write the parts and paths as GeoJSON (local metres)");
+                  "also write the field, parts and paths as GeoJSON (WGS84 when the plan has a "
+                  "datum, else local metres)");
   cmd->add_option("--picture", args->picture, "also draw the plan (.png or .svg)");
   cmd->callback([args]() { runPartition(*args); });
 }

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "Commands.hpp"
+#include "FieldOptions.hpp"
 #include "StagedFiles.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
@@ -36,7 +37,7 @@ namespace swarmplan::cli {
 namespace {
 
 struct PathArgs {
-  std::string field;
+  FieldArgs field;
   std::string from;
   std::string to;
   double clearance = 0.0;
@@ -103,7 +104,7 @@ void drawPath(const std::string& file, const Field& field, const PathResult& r,
     canvas.strokeRing(h, ink, 1.0);
   }
   canvas.strokeRing(field.outer(), ink, 2.5);
-  canvas.fillRing(field.zone().ring(), {0.15, 0.15, 0.15, 0.35});
+  if (field.hasZone()) canvas.fillRing(field.zone().ring(), {0.15, 0.15, 0.15, 0.35});
   canvas.polyline(r.waypoints, route, 2.5);
   for (const Vec2& w : r.waypoints) canvas.dot(w, 3.0, route);
   canvas.dot(from, 6.0, {0.1, 0.6, 0.2, 1});
@@ -152,7 +153,9 @@ void runPath(const PathArgs& a) {
   if (!std::isfinite(options.clearance) || options.clearance < 0.0)
     throw InputError("--clearance: must be a distance >= 0 m, got " + shortText(a.clearance));
   if (options.workBudget < 1) throw InputError("--budget: must be at least 1");
-  const Field field = loadField(a.field, seed);
+  const LoadedField loaded = loadFieldArgs(a.field, seed);
+  const Field& field = loaded.field;
+  printDatum(loaded, std::cout);
   PathPlanner planner = [&] {
     try {
       return PathPlanner(field, options, seed);
@@ -217,9 +220,7 @@ void addPathCommand(CLI::App& app) {
       "Plan a collision-free path for one rover (OMPL, docs/PATHS.md) and write it as a GeoJSON "
       "LineString in local metres. Exit 0: a path; 3: no path (outcome printed, nothing "
       "written); 2: bad input.");
-  cmd->add_option("--field", args->field,
-                  "field preset (see `swarmplan scenarios`) or file (.geojson, .json, .yaml)")
-      ->required();
+  addFieldOptions(*cmd, args->field);
   cmd->add_option("--from", args->from, "start X,Y in metres (field frame)")->required();
   cmd->add_option("--to", args->to, "goal X,Y in metres (field frame)")->required();
   args->clearanceOpt = cmd->add_option(

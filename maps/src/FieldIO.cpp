@@ -20,6 +20,7 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/FieldGeometry.hpp"
 
 namespace swarmplan {
 
@@ -159,7 +160,8 @@ const ArenaPreset* findPreset(const std::string& name) {
 
 }  // namespace
 
-Field parseGeoJsonField(const std::string& text, const std::string& source) {
+FieldGeometry parseGeoJsonGeometry(const std::string& text, const std::string& source,
+                                   const std::string& feature, FieldCrs unmarked) {
   Json doc;
   try {
     doc = Json::parse(text);
@@ -172,11 +174,23 @@ Field parseGeoJsonField(const std::string& text, const std::string& source) {
   const std::string type = doc["type"].get<std::string>();
   const Json* geometry = nullptr;
   const Json* properties = nullptr;
-  auto isPolygonFeature = [](const Json& f) {
-    return f.is_object() && f.value("type", Json()) == "Feature" && f.contains("geometry") &&
-           f["geometry"].is_object() && f["geometry"].value("type", Json()) == "Polygon";
+  auto isPolygonal = [](const Json& g) {
+    return g.is_object() && (g.value("type", Json()) == "Polygon" ||
+                             g.value("type", Json()) == "MultiPolygon");
   };
-  if (type == "Polygon") {
+  auto isPolygonFeature = [&](const Json& f) {
+    return f.is_object() && f.value("type", Json()) == "Feature" && f.contains("geometry") &&
+           isPolygonal(f["geometry"]);
+  };
+  auto featureName = [](const Json& f) -> std::string {
+    if (!f.contains("properties") || !f["properties"].is_object()) return "";
+    const Json& p = f["properties"];
+    return p.contains("name") && p["name"].is_string() ? p["name"].get<std::string>() : "";
+  };
+  if (!feature.empty() && type != "FeatureCollection")
+    throw InputError(where(source) + ": feature '" + feature +
+                     "' chosen, but the document is a single " + type);
+  if (type == "Polygon" || type == "MultiPolygon") {
     geometry = &doc;
   } else if (type == "Feature") {
     if (!doc.contains("geometry") || !doc["geometry"].is_object())
@@ -186,34 +200,125 @@ Field parseGeoJsonField(const std::string& text, const std::string& source) {
   } else if (type == "FeatureCollection") {
     if (!doc.contains("features") || !doc["features"].is_array())
       throw InputError(where(source) + ": FeatureCollection has no \"features\" array");
-    for (const Json& f : doc["features"]) {
-      if (isPolygonFeature(f)) {
-        geometry = &f["geometry"];
-        if (f.contains("properties")) properties = &f["properties"];
-        break;
+    const Json& features = doc["features"];
+    const Json* chosen = nullptr;
+    if (feature.empty()) {
+      for (const Json& f : features)
+        if (isPolygonFeature(f)) {
+          chosen = &f;
+          break;
+        }
+      if (chosen == nullptr)
+        throw InputError(where(source) + ": FeatureCollection has no Polygon feature");
+    } else if (std::all_of(feature.begin(), feature.end(),
+                           [](unsigned char c) { return std::isdigit(c) != 0; })) {
+      const std::size_t index = std::stoul(feature);
+      if (index >= features.size())
+        throw InputError(where(source) + ": feature " + feature + " does not exist (" +
+                         std::to_string(features.size()) + " features)");
+      chosen = &features[index];
+      if (!isPolygonFeature(*chosen))
+        throw InputError(where(source) + ": feature " + feature + " is not a Polygon");
+    } else {
+      std::string names;
+      for (const Json& f : features) {
+        if (!isPolygonFeature(f)) continue;
+        if (featureName(f) == feature) {
+          chosen = &f;
+          break;
+        }
+        if (!names.empty()) names += ", ";
+        names.append("'").append(featureName(f)).append("'");
       }
+      if (chosen == nullptr)
+        throw InputError(where(source) + ": no Polygon feature named '" + feature +
+                         "' (polygon features: " + (names.empty() ? "none" : names) + ")");
     }
-    if (geometry == nullptr)
-      throw InputError(where(source) + ": FeatureCollection has no Polygon feature");
+    geometry = &(*chosen)["geometry"];
+    if (chosen->contains("properties")) properties = &(*chosen)["properties"];
   } else {
     throw InputError(where(source) + ": GeoJSON type '" + type +
                      "' is not Polygon, Feature or FeatureCollection");
   }
+  if (properties != nullptr && !properties->is_null() && !properties->is_object())
+    throw InputError(where(source) + ": Feature properties is not an object");
+  if (properties != nullptr && properties->is_null()) properties = nullptr;
 
-  PolygonWithHoles region = jsonPolygon(*geometry, source);
-  CollectionZone zone;
-  std::string name = stemOf(source);
-  if (properties != nullptr && !properties->is_null()) {
-    if (!properties->is_object())
-      throw InputError(where(source) + ": Feature properties is not an object");
-    if (properties->contains("zone")) zone = jsonZone((*properties)["zone"], source);
+  // The frame: "frame" at the top level or in the feature's properties, or a legacy "crs".
+  std::optional<FieldCrs> crs;
+  auto frameFrom = [&](const Json& holder, const std::string& what) {
+    if (!holder.contains("frame")) return;
+    const Json& f = holder["frame"];
+    const std::string value = f.is_string() ? f.get<std::string>() : f.dump();
+    FieldCrs c = FieldCrs::Wgs84;
+    if (value == "local-metres")
+      c = FieldCrs::LocalMetres;
+    else if (value == "wgs84")
+      c = FieldCrs::Wgs84;
+    else
+      throw InputError(where(source) + ": " + what + " '" + value +
+                       "' is not 'local-metres' or 'wgs84'");
+    if (crs && *crs != c)
+      throw InputError(where(source) + ": the document and its feature disagree on the frame");
+    crs = c;
+  };
+  frameFrom(doc, "frame");
+  if (properties != nullptr) frameFrom(*properties, "properties.frame");
+  if (doc.contains("crs") && !doc["crs"].is_null()) {
+    const Json& c = doc["crs"];
+    std::string name;
+    if (c.is_object() && c.contains("properties") && c["properties"].is_object() &&
+        c["properties"].contains("name") && c["properties"]["name"].is_string())
+      name = c["properties"]["name"].get<std::string>();
+    static const std::set<std::string> wgs84 = {
+        "urn:ogc:def:crs:OGC:1.3:CRS84", "urn:ogc:def:crs:OGC::CRS84", "urn:ogc:def:crs:EPSG::4326",
+        "EPSG:4326", "CRS84", "OGC:CRS84"};
+    if (!wgs84.count(name))
+      throw InputError(where(source) + ": unknown CRS '" + (name.empty() ? c.dump() : name) +
+                       "' (this reader takes WGS84 longitude, latitude as RFC 7946 says, or "
+                       "local metres marked \"frame\": \"local-metres\"; reproject with "
+                       "ogr2ogr -t_srs EPSG:4326)");
+    if (crs && *crs != FieldCrs::Wgs84)
+      throw InputError(where(source) + ": crs says WGS84, frame says local metres");
+    crs = FieldCrs::Wgs84;
+  }
+
+  FieldGeometry out;
+  out.crs = crs.value_or(unmarked);
+  if (geometry->value("type", Json()) == "MultiPolygon") {
+    if (!geometry->contains("coordinates") || !(*geometry)["coordinates"].is_array())
+      throw InputError(where(source) + ": MultiPolygon has no \"coordinates\" array");
+    const Json& polygons = (*geometry)["coordinates"];
+    if (polygons.size() != 1)
+      throw InputError(where(source) + ": MultiPolygon of " + std::to_string(polygons.size()) +
+                       " polygons; a field is one polygon (choose or split it in a GIS tool)");
+    out.region = jsonPolygon({{"type", "Polygon"}, {"coordinates", polygons[0]}}, source);
+  } else {
+    out.region = jsonPolygon(*geometry, source);
+  }
+  out.name = stemOf(source);
+  if (properties != nullptr) {
+    if (properties->contains("zone")) out.zone = jsonZone((*properties)["zone"], source);
     if (properties->contains("name")) {
       if (!(*properties)["name"].is_string())
         throw InputError(where(source) + ": property name is not a string");
-      name = (*properties)["name"].get<std::string>();
+      out.name = (*properties)["name"].get<std::string>();
     }
   }
-  return Field::create(std::move(name), std::move(region), zone, source);
+  return out;
+}
+
+Field localField(const FieldGeometry& geometry, const std::string& source) {
+  if (geometry.crs != FieldCrs::LocalMetres)
+    throw InputError(where(source) +
+                     ": the field is in WGS84 longitude, latitude; this command needs local "
+                     "metres (mark the file \"frame\": \"local-metres\", or plan it with "
+                     "swarmplan partition, which projects it about a datum)");
+  return Field::createWithOptionalZone(geometry.name, geometry.region, geometry.zone, source);
+}
+
+Field parseGeoJsonField(const std::string& text, const std::string& source) {
+  return localField(parseGeoJsonGeometry(text, source, "", FieldCrs::LocalMetres), source);
 }
 
 namespace {
@@ -309,8 +414,10 @@ Field parseYamlFieldNode(const std::string& text, const std::string& source,
     } catch (const InputError& e) {
       throw InputError(where(source) + ": geojson: " + e.what());
     }
-    Field inner = parseGeoJsonField(text, path.string());
-    CollectionZone zone = inner.zone();
+    const FieldGeometry geometry =
+        parseGeoJsonGeometry(text, path.string(), "", FieldCrs::Wgs84);
+    Field inner = localField(geometry, path.string());
+    CollectionZone zone = inner.hasZone() ? inner.zone() : CollectionZone{};
     if (root["zone"].IsDefined()) {
       const YAML::Node z = root["zone"];
       if (!z.IsMap()) throw InputError(where(source) + ": zone must be a mapping");
@@ -335,6 +442,7 @@ Field parseYamlFieldNode(const std::string& text, const std::string& source,
     for (std::size_t i = 0; i < holes.size(); ++i)
       region.holes.push_back(yamlRing(holes[i], "hole " + std::to_string(i + 1), source));
   }
+  // A YAML field without a zone key has the rules' 1 m zone at the origin.
   CollectionZone zone;
   if (root["zone"].IsDefined()) {
     const YAML::Node z = root["zone"];
@@ -355,7 +463,8 @@ Field parseYamlFieldNode(const std::string& text, const std::string& source,
 
 Field readFieldFile(const std::string& path, std::uint64_t seed) {
   const std::string ext = lowerExtension(path);
-  if (ext == ".geojson" || ext == ".json") return parseGeoJsonField(readTextFile(path), path);
+  if (ext == ".geojson" || ext == ".json")
+    return localField(parseGeoJsonGeometry(readTextFile(path), path, "", FieldCrs::Wgs84), path);
   if (ext == ".yaml" || ext == ".yml") {
     const std::string dir = fs::path(path).parent_path().string();
     return parseYamlField(readTextFile(path), path, dir, seed);
@@ -386,13 +495,13 @@ std::string fieldToGeoJson(const Field& field) {
   Json coordinates = Json::array();
   coordinates.push_back(ring(field.outer()));
   for (const Ring& h : field.holes()) coordinates.push_back(ring(h));
+  Json properties = {{"name", field.name()}, {"frame", "local-metres"}};
+  if (field.hasZone())
+    properties["zone"] = {{"centre", {field.zone().centre.x(), field.zone().centre.y()}},
+                          {"side", field.zone().side}};
   Json feature = {
       {"type", "Feature"},
-      {"properties",
-       {{"name", field.name()},
-        {"zone",
-         {{"centre", {field.zone().centre.x(), field.zone().centre.y()}},
-          {"side", field.zone().side}}}}},
+      {"properties", properties},
       {"geometry", {{"type", "Polygon"}, {"coordinates", coordinates}}},
   };
   return feature.dump(1) + "\n";

@@ -55,6 +55,10 @@ void Scenario::validate() const {
   applyNoiseProfile(probe, noise);
 
   const Field field = buildField();
+  if (!field.hasZone())
+    throw InputError(who + ": field " + field.name() +
+                     " has no collection zone; a simulated round needs one inside the field "
+                     "(properties.zone in GeoJSON, zone: in YAML; planning needs none)");
   // The field frame's origin is the zone's centre (docs/CONVENTIONS.md): the rules' start
   // poses and every controller's initial home estimate are at (0, 0), so a zone elsewhere
   // would send the rovers home to the wrong place.

@@ -96,7 +96,7 @@ run_plan() {  # run_plan NAME ROVERS AREA ARGS...
 
 # A 12 m x 10 m field with two rocks, written here so that the test needs no examples/.
 cat >"$SCRATCH/holes.geojson" <<'GJ'
-{"type": "Feature", "properties": {"zone": {"centre": [0, 0], "side": 1.0}},
+{"type": "Feature", "properties": {"frame": "local-metres", "zone": {"centre": [0, 0], "side": 1.0}},
  "geometry": {"type": "Polygon", "coordinates": [
    [[-6, -5], [6, -5], [6, 5], [-6, 5], [-6, -5]],
    [[2, 2], [2, 3], [3, 3], [3, 2], [2, 2]],
@@ -146,18 +146,18 @@ grep -q "<svg" "$SCRATCH/svg/plan.svg" 2>/dev/null || fail "svg: not an SVG"
 
 # Bad input: exit 2, exactly one stderr line "swarmplan: error: ...", nothing written.
 cat >"$SCRATCH/bowtie.geojson" <<'GJ'
-{"type": "Polygon", "coordinates": [[[-5, -5], [5, 5], [5, -5], [-5, 5], [-5, -5]]]}
+{"type": "Polygon", "frame": "local-metres", "coordinates": [[[-5, -5], [5, 5], [5, -5], [-5, 5], [-5, -5]]]}
 GJ
 cat >"$SCRATCH/hole-outside.geojson" <<'GJ'
-{"type": "Polygon", "coordinates": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
+{"type": "Polygon", "frame": "local-metres", "coordinates": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
   [[7, 7], [7, 8], [8, 8], [8, 7], [7, 7]]]}
 GJ
 cat >"$SCRATCH/holes-overlap.geojson" <<'GJ'
-{"type": "Polygon", "coordinates": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
+{"type": "Polygon", "frame": "local-metres", "coordinates": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
   [[2, 2], [2, 4], [4, 4], [4, 2], [2, 2]], [[3, 3], [3, 4.5], [4.5, 4.5], [4.5, 3], [3, 3]]]}
 GJ
 cat >"$SCRATCH/zero-area.geojson" <<'GJ'
-{"type": "Polygon", "coordinates": [[[-5, -5], [0, 0], [5, 5], [-5, -5]]]}
+{"type": "Polygon", "frame": "local-metres", "coordinates": [[[-5, -5], [0, 0], [5, 5], [-5, -5]]]}
 GJ
 printf '{"type": "Polygon", "coordinates": [[[0, 0], [1, ' >"$SCRATCH/truncated.geojson"
 

@@ -15,7 +15,7 @@ fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
 # A 12 m x 10 m field with a 2 m x 4 m rock between (-3, 0) and (3, 0), and a walled pocket:
 # a goal at (4, -3.5) enclosed by rocks with 0.3 m gaps (too narrow for 2 x 0.214 m).
 cat >"$SCRATCH/field.geojson" <<'GJ'
-{"type": "Feature", "properties": {"zone": {"centre": [0, 4], "side": 1.0}},
+{"type": "Feature", "properties": {"frame": "local-metres", "zone": {"centre": [0, 4], "side": 1.0}},
  "geometry": {"type": "Polygon", "coordinates": [
    [[-6, -5], [6, -5], [6, 5], [-6, 5], [-6, -5]],
    [[-1, -2], [-1, 2], [1, 2], [1, -2], [-1, -2]],

@@ -1,9 +1,11 @@
 # One gtest executable per module; every *.cpp in tests/unit/<module>/ belongs to it.
-foreach(module maps planners swarm sim render mavlink experiment)
+foreach(module maps planners gis swarm sim render mavlink experiment)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(sources)
     if(module STREQUAL "render")
       set(SWARMPLAN_TEST_LIBS swarmplan::render)
+    elseif(module STREQUAL "gis")
+      set(SWARMPLAN_TEST_LIBS swarmplan::gis swarmplan::planners)
     elseif(module STREQUAL "experiment")
       set(SWARMPLAN_TEST_LIBS swarmplan::experiment)
     else()

@@ -123,8 +123,10 @@ void savePlanPicture(const Plan& plan, const std::string& path, const PlanPictur
     }
   }
 
-  canvas.fillRing(plan.zone.ring(), {0.15, 0.15, 0.15, 0.55});
-  canvas.strokeRing(plan.zone.ring(), ink, 1.5);
+  if (plan.zone) {
+    canvas.fillRing(plan.zone->ring(), {0.15, 0.15, 0.15, 0.55});
+    canvas.strokeRing(plan.zone->ring(), ink, 1.5);
+  }
 
   for (std::size_t r = 0; r < options.starts.size(); ++r) {
     const Pose2& s = options.starts[r];

@@ -20,6 +20,8 @@ constexpr double kToleranceRelative = 1e-10;
 constexpr double kMinInsetRelative = 1e-7;
 // Guard against a swath so small that the plan could not be held in memory.
 constexpr double kMaxSweepLines = 2e5;
+// Below this share of the reachable area covered, the lawnmower gets a headland pass.
+constexpr double kHeadlandBelow = 0.99;
 // A direction change above this counts as a turn.
 constexpr double kTurnThreshold = 30.0 * kPi / 180.0;
 
@@ -92,7 +94,52 @@ std::vector<double> turnAngles(const std::vector<Vec2>& path) {
   return angles;
 }
 
+std::string percent(double fraction) {
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(1);
+  out << 100.0 * fraction << " %";
+  return out.str();
+}
+
+/// The certificate's one line on what is left: what no path can reach (and why), then what
+/// the path misses of the rest.
+std::string describeLeft(const CoverageCertificate& c, const std::vector<PolygonWithHoles>& part,
+                         double inset, double swath) {
+  double area = 0.0;
+  for (const PolygonWithHoles& p : part) area += swarmplan::area(p);
+  std::string out;
+  const double unreachable = 1.0 - c.reachableFraction;
+  if (unreachable > 1e-3) {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(2);
+    s << unreachable * area << " m2 (" << percent(unreachable) << ") out of reach: ";
+    if (inset > 0.5 * swath)
+      s << "the " << inset << " m inset from walls and rocks is wider than half the " << swath
+        << " m swath";
+    else
+      s << "corners and necks the " << inset << " m inset from walls and rocks closes";
+    out = s.str();
+  }
+  const double missed = c.reachableFraction - c.coveredFraction;
+  if (missed > 1e-3) {
+    std::ostringstream s;
+    s.setf(std::ios::fixed);
+    s.precision(2);
+    s << (out.empty() ? "" : "; ") << missed * area << " m2 (" << percent(missed)
+      << ") reachable but missed: swath ends at slanted edges";
+    out += s.str();
+  }
+  return out;
+}
+
 }  // namespace
+
+double coveredOfReachable(const CoverageCertificate& c) {
+  if (!(c.reachableFraction > 0.0)) return 1.0;
+  return std::min(1.0, c.coveredFraction / c.reachableFraction);
+}
 
 CoveragePattern parseCoveragePattern(const std::string& name) {
   if (name == "lawnmower") return CoveragePattern::Lawnmower;
@@ -182,7 +229,7 @@ CoveragePath planCoverage(const std::vector<PolygonWithHoles>& part, const Cover
       sweepHeading = insetPart.empty() ? 0.0 : coverage::fewestTurnsHeading(insetPart);
     }
     result.waypoints = coverage::planBoustrophedon(insetPart, transit, options.swathWidth,
-                                                   sweepHeading, start, tolerance);
+                                                   sweepHeading, start, tolerance, inset);
   } else {
     result.waypoints =
         coverage::planSpiral(skeleton, inset, insetPart, transit, options.swathWidth, start,
@@ -190,12 +237,21 @@ CoveragePath planCoverage(const std::vector<PolygonWithHoles>& part, const Cover
   }
   result.heading = sweepHeading;
 
+  result.certificate = coverage::certifyCoverage(pieces, insetPart, result.waypoints,
+                                                 options.swathWidth, sweepHeading, tolerance);
+  // Swath ends round off the bands along walls and rocks that run across the sweep; when that
+  // leaves more than 1 % of what can be reached, a headland pass round the inset rings closes it.
+  if (options.pattern == CoveragePattern::Lawnmower && !result.waypoints.empty() &&
+      coveredOfReachable(result.certificate) < kHeadlandBelow) {
+    coverage::appendBoundaryPasses(result.waypoints, insetPart, transit, tolerance);
+    result.certificate = coverage::certifyCoverage(pieces, insetPart, result.waypoints,
+                                                   options.swathWidth, sweepHeading, tolerance);
+  }
   for (std::size_t i = 0; i + 1 < result.waypoints.size(); ++i)
     result.length += (result.waypoints[i + 1] - result.waypoints[i]).norm();
   for (double a : turnAngles(result.waypoints))
     if (a > kTurnThreshold) ++result.turns;
-  result.certificate = coverage::certifyCoverage(pieces, result.waypoints, options.swathWidth,
-                                                 sweepHeading, tolerance);
+  result.certificate.left = describeLeft(result.certificate, pieces, inset, options.swathWidth);
   return result;
 }
 

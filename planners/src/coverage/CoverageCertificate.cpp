@@ -81,6 +81,19 @@ bool capsuleChord(const Vec2& a, const Vec2& b, double r, double y, double& lo, 
   return lo <= hi;
 }
 
+/// Sorts `chords` and merges the overlapping ones.
+std::vector<Interval> mergeIntervals(std::vector<Interval>& chords) {
+  std::sort(chords.begin(), chords.end());
+  std::vector<Interval> merged;
+  for (const Interval& c : chords) {
+    if (!merged.empty() && c.first <= merged.back().second)
+      merged.back().second = std::max(merged.back().second, c.second);
+    else
+      merged.push_back(c);
+  }
+  return merged;
+}
+
 double coveredFraction(const CoverageRegion& part, const std::vector<Vec2>& path, double swath) {
   const double r = 0.5 * swath;
   const double y0 = part.box().min.y(), y1 = part.box().max.y();
@@ -111,15 +124,8 @@ double coveredFraction(const CoverageRegion& part, const std::vector<Vec2>& path
       double lo, hi;
       if (capsuleChord(path[i], segB(i), r, y, lo, hi)) chords.emplace_back(lo, hi);
     }
-    std::sort(chords.begin(), chords.end());
     // Merge the chords, then intersect with the inside intervals (both sorted).
-    std::vector<Interval> merged;
-    for (const Interval& c : chords) {
-      if (!merged.empty() && c.first <= merged.back().second)
-        merged.back().second = std::max(merged.back().second, c.second);
-      else
-        merged.push_back(c);
-    }
+    const std::vector<Interval> merged = mergeIntervals(chords);
     std::size_t m = 0;
     for (const Interval& in : inside) {
       total += in.second - in.first;
@@ -132,9 +138,38 @@ double coveredFraction(const CoverageRegion& part, const std::vector<Vec2>& path
   return total > 0.0 ? std::min(1.0, covered / total) : 0.0;
 }
 
+double reachableFraction(const CoverageRegion& part, const CoverageRegion& reach, double swath) {
+  const double r = 0.5 * swath;
+  const double y0 = part.box().min.y(), y1 = part.box().max.y();
+  const double rowStep = swath / 5.0;
+  const auto rows = static_cast<long>(std::ceil((y1 - y0) / rowStep));
+  constexpr int kOffsets = 17;
+  double total = 0.0, reachable = 0.0;
+  std::vector<Interval> chords;
+  for (long row = 0; row < rows; ++row) {
+    const double y = y0 + (static_cast<double>(row) + 0.5) * rowStep;
+    const std::vector<Interval> inside = part.scanline(y);
+    if (inside.empty()) continue;
+    chords.clear();
+    for (int k = 0; k < kOffsets; ++k) {
+      const double dy = -r + 2.0 * r * k / (kOffsets - 1);
+      const double h = std::sqrt(std::max(0.0, r * r - dy * dy));
+      for (const Interval& in : reach.scanline(y + dy)) chords.emplace_back(in.first - h, in.second + h);
+    }
+    const std::vector<Interval> merged = mergeIntervals(chords);
+    for (const Interval& in : inside) {
+      total += in.second - in.first;
+      for (const Interval& m : merged)
+        reachable += std::max(0.0, std::min(in.second, m.second) - std::max(in.first, m.first));
+    }
+  }
+  return total > 0.0 ? std::min(1.0, reachable / total) : 0.0;
+}
+
 }  // namespace
 
 CoverageCertificate certifyCoverage(const std::vector<PolygonWithHoles>& part,
+                                    const std::vector<PolygonWithHoles>& reach,
                                     const std::vector<Vec2>& path, double swathWidth,
                                     double sweepHeading, double tolerance) {
   CoverageCertificate certificate;
@@ -148,6 +183,12 @@ CoverageCertificate certifyCoverage(const std::vector<PolygonWithHoles>& part,
   sweptPath.reserve(path.size());
   for (const Vec2& p : path) sweptPath.push_back(toSweepFrame(p, sweepHeading));
   certificate.coveredFraction = coveredFraction(sweptPart, sweptPath, swathWidth);
+  const CoverageRegion sweptReach(toSweepFrame(reach, sweepHeading), tolerance);
+  certificate.reachableFraction =
+      sweptReach.empty() ? 0.0 : reachableFraction(sweptPart, sweptReach, swathWidth);
+  // Sampling puts both estimates within a row's error of each other; covered never exceeds
+  // what can be reached.
+  certificate.reachableFraction = std::max(certificate.reachableFraction, certificate.coveredFraction);
   return certificate;
 }
 

@@ -8,6 +8,10 @@
 //   set within swath/2 of the path (a union of capsule chords, exact along the row) is
 //   intersected with the part's inside intervals. The share of row length covered estimates the
 //   share of area covered (a midpoint rule across rows, exact along them).
+// - reachableFraction: on the same rows, the part within swath/2 of any point of `reach` (the
+//   region the rover's centre may use: the part inset by the clearance), sampled at 17 offsets
+//   across the swath; what no path could cover (a band along walls when the inset exceeds half
+//   a swath, corners and necks the inset closes).
 // Metres, field frame. Pure.
 
 #include <vector>
@@ -18,6 +22,7 @@
 namespace swarmplan::coverage {
 
 [[nodiscard]] CoverageCertificate certifyCoverage(const std::vector<PolygonWithHoles>& part,
+                                                  const std::vector<PolygonWithHoles>& reach,
                                                   const std::vector<Vec2>& path, double swathWidth,
                                                   double sweepHeading, double tolerance);
 

@@ -679,7 +679,7 @@ PartitionPlan partitionField(const Field& field, int n, const PartitionOptions& 
   const RingSet rings = ringsOf(field.region());
   PartitionPlan plan;
   plan.method = options.method;
-  plan.parts = partitionRings(rings, n, options.method, options, field.zone().centre);
+  plan.parts = partitionRings(rings, n, options.method, options, field.home());
   assignRovers(plan.parts, options.starts);
   plan.certificate = certify(plan.parts, toPolygonSet(rings));
   return plan;
@@ -779,7 +779,7 @@ PartitionPlan repartition(const Field& field, const SweptArea& swept,
   const double swath2 = options.swathWidth * options.swathWidth;
   const int n = static_cast<int>(std::clamp(std::floor(left / swath2), 1.0,
                                             static_cast<double>(freeRovers.size())));
-  const Vec2 home = field.zone().centre;
+  const Vec2 home = field.home();
   PartitionMethod method = options.method;
   if (method == PartitionMethod::Sectors) {
     double clearance = std::numeric_limits<double>::infinity();
@@ -806,7 +806,7 @@ std::vector<Part> splitBand(const Field& field, const PolygonWithHoles& band, in
   if (dropoffRovers == 0 || band.outer.size() < 3) return {};
   const PartitionOptions defaults;
   const RingSet rings = ringsOf(band);
-  const Vec2 home = field.zone().centre;
+  const Vec2 home = field.home();
   // Sectors about home, so that every drop-off rover's part touches home; equal-area strips
   // across the band when home is not inside it.
   const bool homeInside = contains(band, home) && distanceToBoundary(band, home) > 0.0;
@@ -831,7 +831,7 @@ RelayLayout relayLayout(const Field& field, int n, const RelayOptions& options) 
     throw InputError(where + ": " + std::to_string(options.starts.size()) + " start poses for " +
                      std::to_string(n) + " rovers");
   const RingSet rings = ringsOf(field.region());
-  const Vec2 home = field.zone().centre;
+  const Vec2 home = field.home();
   const double halfBand =
       std::max(0.5 * options.bandFraction * field.bounds().size().x(), 0.5 * field.zone().side);
 

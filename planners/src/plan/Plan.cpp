@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/planners/plan/Export.hpp"
 
 namespace swarmplan {
 
@@ -181,21 +182,9 @@ class PlanReader {
   std::string source_;
 };
 
-// ---------------------------------------------------------------------------------------------
-// GeoJSON helpers
-
-json closedRingJson(Ring ring, bool counterClockwise) {
-  if ((signedArea(ring) > 0.0) != counterClockwise) std::reverse(ring.begin(), ring.end());
-  json a = pointsJson(ring);
-  if (!ring.empty()) a.push_back(pointJson(ring.front()));
-  return a;
-}
-
-json polygonCoordinates(const PolygonWithHoles& p) {
-  json rings = json::array();
-  rings.push_back(closedRingJson(p.outer, true));
-  for (const Ring& h : p.holes) rings.push_back(closedRingJson(h, false));
-  return rings;
+json zoneJson(const std::optional<CollectionZone>& zone) {
+  if (!zone) return nullptr;
+  return {{"centre", pointJson(zone->centre)}, {"side", zone->side}};
 }
 
 }  // namespace
@@ -225,13 +214,13 @@ Plan makePlan(const Field& field, int rovers, const PartitionOptions& partition,
   Plan plan;
   plan.fieldName = field.name();
   plan.fieldRegion = field.region();
-  plan.zone = field.zone();
+  plan.zone = field.optionalZone();
   plan.coverage = coverage;
   plan.partition = partitionField(field, rovers, partition);
 
   plan.paths.reserve(plan.partition.parts.size());
   for (const Part& part : plan.partition.parts) {
-    Vec2 start = field.zone().centre;
+    Vec2 start = field.home();
     if (part.rover >= 0 && static_cast<std::size_t>(part.rover) < partition.starts.size())
       start = partition.starts[static_cast<std::size_t>(part.rover)].position;
     plan.paths.push_back(planCoverage(part.pieces, coverage, start));
@@ -248,13 +237,16 @@ Plan makePlan(const Field& field, int rovers, const PartitionOptions& partition,
 }
 
 std::string planToJson(const Plan& plan) {
-  json zone = {{"centre", pointJson(plan.zone.centre)}, {"side", plan.zone.side}};
   json holes = json::array();
   for (const Ring& h : plan.fieldRegion.holes) holes.push_back(pointsJson(h));
   json field = {{"name", plan.fieldName},
                 {"outer", pointsJson(plan.fieldRegion.outer)},
                 {"holes", holes},
-                {"zone", zone}};
+                {"zone", zoneJson(plan.zone)}};
+  if (plan.datum)
+    field["datum"] = {{"latitude", plan.datum->latitude},
+                      {"longitude", plan.datum->longitude},
+                      {"altitude", plan.datum->altitude}};
 
   const CoverageOptions& c = plan.coverage;
   json coverage = {{"pattern", toString(c.pattern)},
@@ -280,7 +272,9 @@ std::string planToJson(const Plan& plan) {
                  {"turns", cp.turns},
                  {"heading_rad", numberJson(cp.heading)},
                  {"max_excursion_m", numberJson(cp.certificate.maxExcursion)},
-                 {"covered_fraction", numberJson(cp.certificate.coveredFraction)}};
+                 {"covered_fraction", numberJson(cp.certificate.coveredFraction)},
+                 {"reachable_fraction", numberJson(cp.certificate.reachableFraction)},
+                 {"left", cp.certificate.left}};
     parts.push_back({{"index", part.index},
                      {"rover", part.rover},
                      {"area_m2", numberJson(part.area)},
@@ -299,7 +293,9 @@ std::string planToJson(const Plan& plan) {
   json doc = {{"format", "swarmplan-plan"},
               {"version", 1},
               {"field", field},
-              {"frame", "field ENU metres, origin at the zone centre"},
+              {"frame", plan.datum && !plan.zone ? "field ENU metres, origin at the datum"
+                        : plan.zone          ? "field ENU metres, origin at the zone centre"
+                                             : "field ENU metres, origin as in the field file"},
               {"method", toString(plan.partition.method)},
               {"rovers", static_cast<int>(plan.routes.size())},
               {"coverage", coverage},
@@ -335,11 +331,30 @@ Plan planFromJson(const std::string& text, const std::string& source) {
   const json& holes = in.array(field, "field", "holes");
   for (std::size_t i = 0; i < holes.size(); ++i)
     plan.fieldRegion.holes.push_back(in.ring(holes[i], PlanReader::index("field.holes", i)));
+  // A plan of a field without a collection zone has "zone": null.
   const json& zone = in.member(field, "field", "zone");
-  plan.zone.centre = in.point(in.member(zone, "field.zone", "centre"), "field.zone.centre");
-  plan.zone.side = in.finiteNumber(zone, "field.zone", "side");
+  if (!zone.is_null()) {
+    CollectionZone z;
+    z.centre = in.point(in.member(zone, "field.zone", "centre"), "field.zone.centre");
+    z.side = in.finiteNumber(zone, "field.zone", "side");
+    plan.zone = z;
+  }
+  if (field.contains("datum") && !field["datum"].is_null()) {
+    const json& d = field["datum"];
+    Datum datum;
+    datum.latitude = in.finiteNumber(d, "field.datum", "latitude");
+    datum.longitude = in.finiteNumber(d, "field.datum", "longitude");
+    datum.altitude = in.finiteNumber(d, "field.datum", "altitude");
+    try {
+      validateDatum(datum);
+    } catch (const InputError& e) {
+      in.fail("field.datum", e.what());
+    }
+    plan.datum = datum;
+  }
   // Geometry errors (self-intersections, holes outside, zone outside) come from Field.
-  (void)Field::create(plan.fieldName, plan.fieldRegion, plan.zone, source + ": key 'field'");
+  (void)Field::createWithOptionalZone(plan.fieldName, plan.fieldRegion, plan.zone,
+                                      source + ": key 'field'");
 
   const std::string methodName = in.string(doc, "", "method");
   try {
@@ -408,6 +423,11 @@ Plan planFromJson(const std::string& text, const std::string& source) {
     cp.heading = in.number(path, pathKey, "heading_rad");
     cp.certificate.maxExcursion = in.number(path, pathKey, "max_excursion_m");
     cp.certificate.coveredFraction = in.number(path, pathKey, "covered_fraction");
+    // Plans written before the reach was certified have neither key.
+    cp.certificate.reachableFraction = path.contains("reachable_fraction")
+                                           ? in.number(path, pathKey, "reachable_fraction")
+                                           : std::nan("");
+    if (path.contains("left")) cp.certificate.left = in.string(path, pathKey, "left");
     plan.paths.push_back(std::move(cp));
   }
 
@@ -437,24 +457,58 @@ Plan planFromJson(const std::string& text, const std::string& source) {
 }
 
 std::string planToGeoJson(const Plan& plan) {
-  json features = json::array();
+  // With a datum every position is written as [longitude, latitude] (RFC 7946, 7 decimals:
+  // about 1 cm); without one in local metres, and the document says so.
+  std::optional<LocalTangentPlane> plane;
+  if (plan.datum) plane.emplace(*plan.datum);
+  auto position = [&](const Vec2& p) {
+    if (!plane) return pointJson(p);
+    const GeoPoint g = plane->toGeographic(p);
+    auto round7 = [](double v) {
+      const double r = std::round(v * 1e7) / 1e7;
+      return r == 0.0 ? 0.0 : r;
+    };
+    return json::array({round7(g.longitude), round7(g.latitude)});
+  };
+  auto positions = [&](const std::vector<Vec2>& points) {
+    json a = json::array();
+    for (const Vec2& p : points) a.push_back(position(p));
+    return a;
+  };
+  auto ringJson = [&](Ring ring, bool counterClockwise) {
+    // Orientation in the local frame; the local tangent plane keeps it (east, north).
+    if ((signedArea(ring) > 0.0) != counterClockwise) std::reverse(ring.begin(), ring.end());
+    if (!ring.empty()) ring.push_back(ring.front());
+    return positions(ring);
+  };
+  auto polygon = [&](const PolygonWithHoles& p) {
+    json rings = json::array();
+    rings.push_back(ringJson(p.outer, true));
+    for (const Ring& h : p.holes) rings.push_back(ringJson(h, false));
+    return rings;
+  };
 
+  json features = json::array();
   // The field first: FieldIO reads a FeatureCollection's first Polygon as the field, so
   // plan.geojson loads back as the field it was planned on.
-  json zone = {{"centre", pointJson(plan.zone.centre)}, {"side", plan.zone.side}};
-  features.push_back(
-      {{"type", "Feature"},
-       {"geometry", {{"type", "Polygon"}, {"coordinates", polygonCoordinates(plan.fieldRegion)}}},
-       {"properties", {{"kind", "field"}, {"name", plan.fieldName}, {"zone", zone}}}});
+  json fieldProperties = {{"kind", "field"}, {"name", plan.fieldName}};
+  if (!plane) fieldProperties["frame"] = "local-metres";
+  // The zone's centre in the document's coordinates (longitude, latitude with a datum), its
+  // side always in metres, as FieldIO reads it.
+  if (plan.zone)
+    fieldProperties["zone"] = {{"centre", position(plan.zone->centre)}, {"side", plan.zone->side}};
+  features.push_back({{"type", "Feature"},
+                      {"geometry", {{"type", "Polygon"}, {"coordinates", polygon(plan.fieldRegion)}}},
+                      {"properties", fieldProperties}});
 
   for (std::size_t i = 0; i < plan.partition.parts.size(); ++i) {
     const Part& part = plan.partition.parts[i];
     json geometry;
     if (part.pieces.size() == 1) {
-      geometry = {{"type", "Polygon"}, {"coordinates", polygonCoordinates(part.pieces[0])}};
+      geometry = {{"type", "Polygon"}, {"coordinates", polygon(part.pieces[0])}};
     } else {
       json polygons = json::array();
-      for (const PolygonWithHoles& p : part.pieces) polygons.push_back(polygonCoordinates(p));
+      for (const PolygonWithHoles& p : part.pieces) polygons.push_back(polygon(p));
       geometry = {{"type", "MultiPolygon"}, {"coordinates", polygons}};
     }
     features.push_back({{"type", "Feature"},
@@ -472,7 +526,7 @@ std::string planToGeoJson(const Plan& plan) {
     if (path.waypoints.size() < 2) continue;  // a LineString needs two positions
     features.push_back(
         {{"type", "Feature"},
-         {"geometry", {{"type", "LineString"}, {"coordinates", pointsJson(path.waypoints)}}},
+         {"geometry", {{"type", "LineString"}, {"coordinates", positions(path.waypoints)}}},
          {"properties",
           {{"kind", "path"},
            {"part", static_cast<int>(i)},
@@ -481,7 +535,9 @@ std::string planToGeoJson(const Plan& plan) {
            {"turns", path.turns}}}});
   }
 
-  json doc = {{"type", "FeatureCollection"}, {"features", features}};
+  json doc = {{"type", "FeatureCollection"}};
+  if (!plane) doc["frame"] = "local-metres";
+  doc["features"] = features;
   return doc.dump() + "\n";
 }
 

@@ -8,6 +8,7 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/FieldGeometry.hpp"
 #include "TempFolderTest.hpp"
 
 namespace swarmplan {
@@ -30,7 +31,8 @@ class FieldIOFiles : public testing::TempFolderTest {};
 
 const char* kLShapeWithHoles = R"({
   "type": "Feature",
-  "properties": {"name": "ell", "zone": {"centre": [1.0, 1.0], "side": 1.016}},
+  "properties": {"name": "ell", "frame": "local-metres",
+                 "zone": {"centre": [1.0, 1.0], "side": 1.016}},
   "geometry": {"type": "Polygon", "coordinates": [
     [[-2, -2], [8, -2], [8, 3], [3, 3], [3, 8], [-2, 8], [-2, -2]],
     [[5, 0], [5, 1], [6, 1], [6, 0], [5, 0]],
@@ -50,13 +52,84 @@ TEST(FieldIO, ParsesFeatureWithHolesZoneAndName) {
   EXPECT_FALSE(f.contains(Vec2(5, 5)));  // the L's missing corner
 }
 
+TEST(FieldIO, FeaturesByNameOrIndexAndTheFrameMarker) {
+  const std::string text = R"({"type":"FeatureCollection","frame":"local-metres","features":[
+    {"type":"Feature","properties":{"name":"a"},"geometry":{"type":"Polygon",
+      "coordinates":[[[0,0],[4,0],[4,4],[0,4],[0,0]]]}},
+    {"type":"Feature","properties":{"name":"b"},"geometry":{"type":"MultiPolygon",
+      "coordinates":[[[[0,0],[2,0],[2,2],[0,2],[0,0]]]]}}]})";
+  EXPECT_EQ(parseGeoJsonGeometry(text, "t", "", FieldCrs::Wgs84).crs, FieldCrs::LocalMetres);
+  EXPECT_NEAR(localField(parseGeoJsonGeometry(text, "t", "b", FieldCrs::Wgs84), "t").area(), 4.0,
+              1e-12);
+  EXPECT_NEAR(localField(parseGeoJsonGeometry(text, "t", "1", FieldCrs::Wgs84), "t").area(), 4.0,
+              1e-12);
+  EXPECT_NEAR(localField(parseGeoJsonGeometry(text, "t", "0", FieldCrs::Wgs84), "t").area(), 16.0,
+              1e-12);
+  // Unmarked text takes the caller's default; a file is WGS84 (RFC 7946).
+  const std::string bare = R"({"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,0]]]})";
+  EXPECT_EQ(parseGeoJsonGeometry(bare, "t", "", FieldCrs::Wgs84).crs, FieldCrs::Wgs84);
+  EXPECT_NE(errorOf([&] { (void)localField(parseGeoJsonGeometry(bare, "t", "", FieldCrs::Wgs84),
+                                           "t"); }).find("local-metres"),
+            std::string::npos);
+  // The feature's properties may carry the marker too, and must not contradict the document.
+  const std::string both = R"({"type":"Feature","frame":"wgs84","properties":{"frame":"local-metres"},
+    "geometry":{"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,0]]]}})";
+  EXPECT_NE(errorOf([&] { (void)parseGeoJsonGeometry(both, "t", "", FieldCrs::Wgs84); })
+                .find("disagree"),
+            std::string::npos);
+}
+
+TEST(FieldIO, KmlPolygonsWithHolesAndClearErrors) {
+  const std::string kml = R"(<?xml version="1.0"?>
+<kml:kml xmlns:kml="http://www.opengis.net/kml/2.2"><kml:Document>
+ <!-- <Placemark><name>commented out</name></Placemark> -->
+ <kml:Placemark><kml:name>Tom &amp; Jerry</kml:name><kml:Polygon>
+  <kml:outerBoundaryIs><kml:LinearRing><kml:coordinates>
+    10,50 10.001,50 10.001,50.001 10,50.001 10,50
+  </kml:coordinates></kml:LinearRing></kml:outerBoundaryIs>
+  <kml:innerBoundaryIs><kml:LinearRing><kml:coordinates>10.0004,50.0004,3 10.0006,50.0004,3
+    10.0006,50.0006,3 10.0004,50.0004,3</kml:coordinates></kml:LinearRing></kml:innerBoundaryIs>
+ </kml:Polygon></kml:Placemark></kml:Document></kml:kml>)";
+  const FieldGeometry g = parseKmlGeometry(kml, "f.kml", "");
+  EXPECT_EQ(g.crs, FieldCrs::Wgs84);
+  EXPECT_EQ(g.name, "Tom & Jerry");
+  ASSERT_EQ(g.region.outer.size(), 4u);
+  ASSERT_EQ(g.region.holes.size(), 1u);
+  EXPECT_EQ(g.region.holes[0].size(), 3u);
+  EXPECT_EQ(g.region.outer[1], Vec2(10.001, 50));
+  EXPECT_EQ(parseKmlGeometry(kml, "f.kml", "Tom & Jerry").name, "Tom & Jerry");
+  const struct {
+    std::string text;
+    const char* expect;
+  } bad[] = {
+      {"<html/>", "not a KML"},
+      {"<kml><Placemark><name>p</name><Point><coordinates>1,2</coordinates></Point></Placemark></kml>",
+       "no Placemark with a Polygon"},
+      {"<kml><Placemark><Polygon><outerBoundaryIs><LinearRing><coordinates>1,2 3,4 5,x 1,2"
+       "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark></kml>",
+       "position 3 '5,x'"},
+      {"<kml><Placemark><Polygon><outerBoundaryIs><LinearRing><coordinates>1,2 3,4 5,6 1,3"
+       "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark></kml>",
+       "not closed"},
+      {"<kml><Placemark><Polygon><outerBoundaryIs><LinearRing><coordinates>1,2 3,4"
+       "</coordinates></LinearRing></outerBoundaryIs></Polygon>", "not closed"},
+  };
+  for (const auto& c : bad) {
+    const std::string msg = errorOf([&] { (void)parseKmlGeometry(c.text, "bad.kml", ""); });
+    EXPECT_NE(msg.find("bad.kml"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(c.expect), std::string::npos) << c.text << " -> " << msg;
+  }
+  EXPECT_NE(errorOf([&] { (void)parseKmlGeometry(kml, "f.kml", "Spike"); }).find("'Tom & Jerry'"),
+            std::string::npos);
+}
+
 TEST(FieldIO, AcceptsBarePolygonAndFeatureCollection) {
   const std::string polygon =
       R"({"type":"Polygon","coordinates":[[[-3,-3],[3,-3],[3,3],[-3,3],[-3,-3]]]})";
   const Field a = parseGeoJsonField(polygon, "dir/square.geojson");
   EXPECT_EQ(a.name(), "square");  // named after the file
   EXPECT_NEAR(a.area(), 36.0, 1e-12);
-  EXPECT_NEAR(a.zone().side, 1.0, 1e-15);  // default zone
+  EXPECT_FALSE(a.hasZone());  // none without a zone property: planning needs none
 
   const std::string collection = R"({"type":"FeatureCollection","features":[
     {"type":"Feature","properties":{},"geometry":{"type":"Point","coordinates":[0,0]}},

@@ -111,6 +111,26 @@ TEST(Field, RejectsZoneOutsideOrOnARock) {
             std::string::npos);
 }
 
+TEST(Field, PlansWithoutAZoneFromAHomeInsideIt) {
+  // A C shape around the origin: the origin and the centroid both lie in the notch.
+  PolygonWithHoles c;
+  c.outer = {{-8, -8}, {8, -8}, {8, -4}, {-4, -4}, {-4, 4}, {8, 4}, {8, 8}, {-8, 8}};
+  const Field f = Field::createWithOptionalZone("c", c, std::nullopt, "c.geojson");
+  EXPECT_FALSE(f.hasZone());
+  EXPECT_TRUE(f.contains(f.home()));
+  EXPECT_FALSE(f.contains(Vec2(0, 0)));
+  EXPECT_NE(errorOf([&] { (void)f.zone(); }).find("no collection zone"), std::string::npos);
+  // With a hole over the centroid the home moves off it too.
+  PolygonWithHoles s = square(10.0);
+  s.holes.push_back(squareRing(Vec2(0, 0), 2.0));
+  const Field g = Field::createWithOptionalZone("s", s, std::nullopt);
+  EXPECT_TRUE(g.contains(g.home()));
+  // A field with a zone keeps its centre as home.
+  const Field h = Field::create("h", square(10.0), CollectionZone{Vec2(1, 2), 1.0});
+  EXPECT_TRUE(h.hasZone());
+  EXPECT_EQ(h.home(), Vec2(1, 2));
+}
+
 TEST(Field, RejectsNonFiniteCoordinates) {
   PolygonWithHoles p = square(10.0);
   p.outer[2].x() = std::numeric_limits<double>::quiet_NaN();

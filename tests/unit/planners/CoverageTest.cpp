@@ -274,6 +274,67 @@ TEST(Coverage, RectangleSwathsMatchTheGeometry) {
   EXPECT_NEAR(ymax, 9.5, 1e-3);
 }
 
+TEST(Coverage, EndPassesReachTheFarEdgeAtAnySwath) {
+  // 20 m x 10.37 m with 1 m swaths and a 0.2 m inset: the old spacing left a band along the
+  // far edge. The end passes now lie at the inset plus whatever the swath needs to reach the
+  // wall (0.5 m from it), and the passes between overlap.
+  for (const double height : {10.37, 10.9, 7.2, 3.05}) {
+    const std::vector<PolygonWithHoles> part{{rectangle(20, height), {}}};
+    CoverageOptions options;
+    options.swathWidth = 1.0;
+    options.inset = 0.2;
+    options.heading = 0.0;
+    const CoveragePath path = planCoverage(part, options);
+    double ymin = 1e9, ymax = -1e9;
+    for (const Vec2& p : path.waypoints) {
+      ymin = std::min(ymin, p.y());
+      ymax = std::max(ymax, p.y());
+    }
+    EXPECT_NEAR(ymin, 0.5, 1e-6) << height;
+    EXPECT_NEAR(ymax, height - 0.5, 1e-6) << height;
+    // Every row is reached; only the corners the swath ends round off are missed.
+    EXPECT_GT(path.certificate.reachableFraction, 0.99) << height;
+    EXPECT_GE(coveredOfReachable(path.certificate), 0.99) << height;
+    EXPECT_GE(path.certificate.coveredFraction, 1.0 - 4 * 0.2 * 0.2 / (20 * height) - 0.01);
+  }
+}
+
+TEST(Coverage, GapsBesideHolesAndInInnerCornersAreClosed) {
+  // An L (its inner corner at the top of the lower arm) with a rock whose bottom edge sits
+  // between two sweep lines: each used to leave a band the next line did not reach.
+  const Ring ell = {{0, 0}, {20, 0}, {20, 6.3}, {8, 6.3}, {8, 15}, {0, 15}};
+  const Ring rock = {{12, 2.7}, {12, 4.1}, {15, 4.1}, {15, 2.7}};
+  const std::vector<PolygonWithHoles> part{{ell, {rock}}};
+  for (const double inset : {0.0, 0.2}) {
+    CoverageOptions options;
+    options.swathWidth = 1.0;
+    options.inset = inset;
+    options.heading = 0.0;
+    const CoveragePath path = planCoverage(part, options);
+    EXPECT_TRUE(pathStrictlyInside(part, path.waypoints)) << inset;
+    EXPECT_GE(coveredOfReachable(path.certificate), 0.99) << inset << ": " << path.certificate.left;
+    // An independent estimate agrees with the certificate.
+    EXPECT_NEAR(monteCarloCoverage(part, path.waypoints, 0.5 * options.swathWidth, 7, 20000),
+                path.certificate.coveredFraction, 0.01);
+  }
+}
+
+TEST(Coverage, TheCertificateSaysWhatIsOutOfReach) {
+  // An inset wider than half the swath leaves a band along the walls no path can cover.
+  const std::vector<PolygonWithHoles> part{{rectangle(20, 10), {}}};
+  CoverageOptions options;
+  options.swathWidth = 1.0;
+  options.inset = 0.8;
+  options.heading = 0.0;
+  const CoveragePath path = planCoverage(part, options);
+  // The reachable area is the rectangle shrunk by 0.8 - 0.5 = 0.3 m (corners rounded).
+  const double reachable = (20 - 0.6) * (10 - 0.6) / 200.0;
+  EXPECT_NEAR(path.certificate.reachableFraction, reachable, 0.01);
+  EXPECT_GE(coveredOfReachable(path.certificate), 0.99);
+  EXPECT_NE(path.certificate.left.find("out of reach"), std::string::npos) << path.certificate.left;
+  EXPECT_NE(path.certificate.left.find("wider than half"), std::string::npos);
+}
+
 TEST(Coverage, ThinRectangleGetsSwathsAlongItsLongSide) {
   for (double angle : {0.0, 0.4, 1.3, 2.5}) {
     const std::vector<PolygonWithHoles> part{{rectangle(60, 6, angle, Vec2(3, -2)), {}}};

@@ -40,7 +40,7 @@ Plan smallPlan() {
   plan.fieldName = "export <test> & field";
   plan.fieldRegion.outer = {{-6, -4}, {6, -4}, {6, 4}, {-6, 4}};
   plan.fieldRegion.holes = {{{2.5, -1.5}, {2.5, -0.5}, {3.5, -0.5}, {3.5, -1.5}}};
-  plan.zone = {{0.0, 0.0}, 1.0};
+  plan.zone = CollectionZone{{0.0, 0.0}, 1.0};
   Part west;
   west.index = 0;
   west.rover = 1;

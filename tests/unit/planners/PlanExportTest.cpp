@@ -10,6 +10,8 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/FieldGeometry.hpp"
+#include "swarmplan/planners/plan/Export.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
 
 namespace swarmplan::test {
@@ -23,7 +25,7 @@ Plan handMadePlan() {
   plan.fieldName = "hand-made \"test\" field";
   plan.fieldRegion.outer = {{-5, -3}, {5, -3}, {5, 3}, {-5, 3}};
   plan.fieldRegion.holes = {{{2, -2}, {2, -1}, {3, -1}, {3, -2}}};  // clockwise
-  plan.zone = {{0.0, 0.0}, 1.016};
+  plan.zone = CollectionZone{{0.0, 0.0}, 1.016};
   plan.coverage.pattern = CoveragePattern::SpiralOut;
   plan.coverage.swathWidth = 0.5137;
   plan.coverage.inset = 0.2;
@@ -91,8 +93,17 @@ void expectSamePolygon(const PolygonWithHoles& a, const PolygonWithHoles& b) {
 void expectSamePlan(const Plan& a, const Plan& b) {
   EXPECT_EQ(a.fieldName, b.fieldName);
   expectSamePolygon(a.fieldRegion, b.fieldRegion);
-  EXPECT_EQ(a.zone.centre, b.zone.centre);
-  EXPECT_EQ(a.zone.side, b.zone.side);
+  ASSERT_EQ(a.zone.has_value(), b.zone.has_value());
+  if (a.zone) {
+    EXPECT_EQ(a.zone->centre, b.zone->centre);
+    EXPECT_EQ(a.zone->side, b.zone->side);
+  }
+  ASSERT_EQ(a.datum.has_value(), b.datum.has_value());
+  if (a.datum) {
+    EXPECT_EQ(a.datum->latitude, b.datum->latitude);
+    EXPECT_EQ(a.datum->longitude, b.datum->longitude);
+    EXPECT_EQ(a.datum->altitude, b.datum->altitude);
+  }
   EXPECT_EQ(a.coverage.pattern, b.coverage.pattern);
   EXPECT_EQ(a.coverage.swathWidth, b.coverage.swathWidth);
   EXPECT_EQ(a.coverage.inset, b.coverage.inset);
@@ -369,6 +380,66 @@ TEST(PlanGeoJson, LoadsBackAsTheFieldItWasPlannedOn) {
   EXPECT_NEAR(field.area(), 59.0, 1e-9);  // 10 x 6 minus the 1 m^2 rock
   EXPECT_EQ(field.holes().size(), 1u);
   EXPECT_EQ(field.zone().side, 1.016);
+}
+
+TEST(PlanJson, ADatumAndNoZoneRoundTrip) {
+  Plan plan = handMadePlan();
+  plan.zone.reset();
+  plan.datum = Datum{35.08443211, -106.65045678, 1587.25};
+  const std::string text = planToJson(plan);
+  const json doc = json::parse(text);
+  EXPECT_TRUE(doc.at("field").at("zone").is_null());
+  EXPECT_EQ(doc.at("field").at("datum").at("latitude"), 35.08443211);
+  const Plan back = planFromJson(text, "mem.json");
+  expectSamePlan(plan, back);
+  EXPECT_EQ(planToJson(back), text);
+  // A datum out of range is refused naming the key.
+  json bad = doc;
+  bad["field"]["datum"]["latitude"] = 91.0;
+  try {
+    (void)planFromJson(bad.dump(), "bad.json");
+    ADD_FAILURE() << "accepted latitude 91";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field.datum"), std::string::npos) << e.what();
+  }
+}
+
+TEST(PlanGeoJson, WithADatumItIsWgs84AndLandsOnThePlan) {
+  Plan plan = handMadePlan();
+  plan.datum = Datum{35.0844, -106.6504, 1587.0};
+  const json doc = json::parse(planToGeoJson(plan));
+  EXPECT_FALSE(doc.contains("frame"));  // RFC 7946: WGS84, no crs, no frame of ours
+  const LocalTangentPlane plane(*plan.datum);
+  int positions = 0;
+  for (const json& f : doc.at("features")) {
+    if (f.at("properties").at("kind") != "path") continue;
+    const int part = f.at("properties").at("part");
+    const std::vector<Vec2>& wps = plan.paths.at(static_cast<std::size_t>(part)).waypoints;
+    const json& coords = f.at("geometry").at("coordinates");
+    ASSERT_EQ(coords.size(), wps.size());
+    for (std::size_t i = 0; i < wps.size(); ++i) {
+      const double lon = coords[i][0], lat = coords[i][1];
+      EXPECT_NEAR(lat, 35.0844, 1e-3);
+      EXPECT_NEAR(lon, -106.6504, 1e-3);
+      // 7 decimals: within about a centimetre of the waypoint.
+      EXPECT_LT((plane.toLocal({lat, lon, 0.0}) - wps[i]).norm(), 0.015);
+      ++positions;
+    }
+  }
+  EXPECT_GT(positions, 0);
+  // Read back as a field (WGS84, the default of a file) about the same datum, it is the
+  // plan's field within the 7 decimals.
+  const FieldGeometry g = parseGeoJsonGeometry(planToGeoJson(plan), "p", "", FieldCrs::Wgs84);
+  EXPECT_EQ(g.crs, FieldCrs::Wgs84);
+  ASSERT_EQ(g.region.outer.size(), plan.fieldRegion.outer.size());
+  ASSERT_TRUE(g.zone);
+  EXPECT_LT(plane.toLocal({g.zone->centre.y(), g.zone->centre.x(), 0.0}).norm(), 0.015);
+}
+
+TEST(PlanGeoJson, WithoutADatumItSaysLocalMetres) {
+  const json doc = json::parse(planToGeoJson(handMadePlan()));
+  EXPECT_EQ(doc.at("frame"), "local-metres");
+  EXPECT_EQ(doc.at("features").at(0).at("properties").at("frame"), "local-metres");
 }
 
 }  // namespace

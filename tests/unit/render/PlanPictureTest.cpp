@@ -27,7 +27,7 @@ Plan stripPlan(double width, double height, int n) {
                             {width / 2, -height / 2},
                             {width / 2, height / 2},
                             {-width / 2, height / 2}};
-  plan.zone = {{0, 0}, 1.0};
+  plan.zone = CollectionZone{{0, 0}, 1.0};
   plan.partition.method = PartitionMethod::Strips;
   plan.partition.certificate = {true, 1e-15, 0.5, 3.25, true, true};
   const double w = width / n;

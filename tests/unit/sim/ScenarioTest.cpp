@@ -151,7 +151,7 @@ TEST(Scenario, ValidateRejectsImpossibleValues) {
 }
 
 TEST_F(ScenarioFiles, FullFileOverridesEverything) {
-  write("field.geojson", R"({"type":"Polygon","coordinates":[[[-6,-6],[6,-6],[6,6],[-6,6],[-6,-6]],
+  write("field.geojson", R"({"type":"Polygon","frame":"local-metres","coordinates":[[[-6,-6],[6,-6],[6,6],[-6,6],[-6,-6]],
       [[3,3],[3,4],[4,4],[4,3],[3,3]]]})");
   const std::string path = write("round.yaml", R"(
 preset: swarmathon-final
@@ -217,7 +217,7 @@ TEST_F(ScenarioFiles, DefaultsComeFromThePrelimPreset) {
 
 TEST_F(ScenarioFiles, CustomFieldIsRelativeToTheScenario) {
   fs::create_directories(dir_ / "fields");
-  write("fields/yard.geojson", R"({"type":"Feature","properties":{"name":"yard"},
+  write("fields/yard.geojson", R"({"type":"Feature","properties":{"name":"yard","frame":"local-metres"},
     "geometry":{"type":"Polygon","coordinates":[[[-5,-5],[5,-5],[5,5],[-5,5],[-5,-5]]]}})");
   const Scenario s = loadScenario(write("r.yaml", "field: {geojson: fields/yard.geojson}\n"));
   ASSERT_TRUE(s.customField.has_value());

@@ -1,10 +1,13 @@
 #pragma once
 // Field: the walled area the rovers work in, in the field frame (ENU metres, origin at the
-// centre of the collection zone). The outer ring is the wall line; holes are obstacles (rocks)
-// that rovers must not enter. A Field is always valid: Field::create repairs ring orientation
+// centre of the collection zone, or of the datum for a field read in geographic coordinates).
+// The outer ring is the wall line; holes are obstacles (rocks) that rovers must not enter. The
+// collection zone is optional: planning (partition, coverage, export) needs none, a simulated
+// or real Swarmathon round does (zone() throws when there is none). A Field is always valid: Field::create repairs ring orientation
 // (outer counter-clockwise, holes clockwise) and repeated vertices, and rejects everything else
 // with an InputError. Immutable after creation; safe to share between threads.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,12 +34,23 @@ class Field {
   /// a zone that is not inside the free area.
   static Field create(std::string name, PolygonWithHoles region, CollectionZone zone,
                       const std::string& source = "");
+  /// As above; without a zone the field is for planning only (hasZone() is false).
+  static Field createWithOptionalZone(std::string name, PolygonWithHoles region,
+                                      std::optional<CollectionZone> zone,
+                                      const std::string& source = "");
 
   [[nodiscard]] const std::string& name() const { return name_; }
   [[nodiscard]] const PolygonWithHoles& region() const { return region_; }
   [[nodiscard]] const Ring& outer() const { return region_.outer; }
   [[nodiscard]] const std::vector<Ring>& holes() const { return region_.holes; }
-  [[nodiscard]] const CollectionZone& zone() const { return zone_; }
+  [[nodiscard]] bool hasZone() const { return zone_.has_value(); }
+  /// The collection zone; throws InputError naming the field when it has none.
+  [[nodiscard]] const CollectionZone& zone() const;
+  [[nodiscard]] const std::optional<CollectionZone>& optionalZone() const { return zone_; }
+  /// Where rovers start from and where sectors meet: the zone's centre, or, without a zone, a
+  /// point of the free area (the centroid when it is free, else the middle of the longest free
+  /// chord through the field's middle row).
+  [[nodiscard]] const Vec2& home() const { return home_; }
   /// Free area: outer minus holes (m^2).
   [[nodiscard]] double area() const { return area_; }
   [[nodiscard]] const Box2& bounds() const { return bounds_; }
@@ -51,7 +65,8 @@ class Field {
   Field() = default;
   std::string name_;
   PolygonWithHoles region_;
-  CollectionZone zone_;
+  std::optional<CollectionZone> zone_;
+  Vec2 home_{0.0, 0.0};
   double area_ = 0.0;
   Box2 bounds_;
 };

@@ -27,7 +27,16 @@ struct CoverageOptions {
 struct CoverageCertificate {
   double maxExcursion = 0.0;     ///< m, largest distance by which the path leaves its part
   double coveredFraction = 0.0;  ///< share of the part's area within swath/2 of the path
+  /// Share of the part's area any path could cover: within swath/2 of the part inset by the
+  /// clearance (the rest is a band along walls when the inset exceeds half a swath, or corners
+  /// and necks the inset closes). NaN when not computed (plans written before it existed).
+  double reachableFraction = 0.0;
+  /// What is left uncovered and why, one line (empty when everything reachable is covered).
+  std::string left;
 };
+
+/// covered / reachable (1 when nothing is reachable).
+[[nodiscard]] double coveredOfReachable(const CoverageCertificate& c);
 
 struct CoveragePath {
   std::vector<Vec2> waypoints;

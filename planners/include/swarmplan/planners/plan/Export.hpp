@@ -45,13 +45,6 @@ enum class ExportFormat { GeoJson, QgcPlan, QgcWpl, Kml, Csv, RosPath };
 /// True when the format cannot be written without a datum.
 [[nodiscard]] bool needsDatum(ExportFormat format);
 
-/// WGS84 position of the field origin: degrees and metres (ellipsoidal height).
-struct Datum {
-  double latitude = 0.0;   ///< degrees, [-90, 90]
-  double longitude = 0.0;  ///< degrees, [-180, 180]
-  double altitude = 0.0;   ///< metres, finite
-};
-
 /// Parses "LAT,LON" or "LAT,LON,ALT" (degrees, degrees, metres); throws InputError naming
 /// the text and what is wrong (count, not a number, out of range).
 [[nodiscard]] Datum parseDatum(const std::string& text);

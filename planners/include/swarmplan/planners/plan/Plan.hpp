@@ -1,11 +1,14 @@
 #pragma once
 // Plan: a partition plan with a coverage path per part: what `swarmplan partition` writes as
 // plan.json (docs/PLAN_FORMAT.md) and what the simulator, the exporters and the rover driver
-// read. Local field-frame metres.
+// read. Local field-frame metres; a plan of a field read in geographic coordinates keeps the
+// datum it was projected about, and its exports default to it.
 
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "swarmplan/maps/Datum.hpp"
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/planners/coverage/Coverage.hpp"
 #include "swarmplan/planners/partition/Partition.hpp"
@@ -21,7 +24,8 @@ struct RoverRoute {
 struct Plan {
   std::string fieldName;
   PolygonWithHoles fieldRegion;
-  CollectionZone zone;
+  std::optional<CollectionZone> zone;  ///< none: a plan of a field without a collection zone
+  std::optional<Datum> datum;          ///< the field origin's WGS84 position, when known
   PartitionPlan partition;
   CoverageOptions coverage;
   std::vector<CoveragePath> paths;  ///< one per part, same order as partition.parts
@@ -33,8 +37,10 @@ struct Plan {
 [[nodiscard]] std::string planToJson(const Plan& plan);
 /// Reads plan.json; throws InputError naming the source and key.
 [[nodiscard]] Plan planFromJson(const std::string& text, const std::string& source);
-/// The plan as one GeoJSON FeatureCollection in local metres: a Feature per part (Polygon,
-/// kind "part") and per path (LineString, kind "path"), each with properties.rover.
+/// The plan as one GeoJSON FeatureCollection: the field (kind "field"), a Feature per part
+/// (Polygon, kind "part") and per path (LineString, kind "path"), each with properties.rover.
+/// In WGS84 longitude, latitude (RFC 7946, 7 decimals) when the plan has a datum, else in
+/// local metres marked with the member "frame": "local-metres" (docs/FORMATS.md).
 [[nodiscard]] std::string planToGeoJson(const Plan& plan);
 
 }  // namespace swarmplan
