@@ -42,7 +42,7 @@ int roverIndex(const std::string& text) {
 void addMavlinkOptions(CLI::App& app, MavlinkArgs& args) {
   app.add_option("--mavlink", args.endpoint,
                  "MAVLink mode: upload the rover's route as a mission to the vehicle at "
-                 "udp:HOST:PORT (needs --plan, --rover I and --datum)");
+                 "udp:HOST:PORT (needs --plan, --rover I, and --datum unless the plan has one)");
   args.speedOpt = app.add_option("--speed", args.speed,
                  "MAVLink: ground speed in m/s, sent as a DO_CHANGE_SPEED item (default: none)");
   app.add_option("--timeout", args.timeoutSeconds,
@@ -64,10 +64,9 @@ int runMavlinkMode(const RoverArgs& common, const MavlinkArgs& args) {
   const mavlink::UdpEndpoint endpoint = mavlink::parseUdpEndpoint(args.endpoint);
   if (common.plan.empty()) throw InputError("--mavlink needs --plan plan.json");
   if (common.rover.empty()) throw InputError("--mavlink needs --rover I");
-  if (common.datum.empty())
-    throw InputError("--mavlink needs --datum LAT,LON[,ALT] (the WGS84 position of the field origin)");
   const int rover = roverIndex(common.rover);
-  const Datum datum = parseDatum(common.datum);
+  std::optional<Datum> datum;
+  if (!common.datum.empty()) datum = parseDatum(common.datum);
   if (args.retries < 0 || args.retries > 100) throw InputError("--retries: must be in 0..100");
   if (args.heartbeatTries < 1 || args.heartbeatTries > 100)
     throw InputError("--heartbeat-tries: must be in 1..100");
@@ -80,6 +79,11 @@ int runMavlinkMode(const RoverArgs& common, const MavlinkArgs& args) {
   if (args.speedOpt != nullptr && args.speedOpt->count() > 0) speed = args.speed;
 
   const Plan plan = planFromJson(readTextFile(common.plan), common.plan);
+  // A plan of a geographic field carries its datum (docs/EXPORT.md); --datum overrides it.
+  if (!datum) datum = plan.datum;
+  if (!datum)
+    throw InputError("--mavlink needs --datum LAT,LON[,ALT] (the WGS84 position of the field "
+                     "origin; plans of geographic fields carry their own)");
   const RoverRoute* route = nullptr;
   for (const RoverRoute& r : plan.routes)
     if (r.rover == rover) route = &r;
@@ -87,7 +91,7 @@ int runMavlinkMode(const RoverArgs& common, const MavlinkArgs& args) {
     throw InputError("--rover " + common.rover + ": no such rover in " + common.plan + " (it has " +
                      std::to_string(plan.routes.size()) + ")");
   const std::vector<mavlink::MissionItemInt> items =
-      mavlink::missionItems(route->waypoints, LocalTangentPlane(datum), speed);
+      mavlink::missionItems(route->waypoints, LocalTangentPlane(*datum), speed);
 
   mavlink::UdpLink link(endpoint);
   mavlink::MissionUploader uploader(link, options);

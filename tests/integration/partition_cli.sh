@@ -42,6 +42,16 @@ for i, part in enumerate(p["parts"]):
     ok(0 <= part["rover"] < rovers and part["rover"] not in owner, "part rover")
     owner[part["rover"]] = i
     ok(len(part["pieces"]) >= 1 and part["path"]["covered_fraction"] > 0.5, "pieces/coverage")
+    # A lawnmower covers at least 99 % of what its swath can reach, and says what is left.
+    pc = part["path"]
+    if p["coverage"]["pattern"] == "lawnmower":
+        ok(pc["covered_fraction"] >= 0.99 * pc["reachable_fraction"] - 1e-12,
+           "part %d covered %.4f of reachable %.4f (%s)" % (i, pc["covered_fraction"],
+                                                            pc["reachable_fraction"], pc["left"]))
+    ok(pc["reachable_fraction"] <= 1.0 and (pc["left"] != "") ==
+       (pc["covered_fraction"] < pc["reachable_fraction"] - 1e-3 or pc["reachable_fraction"] < 0.999),
+       "part %d: left %r for covered %.4f, reachable %.4f" % (i, pc["left"], pc["covered_fraction"],
+                                                              pc["reachable_fraction"]))
 for k, r in enumerate(p["routes"]):
     ok(r["rover"] == k and owner[k] == r["part"], "route %d" % k)
     ok(len(r["waypoints"]) >= 2, "route %d has waypoints" % k)

@@ -209,6 +209,10 @@ TEST(Coverage, LawnmowerWithInsetStaysClearAndMissesOnlyTheBand) {
     // that band's share of the area.
     const double band = options.inset * perimeterOf(part[0]) / area(part[0]);
     EXPECT_GE(path.certificate.coveredFraction, 0.97 - band) << "seed " << seed;
+    // Of what the swath can reach (the band beyond the inset is mostly reachable at a 1 m
+    // swath), at least 99 % is covered: end passes, gap passes and, when needed, a headland.
+    EXPECT_GE(coveredOfReachable(path.certificate), 0.99)
+        << "seed " << seed << ": " << path.certificate.left;
     if (std::getenv("COVERAGE_STATS"))
       std::printf("STAT lawn3 cov %.4f band %.4f\n", path.certificate.coveredFraction, band);
   }

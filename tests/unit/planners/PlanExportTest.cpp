@@ -58,13 +58,13 @@ Plan handMadePlan() {
   p0.length = 5.4 * 2 + 0.5 * 2 + 0.1;
   p0.turns = 4;
   p0.heading = kPi / 2;
-  p0.certificate = {0.0, 0.987654321};
+  p0.certificate = {0.0, 0.987654321, 0.99, "0.01 m2 (1.0 %) out of reach: test"};
   CoveragePath p1;
   p1.waypoints = {{0.3, -2.7}, {4.7, -2.7}, {4.7, 2.7}, {0.3, 2.7}};
   p1.length = 4.4 * 2 + 5.4;
   p1.turns = 2;
   p1.heading = 0.0;
-  p1.certificate = {1e-9, 0.5};
+  p1.certificate = {1e-9, 0.5, 0.75, ""};
   plan.paths = {p0, p1};
 
   plan.routes = {{0, 1, p1.waypoints}, {1, 0, p0.waypoints}};
