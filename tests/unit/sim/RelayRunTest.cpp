@@ -82,8 +82,10 @@ void checkConserved(const std::string& noise, std::uint64_t seed, bool exact) {
               s.world.cubes.count);
     return;
   }
+  // Since issue 18 the search rovers' sweeps run along their parts' edges (end, gap and
+  // headland passes) and may nudge a cube left at the band by up to about a rover's width.
   for (const Vec2& p : queue)
-    EXPECT_TRUE(cubeNear(p, 0.3)) << p.x() << ", " << p.y() << " nearest " << nearest(p) << " left "
+    EXPECT_TRUE(cubeNear(p, 0.5)) << p.x() << ", " << p.y() << " nearest " << nearest(p) << " left "
                                   << countIn(left, p);
   // A left cube dropped as "not found" is not lying there unnoticed.
   for (const Vec2& p : dropoff.notFound()) EXPECT_FALSE(cubeNear(p, 0.3)) << p.x() << ", " << p.y();
