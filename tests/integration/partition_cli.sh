@@ -42,6 +42,16 @@ for i, part in enumerate(p["parts"]):
     ok(0 <= part["rover"] < rovers and part["rover"] not in owner, "part rover")
     owner[part["rover"]] = i
     ok(len(part["pieces"]) >= 1 and part["path"]["covered_fraction"] > 0.5, "pieces/coverage")
+    # A lawnmower covers at least 99 % of what its swath can reach, and says what is left.
+    pc = part["path"]
+    if p["coverage"]["pattern"] == "lawnmower":
+        ok(pc["covered_fraction"] >= 0.99 * pc["reachable_fraction"] - 1e-12,
+           "part %d covered %.4f of reachable %.4f (%s)" % (i, pc["covered_fraction"],
+                                                            pc["reachable_fraction"], pc["left"]))
+    ok(pc["reachable_fraction"] <= 1.0 and (pc["left"] != "") ==
+       (pc["covered_fraction"] < pc["reachable_fraction"] - 1e-3 or pc["reachable_fraction"] < 0.999),
+       "part %d: left %r for covered %.4f, reachable %.4f" % (i, pc["left"], pc["covered_fraction"],
+                                                              pc["reachable_fraction"]))
 for k, r in enumerate(p["routes"]):
     ok(r["rover"] == k and owner[k] == r["part"], "route %d" % k)
     ok(len(r["waypoints"]) >= 2, "route %d has waypoints" % k)
@@ -96,7 +106,7 @@ run_plan() {  # run_plan NAME ROVERS AREA ARGS...
 
 # A 12 m x 10 m field with two rocks, written here so that the test needs no examples/.
 cat >"$SCRATCH/holes.geojson" <<'GJ'
-{"type": "Feature", "properties": {"zone": {"centre": [0, 0], "side": 1.0}},
+{"type": "Feature", "properties": {"frame": "local-metres", "zone": {"centre": [0, 0], "side": 1.0}},
  "geometry": {"type": "Polygon", "coordinates": [
    [[-6, -5], [6, -5], [6, 5], [-6, 5], [-6, -5]],
    [[2, 2], [2, 3], [3, 3], [3, 2], [2, 2]],
@@ -146,18 +156,18 @@ grep -q "<svg" "$SCRATCH/svg/plan.svg" 2>/dev/null || fail "svg: not an SVG"
 
 # Bad input: exit 2, exactly one stderr line "swarmplan: error: ...", nothing written.
 cat >"$SCRATCH/bowtie.geojson" <<'GJ'
-{"type": "Polygon", "coordinates": [[[-5, -5], [5, 5], [5, -5], [-5, 5], [-5, -5]]]}
+{"type": "Polygon", "frame": "local-metres", "coordinates": [[[-5, -5], [5, 5], [5, -5], [-5, 5], [-5, -5]]]}
 GJ
 cat >"$SCRATCH/hole-outside.geojson" <<'GJ'
-{"type": "Polygon", "coordinates": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
+{"type": "Polygon", "frame": "local-metres", "coordinates": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
   [[7, 7], [7, 8], [8, 8], [8, 7], [7, 7]]]}
 GJ
 cat >"$SCRATCH/holes-overlap.geojson" <<'GJ'
-{"type": "Polygon", "coordinates": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
+{"type": "Polygon", "frame": "local-metres", "coordinates": [[[-5, -5], [5, -5], [5, 5], [-5, 5], [-5, -5]],
   [[2, 2], [2, 4], [4, 4], [4, 2], [2, 2]], [[3, 3], [3, 4.5], [4.5, 4.5], [4.5, 3], [3, 3]]]}
 GJ
 cat >"$SCRATCH/zero-area.geojson" <<'GJ'
-{"type": "Polygon", "coordinates": [[[-5, -5], [0, 0], [5, 5], [-5, -5]]]}
+{"type": "Polygon", "frame": "local-metres", "coordinates": [[[-5, -5], [0, 0], [5, 5], [-5, -5]]]}
 GJ
 printf '{"type": "Polygon", "coordinates": [[[0, 0], [1, ' >"$SCRATCH/truncated.geojson"
 
