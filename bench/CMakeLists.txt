@@ -6,3 +6,5 @@ foreach(source ${sources})
   target_link_libraries(${name} PRIVATE benchmark::benchmark swarmplan::sim swarmplan::planners)
   swarmplan_target_options(${name})
 endforeach()
+# `swarmplan sim` end to end runs the CLI's own command in-process.
+target_link_libraries(bench_pipeline PRIVATE swarmplan_cli)

@@ -6,6 +6,7 @@ add_library(swarmplan_swarm
   src/WaypointDriver.cpp
   src/PathFollower.cpp
   src/PathNavigator.cpp
+  src/MapWriter.cpp
 )
 add_library(swarmplan::swarm ALIAS swarmplan_swarm)
 target_include_directories(swarmplan_swarm PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -187,7 +187,11 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
   if (run.map)
     j["map"] = {{"visited_cells", run.map->visitedCells()},
                 {"obstacle_cells", run.map->obstacleCells()},
-                {"resolution", run.map->resolution()}};
+                {"resolution", run.map->resolution()},
+                {"echoes", run.mapWriter.echoes},
+                {"echoes_of_rovers", run.mapWriter.peerEchoes},
+                {"echoes_of_walls", run.mapWriter.wallEchoes},
+                {"echoes_recorded", run.mapWriter.recorded}};
   nlohmann::ordered_json stats = nlohmann::ordered_json::array();
   for (const RoverStats& s : run.roverStats) {
     stats.push_back({{"id", s.id},

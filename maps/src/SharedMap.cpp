@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -98,6 +99,17 @@ class CellIndex {
     ++count_;
     return true;
   }
+  /// True when the cell was in the set.
+  bool erase(int kx, int ky) {
+    const auto it = chunks_.find(chunkId(kx >> 3, ky >> 3));
+    if (it == chunks_.end()) return false;
+    const std::uint64_t bit = std::uint64_t{1} << bitIndex(kx, ky);
+    if ((it->second & bit) == 0) return false;
+    it->second &= ~bit;
+    if (it->second == 0) chunks_.erase(it);
+    --count_;
+    return true;
+  }
   [[nodiscard]] std::size_t size() const { return count_; }
   [[nodiscard]] bool empty() const { return count_ == 0; }
 
@@ -179,6 +191,8 @@ FileKind fileKind(const std::string& path) {
 struct SharedMap::Impl {
   explicit Impl(double res) : tree(res), resolution(res), inverse(1.0 / res) {}
 
+  /// Empty: OctoMap's key arithmetic only. The layers live in the index below; save() builds
+  /// the octree from them (OctoMap 1.9's deleteNode cannot remove a single leaf safely).
   octomap::OcTree tree;
   double resolution;
   double inverse;
@@ -187,6 +201,16 @@ struct SharedMap::Impl {
   std::size_t dropped = 0;
   std::uint64_t batches = 0;
   std::uint64_t obstacleVersion = 0;
+  double now = 0.0;       ///< of the latest apply(now)
+  double lifetime = 0.0;  ///< s an obstacle cell lives unconfirmed (0: for ever)
+  /// Per obstacle cell, when a report last confirmed it; and the confirmations in time order
+  /// (stale entries, superseded by a later confirmation, are skipped when they come up).
+  std::unordered_map<std::uint32_t, double> confirmed;
+  std::deque<std::pair<double, std::uint32_t>> confirmations;
+
+  static std::uint32_t cellId(int kx, int ky) {
+    return (static_cast<std::uint32_t>(kx) << 16) | static_cast<std::uint32_t>(ky);
+  }
 
   /// OctoMap's coordToKey: floor(coordinate / resolution) + 32768, clamped to the key range.
   [[nodiscard]] int key(double coordinate) const {
@@ -199,25 +223,81 @@ struct SharedMap::Impl {
   [[nodiscard]] Vec2 centre(int kx, int ky) const { return {centre(kx), centre(ky)}; }
 
   void enqueue(RoverId from, MapUpdate::Kind kind, const Vec2& point) {
-    queue.push_back(MapUpdate{from, kind, point, 0});
+    queue.push_back(MapUpdate{from, kind, point, 0.0, 0});
   }
 
-  /// Adds a cell to a layer of the tree and the index; false when it was there already.
+  /// Adds a cell to a layer; false when it was there already.
   bool mark(int kx, int ky, MapUpdate::Kind kind) {
-    const bool isObstacle = kind == MapUpdate::Kind::Obstacle;
-    CellIndex& index = isObstacle ? obstacles : visited;
-    if (!index.insert(kx, ky)) return false;
-    const octomap::OcTreeKey k(static_cast<octomap::key_type>(kx),
-                               static_cast<octomap::key_type>(ky),
-                               isObstacle ? kObstacleZ : kVisitedZ);
-    // Clamped log-odds: a cell is certainly free (visited) or certainly occupied (obstacle),
-    // whatever the order of the updates, and .bt keeps exactly that.
-    tree.setNodeValue(k, isObstacle ? tree.getClampingThresMaxLog() : tree.getClampingThresMinLog());
+    CellIndex& index = kind == MapUpdate::Kind::Obstacle ? obstacles : visited;
+    return index.insert(kx, ky);
+  }
+
+  /// The two layers as one octree: visited cells free, obstacle cells occupied, both at the
+  /// clamping bounds of the log-odds, so that a cell is certainly free or certainly occupied
+  /// and .bt keeps exactly that. Built in key order, so the same layers give the same tree.
+  [[nodiscard]] std::unique_ptr<octomap::OcTree> buildTree() const {
+    auto out = std::make_unique<octomap::OcTree>(resolution);
+    for (const bool isObstacle : {false, true}) {
+      const float value =
+          isObstacle ? out->getClampingThresMaxLog() : out->getClampingThresMinLog();
+      for (const auto& [kx, ky] : (isObstacle ? obstacles : visited).sortedKeys())
+        out->setNodeValue(octomap::OcTreeKey(static_cast<octomap::key_type>(kx),
+                                             static_cast<octomap::key_type>(ky),
+                                             isObstacle ? kObstacleZ : kVisitedZ),
+                          value);
+    }
+    return out;
+  }
+
+  /// Records that a report confirmed the obstacle cell at `now`.
+  void confirm(int kx, int ky) {
+    if (lifetime <= 0.0) return;
+    const std::uint32_t id = cellId(kx, ky);
+    confirmed[id] = now;
+    confirmations.emplace_back(now, id);
+  }
+
+  /// Removes an obstacle cell; false when it was not there.
+  bool unmark(int kx, int ky) {
+    if (!obstacles.erase(kx, ky)) return false;
+    confirmed.erase(cellId(kx, ky));
     return true;
   }
 
-  /// Rebuilds the index from the tree's leaves (after a load).
-  void indexTree() {
+  /// Clears the obstacle cells whose centres lie within `radius` of `c`; true if any was.
+  bool clearDisc(const Vec2& c, double radius) {
+    if (obstacles.empty() || !(radius >= 0.0)) return false;
+    const double r2 = radius * radius;
+    std::vector<std::pair<int, int>> hit;
+    obstacles.anyInKeyBox(key(c.x() - radius), key(c.y() - radius), key(c.x() + radius),
+                          key(c.y() + radius), [&](int kx, int ky) {
+                            if ((centre(kx, ky) - c).squaredNorm() <= r2) hit.emplace_back(kx, ky);
+                            return false;
+                          });
+    for (const auto& [kx, ky] : hit) unmark(kx, ky);
+    return !hit.empty();
+  }
+
+  /// Removes the cells no report confirmed within the lifetime, logging each as Expired.
+  bool expire() {
+    bool any = false;
+    while (lifetime > 0.0 && !confirmations.empty() &&
+           now - confirmations.front().first >= lifetime) {
+      const auto [when, id] = confirmations.front();
+      confirmations.pop_front();
+      const auto it = confirmed.find(id);
+      if (it == confirmed.end() || it->second != when) continue;  // confirmed again since
+      const int kx = static_cast<int>(id >> 16), ky = static_cast<int>(id & 0xffff);
+      unmark(kx, ky);
+      applied.push_back(MapUpdate{RoverId{-1}, MapUpdate::Kind::Expired, centre(kx, ky), 0.0,
+                                  batches});
+      any = true;
+    }
+    return any;
+  }
+
+  /// Builds the index from a loaded tree's leaves.
+  void indexTree(const octomap::OcTree& tree) {
     for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
       const bool occupied = tree.isNodeOccupied(*it);
       // A leaf of a foreign (pruned) map may span many cells and both slices.
@@ -248,9 +328,23 @@ void SharedMap::queueVisited(RoverId from, const Vec2& point) {
 void SharedMap::queueObstacle(RoverId from, const Vec2& point) {
   impl_->enqueue(from, MapUpdate::Kind::Obstacle, point);
 }
+void SharedMap::queueFree(RoverId from, const Vec2& point, double radius) {
+  if (!(radius >= 0.0) || !std::isfinite(radius))
+    throw InputError("shared map: a free disc's radius must be >= 0, got " + std::to_string(radius));
+  impl_->queue.push_back(MapUpdate{from, MapUpdate::Kind::Free, point, radius, 0});
+}
 
-std::size_t SharedMap::apply() {
+void SharedMap::setObstacleLifetime(double seconds) {
+  if (!(seconds >= 0.0) || !std::isfinite(seconds))
+    throw InputError("map.obstacle_lifetime: must be >= 0 s, got " + std::to_string(seconds));
+  impl_->lifetime = seconds;
+}
+
+std::size_t SharedMap::apply() { return apply(impl_->now); }
+
+std::size_t SharedMap::apply(double now) {
   Impl& d = *impl_;
+  if (std::isfinite(now) && now > d.now) d.now = now;
   ++d.batches;
   std::stable_sort(d.queue.begin(), d.queue.end(),
                    [](const MapUpdate& a, const MapUpdate& b) { return a.from < b.from; });
@@ -264,12 +358,27 @@ std::size_t SharedMap::apply() {
       continue;
     }
     u.batch = d.batches;
-    if (d.mark(k[0], k[1], u.kind) && u.kind == MapUpdate::Kind::Obstacle) obstaclesChanged = true;
+    switch (u.kind) {
+      case MapUpdate::Kind::Visited:
+        d.mark(k[0], k[1], u.kind);
+        break;
+      case MapUpdate::Kind::Obstacle:
+        if (d.mark(k[0], k[1], u.kind)) obstaclesChanged = true;
+        d.confirm(k[0], k[1]);
+        break;
+      case MapUpdate::Kind::Free:
+        if (d.clearDisc(u.point, u.radius)) obstaclesChanged = true;
+        break;
+      case MapUpdate::Kind::Expired:
+        break;  // never queued
+    }
     d.applied.push_back(u);
   }
   d.queue.clear();
+  const std::size_t count = d.applied.size();
+  if (d.expire()) obstaclesChanged = true;
   if (obstaclesChanged) ++d.obstacleVersion;
-  return d.applied.size();
+  return count;
 }
 
 const std::vector<MapUpdate>& SharedMap::lastApplied() const { return impl_->applied; }
@@ -346,7 +455,8 @@ void SharedMap::save(const std::string& path) const {
   std::string why;
   {
     StderrCapture capture;
-    ok = kind == FileKind::Binary ? impl_->tree.writeBinaryConst(os) : impl_->tree.write(os);
+    const std::unique_ptr<octomap::OcTree> tree = impl_->buildTree();
+    ok = kind == FileKind::Binary ? tree->writeBinaryConst(os) : tree->write(os);
     why = capture.finish();
   }
   if (!ok) throw InputError("map file '" + path + "': OctoMap could not write the tree: " + why);
@@ -382,8 +492,7 @@ SharedMap SharedMap::load(const std::string& path) {
     throw InputError("map file '" + path + "': resolution " + std::to_string(res) +
                      " m is outside [0.001, 100]");
   SharedMap map(res);
-  map.impl_->tree.swapContent(*tree);
-  map.impl_->indexTree();
+  map.impl_->indexTree(*tree);
   return map;
 }
 

@@ -13,6 +13,7 @@
 #include "swarmplan/sim/TraceRecorder.hpp"
 #include "swarmplan/sim/WorldCubeOracle.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
+#include "swarmplan/swarm/MapWriter.hpp"
 
 namespace swarmplan {
 
@@ -70,32 +71,38 @@ class RunSampler final : public WorldObserver {
 };
 
 /// Once per tick, before the sampler: counts the tick's camera footprints into the coverage
-/// grid, and applies what the map's bus listener heard (visited points and obstacles, with the
-/// bus's latency and loss) to the shared map in rover-id order.
+/// grid, and hands what the map's bus listener heard (poses, visited points and sonar echoes,
+/// with the bus's latency and loss) to the map's writer, which keeps other rovers out of the
+/// obstacle layer and applies the tick's updates in rover-id order.
 class MapFeeder final : public WorldObserver {
  public:
-  MapFeeder(SimBus& bus, SharedMap& map, CoverageGrid& coverage, std::vector<MapUpdate>* log)
-      : bus_(bus), listener_(bus.addListener()), map_(map), coverage_(coverage), log_(log) {}
+  MapFeeder(SimBus& bus, SharedMap& map, const MapWriterParams& params, const Field& knownField,
+            CoverageGrid& coverage, std::vector<MapUpdate>* log)
+      : bus_(bus),
+        listener_(bus.addListener()),
+        map_(map),
+        writer_(map, params, &knownField),
+        coverage_(coverage),
+        log_(log) {}
 
   void afterTick(const World& world) override {
     for (const CameraCapture& c : world.captures())
       coverage_.markSeen(c.footprint[0], c.footprint[1], c.footprint[2], c.footprint[3]);
     inbox_.clear();
     bus_.collect(listener_, world.now(), inbox_);
-    for (const Envelope& e : inbox_) {
-      if (const auto* v = std::get_if<VisitedMessage>(&e.message)) map_.queueVisited(e.from, v->point);
-      else if (const auto* o = std::get_if<ObstacleMessage>(&e.message))
-        map_.queueObstacle(e.from, o->point);
-    }
-    map_.apply();
+    writer_.hear(inbox_);
+    writer_.update(world.now());
     if (log_ != nullptr)
       log_->insert(log_->end(), map_.lastApplied().begin(), map_.lastApplied().end());
   }
+
+  [[nodiscard]] const MapWriterCounts& counts() const { return writer_.counts(); }
 
  private:
   SimBus& bus_;
   RoverId listener_;
   SharedMap& map_;
+  MapWriter writer_;
   CoverageGrid& coverage_;
   std::vector<MapUpdate>* log_;
   std::vector<Envelope> inbox_;
@@ -172,7 +179,7 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   // The scenario loader has already applied the noise profile to scenario.world.
   World world(std::move(field), scenario.world, starts, layout.cubes, scenario.seed);
   // The map's listener joins the bus before any rover speaks.
-  MapFeeder feeder(world.bus(), *map, coverage,
+  MapFeeder feeder(world.bus(), *map, scenario.world.map.writer, knownField, coverage,
                    options.recordMapUpdates ? &result.mapUpdates : nullptr);
   // Ground truth for the `oracle` upper bound; every strategy gets the pointer, only that one
   // reads it (SearchStrategy.hpp). No controller calls it after the run, so it may go first.
@@ -222,6 +229,7 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   result.coverage = coverage.fraction();
   result.coverageGrid = std::move(coverage);
   result.map = map;
+  result.mapWriter = feeder.counts();
   const auto& rovers = world.rovers();
   for (std::size_t i = 0; i < rovers.size(); ++i) {
     RoverStats s;

@@ -104,6 +104,7 @@ void BusParams::describe(ParameterTable& t, const std::string& p) {
 void MapParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "resolution", &resolution, "m", "side of a cell of the shared visited/obstacle map",
         0.01, 10.0);
+  writer.describe(t, p);
 }
 
 void CoverageParams::describe(ParameterTable& t, const std::string& p) {

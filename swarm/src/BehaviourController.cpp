@@ -216,6 +216,8 @@ struct BehaviourController::Impl {
   BehaviourState interrupted = BehaviourState::Search;
   double turnSign = 1.0;
   double clearSince = -1.0;
+  double avoidSince = 0.0;     ///< when the rover entered the avoid state
+  bool crowdEscape = false;    ///< escaping a crowd toward the widest sonar, not a clear view
   Vec2 escapeTarget{0.0, 0.0};
 
   [[nodiscard]] SearchContext context() const {
@@ -328,18 +330,43 @@ struct BehaviourController::Impl {
     return s == BehaviourState::Search || s == BehaviourState::Resume;
   }
 
+  /// In a crowd: escapes along the widest sonar when it has crowdRange of room; false if none.
+  bool startCrowdEscape(const SonarReadings& sonar) {
+    std::size_t widest = 0;
+    for (std::size_t i = 1; i < 3; ++i)
+      if (sonar.range[i] > sonar.range[widest]) widest = i;
+    if (sonar.range[widest] < params.avoidance.crowdRange) return false;
+    const double aim = (1.0 - static_cast<double>(widest)) * params.avoidance.sonarSideAngle;
+    const double d = std::min(params.avoidance.escapeDistance,
+                              sonar.range[widest] - params.avoidance.crowdRange);
+    if (d <= 0.0) return false;
+    avoidPhase = AvoidPhase::Escape;
+    crowdEscape = true;
+    escapeTarget = toField(pose.pose(), Vec2(d * std::cos(aim), d * std::sin(aim)));
+    driver.reset();
+    return true;
+  }
+
   /// Turns away from the zone; unlike an obstacle it is not reported to anyone.
   void startZoneAvoid() {
-    if (state != BehaviourState::Avoid) interrupted = state;
+    if (state != BehaviourState::Avoid) {
+      interrupted = state;
+      avoidSince = now.seconds;
+    }
     state = BehaviourState::Avoid;
+    crowdEscape = false;
     avoidPhase = AvoidPhase::Turning;
     clearSince = -1.0;
     turnSign = zoneTurnSign;
   }
 
   void startAvoid(const SonarReadings& sonar, RoverIO& io) {
-    if (state != BehaviourState::Avoid) interrupted = state;
+    if (state != BehaviourState::Avoid) {
+      interrupted = state;
+      avoidSince = now.seconds;
+    }
     state = BehaviourState::Avoid;
+    crowdEscape = false;
     avoidPhase = AvoidPhase::Turning;
     clearSince = -1.0;
     // Away from the nearer side: left nearer -> turn right (clockwise, negative).
@@ -673,11 +700,20 @@ struct BehaviourController::Impl {
         avoidPhase = AvoidPhase::Escape;
         escapeTarget = toField(pose.pose(), Vec2(params.avoidance.escapeDistance, 0.0));
         driver.reset();
+      } else if (obstacle && now.seconds - avoidSince >= params.avoidance.crowdTurnTime &&
+                 startCrowdEscape(sonar)) {
+        // Other rovers all round: waiting for a clear view may take for ever.
       } else {
         return {0.0, turnSign * std::min(params.avoidance.turnRate, params.drive.maxTurnRate)};
       }
     }
-    if (blocked) {
+    // A crowd escape stops only for what is nearer than the crowd range straight ahead.
+    const double ahead = sonar.range[1];
+    const bool crowdBlocked =
+        ahead < params.avoidance.crowdRange &&
+        !(ignoreNearCentre && ahead < params.avoidance.cubeIgnoreRange);
+    const bool stop = crowdEscape ? (zoneBlocks() || crowdBlocked) : blocked;
+    if (stop) {
       if (obstacle) {
         startAvoid(sonar, io);
       } else {
@@ -688,6 +724,7 @@ struct BehaviourController::Impl {
     const WaypointDriveResult r = driver.step(pose.pose(), escapeTarget);
     if (!r.reached) return r.command;
     state = interrupted;
+    crowdEscape = false;
     driver.reset();
     navigator.reset();  // off the course it had: check the line (or plan) from here
     // The old search waypoint may lie behind the obstacle: ask for a fresh one.

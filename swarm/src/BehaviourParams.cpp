@@ -68,6 +68,14 @@ void AvoidanceParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "clear_time", &clearTime, "s", "the sonars must stay clear this long", 0.0, 60.0);
   t.add(p + "escape_distance", &escapeDistance, "m", "waypoint set this far ahead once clear", 0.0,
         10.0);
+  t.add(p + "crowd_turn_time", &crowdTurnTime, "s",
+        "turning this long without the sonars clearing (other rovers all round), escape toward "
+        "the widest sonar anyway",
+        0.0, 3600.0);
+  t.add(p + "crowd_range", &crowdRange, "m",
+        "a crowd escape needs this much room on its widest sonar and stops short of anything "
+        "nearer",
+        0.0, 10.0);
   t.add(p + "cube_ignore_range", &cubeIgnoreRange, "m",
         "approaching or carrying a cube: the centre sonar under this is ignored", 0.0, 10.0);
   t.add(p + "sonar_side_angle", &sonarSideAngle, "rad",
@@ -112,6 +120,10 @@ void PathParams::describe(ParameterTable& t, const std::string& p) {
         "time before planning again for a target whose plan failed", 0.0, 3600.0);
   t.add(p + "retarget_distance", &retargetDistance, "m",
         "a target may move this far before its path is planned again", 0.0, 100.0);
+  t.add(p + "work_rate", &workRate, "1/s",
+        "planning work a rover may spend per second (a bucket of two plans' budgets refilled at "
+        "this rate)",
+        1.0, 1e9);
 }
 
 void BehaviourParams::describe(ParameterTable& t, const std::string& p) {

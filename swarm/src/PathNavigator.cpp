@@ -34,6 +34,7 @@ PathNavigator::PathNavigator(const PathParams& params, const DriveParams& drive,
   if (params_.enabled && environment_.knownField != nullptr &&
       !environment_.knownField->holes().empty())
     rocks_.emplace(*environment_.knownField, params_.clearance + params_.margin);
+  bucket_ = 2.0 * params_.workBudget;
 }
 
 PathNavigator::~PathNavigator() = default;
@@ -50,8 +51,42 @@ bool PathNavigator::anyObstacleKnown() const {
 
 bool PathNavigator::lineBlocked(const Vec2& a, const Vec2& b, bool askMap) const {
   if (rocks_ && rocks_->obstacleAlong(a, b)) return true;
-  return askMap && environment_.map != nullptr &&
-         environment_.map->obstacleAlong(a, b, params_.clearance + params_.margin);
+  if (!askMap || environment_.map == nullptr) return false;
+  // The way ahead: from `pad` ahead of the rover, so that an echo beside or behind it (the one
+  // it just turned away from) does not count, while one in front still lies within pad.
+  const double pad = params_.clearance + params_.margin;
+  const double length = (b - a).norm();
+  const Vec2 from = length > pad ? Vec2(a + (b - a) * (pad / length)) : b;
+  return environment_.map->obstacleAlong(from, b, pad);
+}
+
+bool PathNavigator::retarget(const Vec2& target) {
+  const std::vector<Vec2>& path = follower_.path();
+  if (path.empty() || follower_.nextWaypoint() >= path.size()) return false;
+  const std::size_t last = path.size() - 1;
+  // The leg into the new target starts at the waypoint before the last one, or at the last
+  // one itself when the rover is already heading for it.
+  const std::size_t keep = std::max(follower_.nextWaypoint(), last > 0 ? last - 1 : 0);
+  std::vector<Vec2> bent(path.begin() + static_cast<std::ptrdiff_t>(follower_.nextWaypoint()),
+                         path.begin() + static_cast<std::ptrdiff_t>(keep) + 1);
+  const Vec2 from = bent.back();
+  if (rocks_ && rocks_->obstacleAlong(from, target)) return false;
+  if (environment_.map != nullptr && environment_.map->obstacleAlong(from, target, pathClearance_))
+    return false;
+  if (keep == last) bent.back() = target;
+  else bent.push_back(target);
+  follower_.setPath(bent);
+  goal_ = target;
+  return true;
+}
+
+bool PathNavigator::canPlan(double now) {
+  const double capacity = 2.0 * params_.workBudget;
+  if (now > bucketTime_) {
+    bucket_ = std::min(capacity, bucket_ + (now - bucketTime_) * params_.workRate);
+    bucketTime_ = now;
+  }
+  return bucket_ >= params_.workBudget;
 }
 
 bool PathNavigator::restOfPathBlocked(const Vec2& position) const {
@@ -77,10 +112,13 @@ void PathNavigator::plan(double now, const Pose2& pose, const Vec2& target) {
                                              environment_.plannerSeed);
   syncMap(*planner_, environment_.map, plannerHasMap_, plannerMapVersion_);
   PathResult r = planner_->plan(pose, target, attempt_);
+  bucket_ -= static_cast<double>(r.work);
+  workSpent_ += r.work;
   pathClearance_ = options.clearance;
-  // Too near an obstacle to start or end with the margin: try again with the clearance alone.
+  // Too near an obstacle to start or end with the margin: try again with the clearance alone,
+  // when the bucket still holds a plan's budget.
   if ((r.outcome == PathOutcome::InvalidStart || r.outcome == PathOutcome::InvalidGoal) &&
-      params_.margin > 0.0) {
+      params_.margin > 0.0 && canPlan(now)) {
     options.clearance = params_.clearance;
     if (!tightPlanner_) {
       tightPlanner_ = std::make_unique<PathPlanner>(*environment_.knownField, options,
@@ -89,6 +127,8 @@ void PathNavigator::plan(double now, const Pose2& pose, const Vec2& target) {
     }
     syncMap(*tightPlanner_, environment_.map, tightHasMap_, tightMapVersion_);
     r = tightPlanner_->plan(pose, target, attempt_);
+    bucket_ -= static_cast<double>(r.work);
+    workSpent_ += r.work;
     pathClearance_ = options.clearance;
   }
   goal_ = target;
@@ -111,8 +151,11 @@ WaypointDriveResult PathNavigator::step(double now, const Pose2& pose, const Vec
   }
   const std::uint64_t version =
       environment_.map != nullptr ? environment_.map->obstacleVersion() : 0;
-  const bool moved = (target - goal_).norm() > params_.retargetDistance;
-  if (mode_ == Mode::Path && moved) reset();
+  bool moved = (target - goal_).norm() > params_.retargetDistance;
+  if (mode_ == Mode::Path && moved) {
+    if (retarget(target)) moved = false;
+    else reset();
+  }
   if (mode_ == Mode::Fallback && (moved || now >= retryAt_)) reset();
   if (mode_ == Mode::Path && version != mapVersion_) {
     mapVersion_ = version;
@@ -131,7 +174,15 @@ WaypointDriveResult PathNavigator::step(double now, const Pose2& pose, const Vec
         mapVersion_ = version;
         return straight.step(pose, target, speed, tolerance);
       }
-      plan(now, pose, target);
+      if (canPlan(now)) {
+        plan(now, pose, target);
+      } else {
+        // Out of planning work: straight on, sonar avoidance, and a plan once it has refilled.
+        follower_.clear();
+        mode_ = Mode::Fallback;
+        goal_ = target;
+        retryAt_ = now + (params_.workBudget - bucket_) / params_.workRate;
+      }
     }
     if (mode_ == Mode::Fallback) {
         return straight.step(pose, target, speed, tolerance);

@@ -2,13 +2,20 @@
 // PathNavigator: how the behaviour drives to a target when obstacles are known. While the
 // straight line from the pose estimate to the target keeps `clearance + margin` from every
 // known rock (BehaviourEnvironment::knownField's holes) and mapped obstacle
-// (BehaviourEnvironment::map), it drives straight with the caller's WaypointDriver. When the
-// line runs into one, it plans a path (PathPlanner, built on first need) and follows it with a
-// PathFollower; it plans again when the target moves more than retargetDistance, or when the
-// map's obstacleVersion() changes and the rest of the path now runs into an obstacle. When no
+// (BehaviourEnvironment::map), it drives straight with the caller's WaypointDriver. Mapped
+// obstacles block only the way ahead: the line is tested from `clearance + margin` ahead of the
+// rover, so that the echo a rover has just turned away from (beside or behind it) does not
+// make it plan. When the line runs into one, it plans a path (PathPlanner, built on first need)
+// and follows it with a PathFollower. A plan is reused while it stays valid: when the target
+// moves more than retargetDistance and the path's last leg can be bent to the new target
+// without meeting an obstacle, only that leg changes; otherwise, or when the map's
+// obstacleVersion() changes and the rest of the path now runs into an obstacle, it plans again.
+// Planning work is bounded per rover: a bucket of two plans' work budgets refills at
+// `work_rate` per second, and a plan starts only when the bucket holds a whole budget. When no
 // path is found (also after a second try with the clearance alone, for a start or goal too near
-// an obstacle) it drives straight and leaves the rest to sonar avoidance, trying again after
-// retryPeriod. Private to swarm/; field frame, metres, seconds. Not thread-safe.
+// an obstacle), or the bucket is short, it drives straight and leaves the rest to sonar
+// avoidance, trying again after retryPeriod (or when the bucket has refilled). Private to
+// swarm/; field frame, metres, seconds. Not thread-safe.
 
 #include <cstdint>
 #include <memory>
@@ -41,12 +48,18 @@ class PathNavigator {
 
   [[nodiscard]] bool followingPath() const { return mode_ == Mode::Path; }
   [[nodiscard]] int plansMade() const { return plans_; }
+  /// Planning work spent so far (work units of PathPlanner).
+  [[nodiscard]] long workSpent() const { return workSpent_; }
 
  private:
   enum class Mode { Idle, Straight, Path, Fallback };
   [[nodiscard]] bool anyObstacleKnown() const;
   [[nodiscard]] bool lineBlocked(const Vec2& a, const Vec2& b, bool askMap) const;
   [[nodiscard]] bool restOfPathBlocked(const Vec2& position) const;
+  /// Bends the path's last leg to `target` when that leg stays clear; false otherwise.
+  bool retarget(const Vec2& target);
+  /// Refills the work bucket up to `now`; true when it holds a whole plan's budget.
+  bool canPlan(double now);
   void plan(double now, const Pose2& pose, const Vec2& target);
 
   PathParams params_;
@@ -66,6 +79,9 @@ class PathNavigator {
   double retryAt_ = 0.0;
   std::uint64_t attempt_ = 0;
   int plans_ = 0;
+  double bucket_ = 0.0;           ///< planning work the rover may still spend
+  double bucketTime_ = 0.0;       ///< when bucket_ was last refilled
+  long workSpent_ = 0;
 };
 
 }  // namespace swarmplan

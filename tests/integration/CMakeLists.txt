@@ -29,3 +29,10 @@ add_executable(test_oracle_bound OracleBoundTest.cpp)
 target_link_libraries(test_oracle_bound PRIVATE GTest::gtest_main swarmplan::sim)
 swarmplan_target_options(test_oracle_bound)
 gtest_discover_tests(test_oracle_bound DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)
+
+# The shared map holds no rovers: a rock-free arena's map ends with obstacle cells at the walls
+# only, and bigger swarms do not collect less (whole rounds).
+add_executable(test_ghost_free_map GhostFreeMapTest.cpp)
+target_link_libraries(test_ghost_free_map PRIVATE GTest::gtest_main swarmplan::sim)
+swarmplan_target_options(test_ghost_free_map)
+gtest_discover_tests(test_ghost_free_map DISCOVERY_TIMEOUT 60 PROPERTIES LABELS integration)

@@ -174,6 +174,83 @@ TEST(SharedMap, ACellMayBeVisitedAndAnObstacle) {
   EXPECT_TRUE(map.obstacleAlong(Vec2(0.0, 0.55), Vec2(1.0, 0.55), 0.01));
 }
 
+TEST(SharedMap, AFreeDiscClearsExactlyTheObstacleCellsWhoseCentresItHolds) {
+  SharedMap map = randomMap(4000, 31);
+  Points before;
+  map.obstacles(before);
+  ASSERT_GT(before.size(), 100u);
+  const Vec2 c(0.7, -1.3);
+  const double r = 2.0;
+  const std::uint64_t version = map.obstacleVersion();
+  const std::size_t visited = map.visitedCells();
+  map.queueFree(RoverId{2}, c, r);
+  map.apply();
+  Points after, expected;
+  map.obstacles(after);
+  for (const Vec2& p : before)
+    if ((p - c).norm() > r) expected.push_back(p);
+  ASSERT_LT(expected.size(), before.size()) << "the disc held no obstacle: the test shows nothing";
+  EXPECT_EQ(asSet(after), asSet(expected));
+  EXPECT_EQ(map.obstacleCells(), expected.size());
+  EXPECT_EQ(map.obstacleVersion(), version + 1);
+  EXPECT_EQ(map.visitedCells(), visited);  // the visited layer is untouched
+  // The queries agree with the layer: nothing is left in the disc.
+  EXPECT_FALSE(map.obstacleAlong(c - Vec2(1.0, 0.0), c + Vec2(1.0, 0.0), 0.5));
+  // A disc over free cells changes nothing, not even the version.
+  map.queueFree(RoverId{2}, c, 1.0);
+  map.apply();
+  EXPECT_EQ(map.obstacleVersion(), version + 1);
+  EXPECT_THROW(map.queueFree(RoverId{0}, c, -1.0), InputError);
+}
+
+TEST(SharedMap, FreeAndObstacleUpdatesApplyInRoverIdOrder) {
+  SharedMap map;
+  // Rover 1 frees the cell that rover 0 reports in the same batch: rover 0 goes first.
+  map.queueFree(RoverId{1}, Vec2(2.05, 2.05), 0.3);
+  map.queueObstacle(RoverId{0}, Vec2(2.05, 2.05));
+  map.apply();
+  EXPECT_EQ(map.obstacleCells(), 0u);
+  // The other way round, the report stands.
+  map.queueObstacle(RoverId{1}, Vec2(2.05, 2.05));
+  map.queueFree(RoverId{0}, Vec2(2.05, 2.05), 0.3);
+  map.apply();
+  EXPECT_EQ(map.obstacleCells(), 1u);
+}
+
+TEST(SharedMap, UnconfirmedObstaclesExpireAfterTheLifetimeAndConfirmedOnesStay) {
+  SharedMap map;
+  map.setObstacleLifetime(10.0);
+  map.queueObstacle(RoverId{0}, Vec2(1.05, 1.05));
+  map.queueObstacle(RoverId{0}, Vec2(3.05, 1.05));
+  map.apply(0.0);
+  EXPECT_EQ(map.obstacleCells(), 2u);
+  map.queueObstacle(RoverId{1}, Vec2(3.06, 1.04));  // the second cell, confirmed at t = 6
+  map.apply(6.0);
+  map.apply(9.9);
+  EXPECT_EQ(map.obstacleCells(), 2u);
+  const std::uint64_t version = map.obstacleVersion();
+  map.apply(10.0);  // the first is 10 s old
+  Points left;
+  map.obstacles(left);
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_NEAR(left[0].x(), 3.05, 1e-9);
+  EXPECT_EQ(map.obstacleVersion(), version + 1);
+  ASSERT_EQ(map.lastApplied().size(), 1u);
+  EXPECT_EQ(map.lastApplied()[0].kind, MapUpdate::Kind::Expired);
+  map.apply(15.9);
+  EXPECT_EQ(map.obstacleCells(), 1u);
+  map.apply(16.0);
+  EXPECT_EQ(map.obstacleCells(), 0u);
+  EXPECT_FALSE(map.obstacleAlong(Vec2(0.0, 1.05), Vec2(4.0, 1.05), 0.2));
+  // Without a lifetime (the default) nothing expires.
+  SharedMap forever;
+  forever.queueObstacle(RoverId{0}, Vec2(1.05, 1.05));
+  forever.apply(0.0);
+  forever.apply(1e6);
+  EXPECT_EQ(forever.obstacleCells(), 1u);
+  EXPECT_THROW(forever.setObstacleLifetime(-1.0), InputError);
+}
+
 TEST(SharedMap, DropsPointsOutsideTheOctreeAndNonFinitePoints) {
   SharedMap map(0.1);  // keys reach +-3276.8 m
   map.queueVisited(RoverId{0}, Vec2(4000.0, 0.0));

@@ -64,23 +64,38 @@ TEST(SimulationMap, UpdatesArriveOncePerTickInRoverIdOrderAndAreReproducible) {
     const MapUpdate& prev = a.mapUpdates[i - 1];
     const MapUpdate& u = a.mapUpdates[i];
     EXPECT_GE(u.batch, prev.batch);
-    if (u.batch == prev.batch) {
+    // Within a batch: the queued updates in rover-id order, then the cells that expired.
+    if (u.batch == prev.batch && u.kind != MapUpdate::Kind::Expired) {
+      EXPECT_NE(prev.kind, MapUpdate::Kind::Expired) << "update " << i;
       EXPECT_GE(u.from.value, prev.from.value) << "update " << i;
     }
-    senders.insert(u.from.value);
+    if (u.kind != MapUpdate::Kind::Expired) senders.insert(u.from.value);
   }
   EXPECT_GE(senders.size(), 2u);  // the order within a tick is then a real constraint
   EXPECT_EQ(a.map->batches(), static_cast<std::uint64_t>(std::llround(a.simSeconds / 0.1)));
-  // The map holds exactly the cells of what it applied.
+  // The map holds exactly the cells of what it applied: obstacles in, free discs and expired
+  // cells out, replayed in the order applied.
   std::set<std::pair<double, double>> applied, held;
+  std::size_t obstacles = 0;
   for (const MapUpdate& u : a.mapUpdates) {
-    ASSERT_EQ(u.kind, MapUpdate::Kind::Obstacle);  // random-walk announces no visited points
-    const Vec2 c = a.map->cellCentre(u.point);
-    applied.emplace(c.x(), c.y());
+    ASSERT_NE(u.kind, MapUpdate::Kind::Visited);  // random-walk announces no visited points
+    if (u.kind == MapUpdate::Kind::Obstacle) {
+      const Vec2 c = a.map->cellCentre(u.point);
+      applied.emplace(c.x(), c.y());
+      ++obstacles;
+    } else if (u.kind == MapUpdate::Kind::Free) {
+      std::erase_if(applied, [&](const auto& c) {
+        return (Vec2(c.first, c.second) - u.point).norm() <= u.radius;
+      });
+    } else {
+      const Vec2 c = a.map->cellCentre(u.point);
+      applied.erase({c.x(), c.y()});
+    }
   }
-  std::vector<Vec2> obstacles;
-  a.map->obstacles(obstacles);
-  for (const Vec2& p : obstacles) held.emplace(p.x(), p.y());
+  ASSERT_GT(obstacles, 0u) << "no echo became an obstacle: the test shows nothing";
+  std::vector<Vec2> cells;
+  a.map->obstacles(cells);
+  for (const Vec2& p : cells) held.emplace(p.x(), p.y());
   EXPECT_EQ(applied, held);
 
   const RunResult b = run(rockyRound(6));

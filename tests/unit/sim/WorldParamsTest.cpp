@@ -92,8 +92,8 @@ TEST(WorldParams, EveryNumericFieldIsBoundAndItsDefaultIsInRange) {
   ParameterTable t;
   w.describe(t, "");
   // 4 world + 8 body + 7 sonar + 6 camera + 4 gripper + 4 gps + 3 imu + 2 odometry + 9 cubes
-  // + 2 bus + 1 map + 1 coverage: a new field must be bound too.
-  EXPECT_EQ(t.entries().size(), 51u);
+  // + 2 bus + 8 map (resolution and the writer's 7) + 1 coverage: a new field must be bound too.
+  EXPECT_EQ(t.entries().size(), 58u);
   for (const auto& e : t.entries()) {
     if (!isNumeric(e)) continue;
     EXPECT_LT(e.min, e.max) << e.name;

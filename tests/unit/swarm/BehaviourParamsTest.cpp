@@ -60,7 +60,9 @@ TEST(BehaviourParams, SpecDefaults) {
   EXPECT_DOUBLE_EQ(p.pickup.giveUpTime, 4.8);
   EXPECT_DOUBLE_EQ(p.dropoff.spiralStepAngle, kPi / 4);
   EXPECT_DOUBLE_EQ(p.dropoff.spiralGrowth, 0.0625);
-  EXPECT_DOUBLE_EQ(p.avoidance.triggerRange, 0.8);
+  // Not the base code's 0.8 m: crowds of rovers spent most of a round avoiding each other at
+  // that range (docs/BEHAVIOUR.md).
+  EXPECT_DOUBLE_EQ(p.avoidance.triggerRange, 0.5);
   EXPECT_DOUBLE_EQ(p.localisation.reanchorDistance, 0.5);
 }
 

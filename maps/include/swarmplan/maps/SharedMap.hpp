@@ -2,18 +2,24 @@
 // SharedMap: the swarm's shared visited and obstacle map, an OctoMap octree (octomap::OcTree)
 // used in 2-D, behind the read-only SharedMapView that strategies and the behaviour see.
 //
-// Layers (docs/MAPS.md): both live in one tree so that one .bt/.ot file holds the whole map and
-// octovis opens it. A cell of side resolution() is addressed by its (x, y) key; the visited
+// Layers (docs/MAPS.md): both are saved as one tree so that one .bt/.ot file holds the whole
+// map and octovis opens it. A cell of side resolution() is addressed by its (x, y) key; the visited
 // layer is the slice of cells whose z spans [0, resolution) and holds them as *free* (observed)
 // nodes, the obstacle layer is the slice above, z in [resolution, 2 resolution), and holds them
 // as *occupied* nodes. A cell can be both visited and an obstacle. Points are field-frame
 // metres; a point maps to the cell that contains it, and queries answer with cell centres.
 //
-// One writer: queueVisited()/queueObstacle() only queue; apply() applies the queue in rover-id
-// order (stable within a rover), so the view changes only in apply() and every reader between
-// two apply() calls sees the same map. Queries read a 2-D index of the two layers (bit masks of
-// 8 x 8 cells) that apply() and load() keep in step with the tree, so that a 1.5 m radius query
-// does not walk the octree (figures in docs/PERFORMANCE.md).
+// One writer: queueVisited()/queueObstacle()/queueFree() only queue; apply() applies the queue
+// in rover-id order (stable within a rover), so the view changes only in apply() and every
+// reader between two apply() calls sees the same map.
+//
+// Obstacles are not forever: queueFree() (a rover stood there, so nothing blocks that disc)
+// clears the obstacle cells it covers, and with an obstacle lifetime set, a cell that no report
+// has confirmed for that long is removed by the apply(now) that finds it stale. Either bumps
+// obstacleVersion(). The writer that decides which reports are obstacles (and not other rovers)
+// is swarm/MapWriter.hpp. In memory the layers are a 2-D index (bit masks of 8 x 8 cells), so
+// that a 1.5 m radius query does not walk an octree (figures in docs/PERFORMANCE.md); save()
+// builds the octree from it, load() builds it from the file's octree.
 //
 // Limits (OctoMap's 16-level keys): |x|, |y| < 32768 * resolution (3,276.8 m at 0.1 m); points
 // outside, and non-finite points, are dropped and counted (dropped()). Files: save() writes
@@ -37,10 +43,14 @@ namespace swarmplan {
 
 /// One queued or applied update of the map.
 struct MapUpdate {
-  enum class Kind { Visited, Obstacle };
+  /// Visited: a searched point; Obstacle: a sonar hit; Free: the disc of `radius` about
+  /// `point` holds no obstacle (its obstacle cells are cleared); Expired: an obstacle cell
+  /// that no report confirmed for the map's obstacle lifetime (point: the cell centre).
+  enum class Kind { Visited, Obstacle, Free, Expired };
   RoverId from;
   Kind kind = Kind::Visited;
   Vec2 point{0.0, 0.0};   ///< as sent (field frame, m), not snapped to the cell
+  double radius = 0.0;    ///< m, Free only
   std::uint64_t batch = 0; ///< the apply() that applied it (1, 2, ...); 0 while queued
   bool operator==(const MapUpdate&) const = default;
 };
@@ -60,9 +70,19 @@ class SharedMap final : public SharedMapView {
   void queueVisited(RoverId from, const Vec2& point);
   /// Queues "rover `from` met an obstacle at `point`".
   void queueObstacle(RoverId from, const Vec2& point);
-  /// Applies the queue in rover-id order (stable within a rover) and empties it. Returns the
-  /// number of updates applied (dropped ones excluded). Bumps obstacleVersion() when the
-  /// obstacle layer gained a cell.
+  /// Queues "nothing blocks the disc of `radius` (m, >= 0) about `point`": clears the obstacle
+  /// cells whose centres lie in it.
+  void queueFree(RoverId from, const Vec2& point, double radius);
+  /// Obstacle cells unconfirmed for `seconds` are removed by apply(now); 0 (the default)
+  /// keeps them until a Free update clears them. InputError for a negative or non-finite value.
+  void setObstacleLifetime(double seconds);
+  /// Applies the queue in rover-id order (stable within a rover) and empties it, stamping
+  /// obstacle cells with `now` (s, non-decreasing from call to call); then removes the cells
+  /// the lifetime made stale (logged as Expired, from RoverId{-1}). Returns the number of
+  /// updates applied (dropped ones excluded). Bumps obstacleVersion() when the obstacle layer
+  /// changed.
+  std::size_t apply(double now);
+  /// apply() at the time of the previous call (0 at first): nothing expires.
   std::size_t apply();
   /// The updates the last apply() applied, in the order applied.
   [[nodiscard]] const std::vector<MapUpdate>& lastApplied() const;

@@ -13,6 +13,7 @@
 #include "swarmplan/maps/SharedMap.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/swarm/MapWriter.hpp"
 #include "swarmplan/sim/World.hpp"
 
 namespace swarmplan {
@@ -53,6 +54,8 @@ struct RunResult {
   /// With RunOptions::recordMapUpdates: every update the map applied, in the order applied
   /// (MapUpdate::batch numbers the ticks' apply() calls).
   std::vector<MapUpdate> mapUpdates;
+  /// What the map's writer made of the sonar echoes it heard (swarm/MapWriter.hpp).
+  MapWriterCounts mapWriter;
   std::vector<RoverStats> roverStats;
   ContactCounts contacts;
   std::optional<Field> field;

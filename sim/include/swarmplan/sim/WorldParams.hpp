@@ -7,6 +7,7 @@
 
 #include "swarmplan/maps/Geometry.hpp"
 #include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/swarm/MapWriter.hpp"
 
 namespace swarmplan {
 
@@ -105,6 +106,7 @@ struct BusParams {
 /// The swarm's shared visited/obstacle map (maps/SharedMap.hpp, docs/MAPS.md).
 struct MapParams {
   double resolution = 0.1;  ///< m, side of a map cell
+  MapWriterParams writer;   ///< what the map records of what it hears (swarm/MapWriter.hpp)
 
   void describe(ParameterTable& t, const std::string& prefix);
 };

@@ -55,10 +55,17 @@ struct DropoffParams {
 };
 
 struct AvoidanceParams {
-  double triggerRange = 0.8;    ///< m, any sonar under this starts avoidance
+  /// m, any sonar under this starts avoidance (0.8 m made crowds of 40 rovers spend 60 % of a
+  /// round avoiding each other; 0.5 m leaves 0.37 m between bodies at the centre sonar)
+  double triggerRange = 0.5;
   double turnRate = 1.0;        ///< rad/s, turning in place
   double clearTime = 0.5;       ///< s the sonars must stay clear
   double escapeDistance = 0.5;  ///< m, waypoint set ahead once clear
+  /// s turning without the sonars clearing (a crowd: other rovers all round) before the rover
+  /// escapes toward its widest sonar anyway, as long as that one reads at least crowdRange
+  double crowdTurnTime = 3.0;
+  /// m, a crowd escape needs this much room ahead, and stops short of anything nearer
+  double crowdRange = 0.45;
   /// m, approaching or carrying a cube, ignore the centre sonar under this
   double cubeIgnoreRange = 0.3;
   double sonarSideAngle = 25.0 * kPi / 180.0;  ///< rad, aim of the left/right sonars (+-)
@@ -98,6 +105,9 @@ struct PathParams {
   int workBudget = 20000;      ///< validity checks + motion checks + polls per plan
   double retryPeriod = 5.0;    ///< s before planning again for a target that failed
   double retargetDistance = 0.3;  ///< m a target may move before its path is planned again
+  /// Planning work a rover may spend per second (work units as work_budget): a bucket that
+  /// holds two plans' budgets refills at this rate, and a plan starts only when it holds one
+  double workRate = 4000.0;
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
