@@ -1,6 +1,7 @@
 #include "swarmplan/sim/ReplayRecorder.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <bit>
 #include <cmath>
 #include <iterator>
@@ -185,10 +186,23 @@ void ReplayRecorder::addMapUpdates(const std::vector<MapUpdate>& updates, const 
       ++frame;
     }
     for (; i < updates.size() && updates[i].batch == batch; ++i) {
-      if (updates[i].kind == MapUpdate::Kind::Obstacle)
-        replay.queueObstacle(updates[i].from, updates[i].point);
-      else
-        replay.queueVisited(updates[i].from, updates[i].point);
+      const MapUpdate& u = updates[i];
+      switch (u.kind) {
+        case MapUpdate::Kind::Obstacle:
+          replay.queueObstacle(u.from, u.point);
+          break;
+        case MapUpdate::Kind::Visited:
+          replay.queueVisited(u.from, u.point);
+          break;
+        case MapUpdate::Kind::Free:
+          replay.queueFree(u.from, u.point, u.radius);
+          break;
+        case MapUpdate::Kind::Expired:
+          // The map removed these after the batch's queue: last in rover-id order, and only
+          // the cell itself (its centre, at distance 0).
+          replay.queueFree(RoverId{std::numeric_limits<int>::max()}, u.point, 0.0);
+          break;
+      }
     }
     replay.apply();
     pending = true;
