@@ -67,7 +67,10 @@ TEST(ReplayRecorder, RecordingLeavesTheTraceAsItIs) {
 }
 
 TEST(ReplayRecorder, CubeEventsReplayToTheEndStateAndTheTraceScore) {
-  const Recorded r = record(round(3));
+  // Six rovers, so that some push loose cubes in four minutes whatever their paths.
+  Scenario s = round(3);
+  s.rovers = 6;
+  const Recorded r = record(s);
   ASSERT_GT(r.run.collected, 0);
   ASSERT_EQ(r.log.initialCubes, r.run.initialCubes);
   // Frames on the trace's grid.
