@@ -33,6 +33,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_subdirectory(maps)
 add_subdirectory(planners)
 add_subdirectory(swarm)
+add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(apps)
 

@@ -18,7 +18,7 @@
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/planners/RandomWalkStrategy.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 #include "swarmplan/sim/World.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"

@@ -1,7 +1,5 @@
 add_library(swarmplan_sim
-  src/WorldParams.cpp
   src/CubeLayout.cpp
-  src/Scenario.cpp
   src/World.cpp
   src/world/CameraModel.cpp
   src/world/ContactSolver.cpp
@@ -20,6 +18,6 @@ add_library(swarmplan_sim
 )
 add_library(swarmplan::sim ALIAS swarmplan_sim)
 target_include_directories(swarmplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarmplan_sim PUBLIC swarmplan::swarm swarmplan::planners swarmplan::maps
-                      PRIVATE yaml-cpp)
+target_link_libraries(swarmplan_sim PUBLIC swarmplan::scenario swarmplan::swarm swarmplan::planners swarmplan::maps
+)
 swarmplan_target_options(swarmplan_sim)

@@ -15,7 +15,7 @@
 
 #include "DriverParams.hpp"
 #include "TopicProfile.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 
 namespace swarmplan::ros1 {

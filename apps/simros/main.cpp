@@ -74,7 +74,7 @@ nlohmann::ordered_json summaryJson(const World& world, const Scenario& scenario,
   nlohmann::ordered_json j;
   j["scenario"] = scenario.name;
   j["profile"] = profile;
-  j["noise"] = scenario.noise;
+  j["noise"] = scenario.profile;
   j["seed"] = scenario.seed;
   j["sim_seconds"] = world.now().seconds;
   j["interrupted"] = interrupted;
@@ -113,23 +113,19 @@ int run(const SimRosOptions& o, const CLI::App& app) {
   if (!(o.rate > 0.0) || !std::isfinite(o.rate))
     throw InputError("--rate: must be > 0 (times real time)");
   if (!(o.duration >= 0.0)) throw InputError("--duration: must be >= 0");
-  DriverSettings settings{loadScenario(o.scenario), {}, {}};
-  Scenario& scenario = settings.scenario;
-  if (app.count("--rovers") > 0) {
-    if (o.rovers < 1) throw InputError("--rovers: at least 1 rover is needed");
-    scenario.rovers = o.rovers;
-  }
-  if (!o.seed.empty()) scenario.seed = parseSeedOption(o.seed);
-  if (!o.noise.empty()) {
-    applyNoiseProfile(scenario.world, o.noise);
-    scenario.noise = o.noise;
-  }
   std::vector<std::string> names;
-  if (!o.names.empty()) {
-    names = parseRoverNames(o.names, "--names");
-    if (app.count("--rovers") == 0) scenario.rovers = static_cast<int>(names.size());
+  if (!o.names.empty()) names = parseRoverNames(o.names, "--names");
+  ScenarioOverrides overrides;
+  if (app.count("--rovers") > 0) {
+    overrides.rovers = o.rovers;
+  } else if (!names.empty()) {
+    overrides.rovers = static_cast<int>(names.size());
   }
-  applyParams(o.params, settings, nullptr);
+  if (!o.seed.empty()) overrides.seed = parseSeedOption(o.seed);
+  if (!o.noise.empty()) overrides.profile = o.noise;
+  overrides.params = o.params;
+  const DriverSettings settings = resolveDriverSettings(o.scenario, overrides, nullptr);
+  const Scenario& scenario = settings.scenario;
   if (names.empty())
     for (int i = 0; i < scenario.rovers; ++i) names.push_back("rover" + std::to_string(i));
   if (static_cast<int>(names.size()) != scenario.rovers)
@@ -248,7 +244,7 @@ int main(int argc, char** argv) {
   app.add_option("--profile", o.profile, "topic profile: generic or swarmie")
       ->type_name("NAME")
       ->capture_default_str();
-  app.add_option("--noise", o.noise, "sensor noise profile: swarmathon or ideal")
+  app.add_option("--noise", o.noise, "world profile: swarmathon or ideal (`swarmplan scenarios --profiles`; --profile here is the topic profile)")
       ->type_name("NAME");
   app.add_option("--param", o.params, "NAME=VALUE, repeatable: a scenario or swarmie.* parameter")
       ->type_name("NAME=VALUE");

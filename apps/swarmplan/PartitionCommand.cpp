@@ -27,7 +27,7 @@
 #include "swarmplan/planners/plan/Plan.hpp"
 #include "swarmplan/render/NumberText.hpp"
 #include "swarmplan/render/PlanPicture.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 namespace swarmplan::cli {
 

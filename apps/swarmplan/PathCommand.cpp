@@ -29,7 +29,7 @@
 #include "swarmplan/planners/path/PathPlanner.hpp"
 #include "swarmplan/render/Canvas.hpp"
 #include "swarmplan/render/NumberText.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 namespace swarmplan::cli {
 

@@ -1,5 +1,6 @@
 // `swarmplan scenarios`: the scenario presets; with --parameters, every scenario parameter that
-// scenario files and `swarmplan sim --param` may set.
+// scenario files and `swarmplan sim --param` may set; with --profiles, the world profiles, their
+// sources and the values they set.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -11,7 +12,8 @@
 #include "Commands.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Parameters.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan::cli {
 
@@ -19,6 +21,7 @@ namespace {
 
 struct ScenariosOptions {
   bool parameters = false;
+  bool profiles = false;
   std::string scenario = "swarmathon-prelim";
 };
 
@@ -47,6 +50,16 @@ void printParameters(const std::string& presetOrPath) {
   }
 }
 
+void printProfiles() {
+  for (const WorldProfile& p : worldProfiles()) {
+    std::cout << p.name << "\n  " << p.description << "\n  source: " << p.source << "\n";
+    for (const auto& [name, value] : p.values) std::cout << "    " << name << " = " << value << "\n";
+    std::cout << "\n";
+  }
+  std::cout << "Choose one with `swarmplan sim --profile NAME` or `profile: NAME` in a scenario\n"
+               "file; parameters set afterwards (the file's params:, --param) override it.\n";
+}
+
 }  // namespace
 
 void addScenariosCommand(CLI::App& app) {
@@ -55,11 +68,15 @@ void addScenariosCommand(CLI::App& app) {
       app.add_subcommand("scenarios", "List the scenario presets with their descriptions.");
   cmd->add_flag("--parameters", options->parameters,
                 "list every scenario parameter (name, value, unit, help) instead");
+  cmd->add_flag("--profiles", options->profiles,
+                "list the world profiles (named sets of parameter values) and their sources");
   cmd->add_option("--scenario", options->scenario,
                   "with --parameters: the preset or scenario file whose values to show")
       ->capture_default_str();
   cmd->callback([options] {
-    if (options->parameters) {
+    if (options->profiles) {
+      printProfiles();
+    } else if (options->parameters) {
       printParameters(options->scenario);
     } else {
       printPresets();

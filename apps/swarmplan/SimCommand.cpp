@@ -19,9 +19,10 @@
 #include "swarmplan/render/CoveragePicture.hpp"
 #include "swarmplan/render/RunPicture.hpp"
 #include "swarmplan/sim/CubeLayout.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
+#include "swarmplan/scenario/ScenarioResolver.hpp"
 #include "swarmplan/sim/Simulation.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 #ifndef SWARMPLAN_VERSION
 #define SWARMPLAN_VERSION "unknown"
@@ -31,15 +32,13 @@ namespace swarmplan::cli {
 
 namespace {
 
-constexpr const char* kStrategyPrefix = "strategy.";
-
 // What the command line says. Options that were not given (count() == 0) keep the scenario's
 // values, so every option is read through its CLI::Option.
 struct SimOptions {
   std::string scenario = "swarmathon-prelim";
   std::string strategy;
   std::string distribution;
-  std::string noise;
+  std::string profile;
   int rovers = 0;
   double minutes = 0.0;
   std::string seed;
@@ -50,7 +49,7 @@ struct SimOptions {
 
   CLI::Option* strategyOpt = nullptr;
   CLI::Option* distributionOpt = nullptr;
-  CLI::Option* noiseOpt = nullptr;
+  CLI::Option* profileOpt = nullptr;
   CLI::Option* roversOpt = nullptr;
   CLI::Option* minutesOpt = nullptr;
   CLI::Option* seedOpt = nullptr;
@@ -60,99 +59,24 @@ bool given(const CLI::Option* opt) {
   return opt != nullptr && opt->count() > 0;
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
-// The strategy's parameters, bound under "strategy." to the registry entry that runs.
-ParameterTable strategyTable(StrategyEntry& entry) {
-  ParameterTable table;
-  entry.describe(table, kStrategyPrefix);
-  return table;
-}
-
-void setParameter(ParameterTable& table, const std::string& name, const std::string& value,
-                  const std::string& origin) {
-  try {
-    table.set(name, value);
-  } catch (const InputError& e) {
-    throw InputError(origin + " '" + name + "=" + value + "': " + e.what());
-  }
-}
-
-// --rovers and --minutes are the parameters "rovers" and "minutes": the same range applies
-// as to --param rovers=N (without it, --minutes 1e300 would run for ever).
-void requireInRange(Scenario& scenario, const std::string& name, double value,
-                    const std::string& option) {
-  ParameterTable table;
-  scenario.describe(table);
-  for (const ParameterTable::Entry& e : table.entries()) {
-    if (e.name != name) continue;
-    if (!(value >= e.min && value <= e.max))
-      throw InputError(option + " " + formatNumber(value) + ": out of range [" +
-                       formatNumber(e.min) + ", " + formatNumber(e.max) + "]");
-  }
-}
-
-// Applies the command line on top of the loaded scenario: named options first, then the noise
-// profile, then --param (so that --param can change a single noise figure of the profile).
-void applyCommandLine(Scenario& scenario, StrategyRegistry& strategies, const SimOptions& o) {
-  if (given(o.strategyOpt)) scenario.strategy = o.strategy;
-  if (given(o.distributionOpt)) scenario.distribution = o.distribution;
-  if (given(o.roversOpt)) {
-    if (o.rovers < 1)
-      throw InputError("--rovers " + std::to_string(o.rovers) + ": at least 1 rover is needed");
-    requireInRange(scenario, "rovers", o.rovers, "--rovers");
-    scenario.rovers = o.rovers;
-  }
-  if (given(o.minutesOpt)) {
-    if (!(o.minutes > 0.0))
-      throw InputError("--minutes " + formatNumber(o.minutes) + ": must be more than 0");
-    requireInRange(scenario, "minutes", o.minutes, "--minutes");
-    scenario.minutes = o.minutes;
-  }
-  if (given(o.seedOpt)) scenario.seed = parseSeedOption(o.seed);
-
-  // Names are checked here, before anything runs, so that errors name the option.
-  StrategyEntry& entry = strategies.get(scenario.strategy);
-  (void)parseDistribution(scenario.distribution);
-  if (given(o.noiseOpt)) {
-    applyNoiseProfile(scenario.world, o.noise);
-    scenario.noise = o.noise;
-  }
-
+// The command line as the levels 2, 4 and 5 of resolveScenario (ScenarioResolver.hpp).
+ScenarioOverrides overridesOf(const SimOptions& o) {
+  ScenarioOverrides v;
+  if (given(o.profileOpt)) v.profile = o.profile;
+  if (given(o.strategyOpt)) v.strategy = o.strategy;
+  if (given(o.distributionOpt)) v.distribution = o.distribution;
+  if (given(o.roversOpt)) v.rovers = o.rovers;
+  if (given(o.minutesOpt)) v.minutes = o.minutes;
+  if (given(o.seedOpt)) v.seed = parseSeedOption(o.seed);
   for (const std::string& f : o.failures) {
     try {
-      scenario.failures.push_back(parseRoverFailure(f));
+      v.failures.push_back(parseRoverFailure(f));
     } catch (const InputError& e) {
       throw InputError(std::string("--fail ") + e.what());
     }
   }
-
-  // The scenario file's own strategy parameters first, then the command line's.
-  ParameterTable strategyParams = strategyTable(entry);
-  for (const auto& [name, value] : scenario.strategyParams)
-    setParameter(strategyParams, name, value, "scenario '" + o.scenario + "': strategy parameter");
-  ParameterTable scenarioParams;
-  scenario.describe(scenarioParams);
-  for (const std::string& assignment : o.params) {
-    std::pair<std::string, std::string> split;
-    try {
-      split = splitAssignment(assignment);
-    } catch (const InputError& e) {
-      throw InputError(std::string("--param: ") + e.what());
-    }
-    const auto& [name, value] = split;
-    if (name.rfind(kStrategyPrefix, 0) == 0) {
-      setParameter(strategyParams, name, value, "--param");
-      scenario.strategyParams.emplace_back(name, value);
-    } else {
-      setParameter(scenarioParams, name, value, "--param");
-    }
-  }
-  scenario.validate();
+  v.params = o.params;
+  return v;
 }
 
 nlohmann::ordered_json parameterValues(const ParameterTable& table) {
@@ -164,12 +88,12 @@ nlohmann::ordered_json parameterValues(const ParameterTable& table) {
 }
 
 nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenario,
-                                   StrategyEntry& entry, double wallSeconds) {
+                                   const StrategyEntry& entry, double wallSeconds) {
   nlohmann::ordered_json j;
   j["scenario"] = run.scenario.empty() ? scenario.name : run.scenario;
   j["strategy"] = scenario.strategy;
   j["distribution"] = scenario.distribution;
-  j["noise"] = scenario.noise;
+  j["noise"] = scenario.profile;
   j["rovers"] = scenario.rovers;
   j["seed"] = scenario.seed;
   j["minutes"] = scenario.minutes;
@@ -210,7 +134,11 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
   ParameterTable table;
   copy.describe(table);
   nlohmann::ordered_json params = parameterValues(table);
-  const nlohmann::ordered_json strategyValues = parameterValues(strategyTable(entry));
+  const std::unique_ptr<StrategyParameters> strategyParams =
+      entry.parameters(scenario.strategyParams);
+  ParameterTable strategyTable;
+  strategyParams->describe(strategyTable, "strategy.");
+  const nlohmann::ordered_json strategyValues = parameterValues(strategyTable);
   for (const auto& item : strategyValues.items()) params[item.key()] = item.value();
   j["parameters"] = params;
   j["version"] = SWARMPLAN_VERSION;
@@ -218,10 +146,10 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
 }
 
 void runSimCommand(const SimOptions& o) {
-  Scenario scenario = loadScenario(o.scenario);
-  StrategyRegistry strategies = builtinStrategies();
-  applyCommandLine(scenario, strategies, o);
-  StrategyEntry& entry = strategies.get(scenario.strategy);
+  const StrategyRegistry strategies = builtinStrategies();
+  const Scenario scenario =
+      resolveScenario(readScenarioSource(o.scenario), overridesOf(o), &strategies);
+  const StrategyEntry& entry = strategies.get(scenario.strategy);
 
   // Created before the run so that an unusable --out fails fast; removed again on any error.
   OutputDir out(o.out);
@@ -291,9 +219,11 @@ void addSimCommand(CLI::App& app) {
   o.seedOpt = sim->add_option("--seed", o.seed,
                               "run seed, an integer >= 0; the same seed gives the same trace")
                   ->type_name("S");
-  o.noiseOpt = sim->add_option("--noise", o.noise,
-                               "sensor noise profile: swarmathon (the rovers' noise) or ideal")
-                   ->type_name("NAME");
+  o.profileOpt = sim->add_option("--profile,--noise", o.profile,
+                                 "world profile: swarmathon (the rovers' noise) or ideal; "
+                                 "`swarmplan scenarios --profiles` lists them (--noise is its "
+                                 "older name)")
+                     ->type_name("NAME");
   sim->add_option("--out", o.out, "output directory (replaced only when the run succeeds)")
       ->type_name("DIR")
       ->required();
@@ -309,7 +239,7 @@ void addSimCommand(CLI::App& app) {
       ->type_name("ROVER@SECONDS");
   // A repeated option takes its last value, so that a script can append overrides.
   for (CLI::Option* opt :
-       {o.strategyOpt, o.distributionOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.noiseOpt})
+       {o.strategyOpt, o.distributionOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.profileOpt})
     opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sim->callback([options] { runSimCommand(*options); });
 }

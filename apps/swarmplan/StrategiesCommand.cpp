@@ -30,9 +30,10 @@ void printStrategies(const std::string& only) {
     names = {only};
   }
   for (const std::string& name : names) {
-    StrategyEntry& entry = registry.get(name);
+    const StrategyEntry& entry = registry.get(name);
+    const std::unique_ptr<StrategyParameters> defaults = entry.defaults();
     ParameterTable table;
-    entry.describe(table, "strategy.");
+    defaults->describe(table, "strategy.");
     std::cout << name << "\n  " << entry.description() << "\n";
     if (table.entries().empty()) {
       std::cout << "  (no parameters)\n\n";

@@ -29,14 +29,12 @@ void OracleParams::describe(ParameterTable& t, const std::string& p) {
         "drives go round the collection zone rather than pass closer than this", 0, 10);
 }
 
-OracleStrategy::OracleStrategy(const StrategySetup& setup, const OracleParams& params)
+OracleStrategy::OracleStrategy(const StrategySetup& setup, const OracleParams& params,
+                               const CubeOracle& groundTruth)
     : params_(params),
       id_(setup.id),
-      oracle_(setup.oracle),
+      oracle_(&groundTruth),
       zoneSide_(setup.field != nullptr ? setup.field->zone().side : CollectionZone{}.side) {
-  if (oracle_ == nullptr)
-    throw InputError(
-        "oracle: needs the simulator's ground truth (it is an upper bound for simulation only)");
   if (!(params_.maxLeg > 0.0) || !(params_.claimRadius > 0.0))
     throw InputError("oracle: max_leg and claim_radius must be positive");
 }

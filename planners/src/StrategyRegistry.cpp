@@ -16,7 +16,31 @@ void StrategyRegistry::add(std::unique_ptr<StrategyEntry> entry) {
   entries_.push_back(std::move(entry));
 }
 
-StrategyEntry& StrategyRegistry::get(const std::string& name) const {
+std::unique_ptr<StrategyParameters> StrategyEntry::parameters(
+    const StrategyAssignments& assignments) const {
+  std::unique_ptr<StrategyParameters> values = defaults();
+  ParameterTable table;
+  values->describe(table, "strategy.");
+  for (const auto& [name, value] : assignments) {
+    const std::string full = name.rfind("strategy.", 0) == 0 ? name : "strategy." + name;
+    if (!table.has(full))
+      throw UnknownNameError("strategy parameter '" + name + "' is not a parameter of '" +
+                             this->name() + "'");
+    table.set(full, value);
+  }
+  return values;
+}
+
+std::vector<std::string> StrategyEntry::parameterNames() const {
+  std::unique_ptr<StrategyParameters> values = defaults();
+  ParameterTable table;
+  values->describe(table, "strategy.");
+  std::vector<std::string> names;
+  for (const ParameterTable::Entry& e : table.entries()) names.push_back(e.name);
+  return names;
+}
+
+const StrategyEntry& StrategyRegistry::get(const std::string& name) const {
   for (const auto& e : entries_)
     if (e->name() == name) return *e;
   std::string known;
@@ -53,7 +77,7 @@ StrategyRegistry builtinStrategies() {
       "cpfa",
       "central-place foraging algorithm (Hecker & Moses 2015): travel, correlated random walk, "
       "site fidelity and decaying virtual pheromones, with the published parameter set"));
-  r.add(std::make_unique<TypedStrategyEntry<OracleStrategy, OracleParams>>(
+  r.add(std::make_unique<TypedStrategyEntry<OracleStrategy, OracleParams, true>>(
       "oracle",
       "upper bound, simulation only: knows where every cube lies and fetches the nearest one no "
       "other rover has claimed"));

@@ -12,7 +12,9 @@
 #include "swarmplan/sim/SimBus.hpp"
 #include "swarmplan/sim/TraceRecorder.hpp"
 #include "swarmplan/sim/WorldCubeOracle.hpp"
+#include "swarmplan/scenario/RoverAssembly.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
+#include "swarmplan/swarm/SharedMapFeed.hpp"
 
 namespace swarmplan {
 
@@ -75,62 +77,21 @@ class RunSampler final : public WorldObserver {
 class MapFeeder final : public WorldObserver {
  public:
   MapFeeder(SimBus& bus, SharedMap& map, CoverageGrid& coverage, std::vector<MapUpdate>* log)
-      : bus_(bus), listener_(bus.addListener()), map_(map), coverage_(coverage), log_(log) {}
+      : feed_(bus, bus.addListener(), map), map_(map), coverage_(coverage), log_(log) {}
 
   void afterTick(const World& world) override {
     for (const CameraCapture& c : world.captures())
       coverage_.markSeen(c.footprint[0], c.footprint[1], c.footprint[2], c.footprint[3]);
-    inbox_.clear();
-    bus_.collect(listener_, world.now(), inbox_);
-    for (const Envelope& e : inbox_) {
-      if (const auto* v = std::get_if<VisitedMessage>(&e.message)) map_.queueVisited(e.from, v->point);
-      else if (const auto* o = std::get_if<ObstacleMessage>(&e.message))
-        map_.queueObstacle(e.from, o->point);
-    }
-    map_.apply();
+    feed_.update(world.now());
     if (log_ != nullptr)
       log_->insert(log_->end(), map_.lastApplied().begin(), map_.lastApplied().end());
   }
 
  private:
-  SimBus& bus_;
-  RoverId listener_;
+  SharedMapFeed feed_;
   SharedMap& map_;
   CoverageGrid& coverage_;
   std::vector<MapUpdate>* log_;
-  std::vector<Envelope> inbox_;
-};
-
-/// Sets the scenario's strategy parameters on the registry entry and restores the previous
-/// values when it goes out of scope, so that a run never leaks its parameters into the next.
-class StrategyParameterScope {
- public:
-  StrategyParameterScope(StrategyEntry& entry,
-                         const std::vector<std::pair<std::string, std::string>>& assignments) {
-    entry.describe(table_, "strategy.");
-    for (const auto& [name, value] : assignments) {
-      const std::string full = name.rfind("strategy.", 0) == 0 ? name : "strategy." + name;
-      if (!table_.has(full))
-        throw UnknownNameError("strategy parameter '" + name + "' is not a parameter of '" +
-                               entry.name() + "'");
-      saved_.emplace_back(full, table_.get(full));
-      table_.set(full, value);
-    }
-  }
-  ~StrategyParameterScope() {
-    for (auto it = saved_.rbegin(); it != saved_.rend(); ++it) {
-      try {
-        table_.set(it->first, it->second);
-      } catch (...) {  // a value that was accepted before is accepted again; never throw here
-      }
-    }
-  }
-  StrategyParameterScope(const StrategyParameterScope&) = delete;
-  StrategyParameterScope& operator=(const StrategyParameterScope&) = delete;
-
- private:
-  ParameterTable table_;
-  std::vector<std::pair<std::string, std::string>> saved_;
 };
 
 }  // namespace
@@ -148,7 +109,7 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   result.scenario = scenario.name;
   result.strategy = scenario.strategy;
   result.distribution = scenario.distribution;
-  result.noise = scenario.noise;
+  result.noise = scenario.profile;
   result.rovers = static_cast<int>(starts.size());
   result.seed = scenario.seed;
   result.cubesTotal = static_cast<int>(layout.cubes.size());
@@ -158,47 +119,26 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   // What the strategies may know of the field: the walls and the zone, and the rocks only when
   // the scenario says they are known. Declared before the world so that it outlives the
   // controllers, which keep a pointer to it.
-  const Field knownField =
-      scenario.world.obstaclesKnown
-          ? field
-          : Field::create(field.name(), PolygonWithHoles{field.outer(), {}}, field.zone(),
-                          field.name());
+  const Field knownField = knownFieldOf(field, scenario.world.obstaclesKnown);
 
   // The shared map and the coverage grid outlive the controllers, which keep a pointer to the
   // map; the result keeps both.
   auto map = std::make_shared<SharedMap>(scenario.world.map.resolution);
   CoverageGrid coverage(field, scenario.world.coverage.resolution);
 
-  // The scenario loader has already applied the noise profile to scenario.world.
+  // resolveScenario has already applied the world profile to scenario.world.
   World world(std::move(field), scenario.world, starts, layout.cubes, scenario.seed);
   // The map's listener joins the bus before any rover speaks.
   MapFeeder feeder(world.bus(), *map, coverage,
                    options.recordMapUpdates ? &result.mapUpdates : nullptr);
-  // Ground truth for the `oracle` upper bound; every strategy gets the pointer, only that one
-  // reads it (SearchStrategy.hpp). No controller calls it after the run, so it may go first.
+  // Ground truth for the `oracle` upper bound, handed only to a strategy that needs it. No
+  // controller calls it after the run, so it may go first.
   const WorldCubeOracle oracle(world);
-
-  StrategyEntry& entry = strategies.get(scenario.strategy);
   {
-    StrategyParameterScope scope(entry, scenario.strategyParams);
-    std::vector<std::unique_ptr<Controller>> controllers;
-    controllers.reserve(starts.size());
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      StrategySetup setup;
-      setup.id = RoverId{static_cast<int>(i)};
-      setup.swarmSize = static_cast<int>(starts.size());
-      setup.seed = scenario.seed;
-      setup.field = &knownField;
-      setup.start = starts[i];
-      setup.map = map.get();
-      setup.oracle = &oracle;
-      BehaviourEnvironment environment;
-      environment.knownField = &knownField;
-      environment.map = map.get();
-      environment.plannerSeed = Rng(scenario.seed, RngCategory::Planner, i).next();
-      controllers.push_back(std::make_unique<BehaviourController>(
-          entry.make(setup), scenario.behaviour, starts[i], environment));
-    }
+    std::vector<std::unique_ptr<BehaviourController>> built = buildControllers(
+        scenario, strategies, starts, SwarmEnvironment{&knownField, map.get(), &oracle});
+    std::vector<std::unique_ptr<Controller>> controllers(std::make_move_iterator(built.begin()),
+                                                         std::make_move_iterator(built.end()));
     world.setControllers(std::move(controllers));
   }
   world.setFailures(scenario.failures);

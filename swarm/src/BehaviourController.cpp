@@ -791,4 +791,8 @@ const SearchStrategy& BehaviourController::strategy() const {
   return *impl_->strategy;
 }
 
+const BehaviourEnvironment& BehaviourController::environment() const {
+  return impl_->environment;
+}
+
 }  // namespace swarmplan

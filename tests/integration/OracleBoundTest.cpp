@@ -15,7 +15,7 @@
 #include <string>
 
 #include "swarmplan/planners/StrategyRegistry.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
 namespace swarmplan {

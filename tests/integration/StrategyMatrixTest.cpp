@@ -11,7 +11,7 @@
 
 #include "sim/CubesAccountedFor.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
 namespace swarmplan {

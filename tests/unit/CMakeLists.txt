@@ -1,5 +1,5 @@
 # One gtest executable per module; every *.cpp in tests/unit/<module>/ belongs to it.
-foreach(module maps planners swarm sim render mavlink experiment)
+foreach(module maps planners swarm scenario sim render mavlink experiment)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
   if(sources)
     if(module STREQUAL "render")

@@ -21,7 +21,7 @@ RunRecord executeRun(const SweepPlan& plan, const RunKey& key, const StrategyReg
 
   RunRecord r;
   r.key = key;
-  r.noise = scenario.noise;
+  r.noise = scenario.profile;
   r.simSeconds = run.simSeconds;
   r.cubesTotal = run.cubesTotal;
   r.collected = run.collected;
@@ -64,7 +64,7 @@ RunPool::~RunPool() {
 
 void RunPool::work() {
   try {
-    const StrategyRegistry registry = builtinStrategies();  // this worker's own
+    const StrategyRegistry& registry = plan_.strategies();  // shared: immutable
     while (!stop_) {
       const std::size_t index = next_++;
       if (index >= runs_.size()) break;

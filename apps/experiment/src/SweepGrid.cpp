@@ -8,6 +8,8 @@
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/scenario/CubeDistribution.hpp"
+#include "swarmplan/scenario/ScenarioResolver.hpp"
 
 namespace swarmplan::experiment {
 
@@ -27,15 +29,6 @@ std::uint64_t parseUnsigned(const std::string& text, const std::string& what) {
 
 bool isStrategyParameter(const std::string& name) {
   return name.rfind(kStrategyPrefix, 0) == 0;
-}
-
-// The names a strategy entry accepts under "strategy.".
-std::set<std::string> strategyParameterNames(StrategyEntry& entry) {
-  ParameterTable table;
-  entry.describe(table, kStrategyPrefix);
-  std::set<std::string> names;
-  for (const ParameterTable::Entry& e : table.entries()) names.insert(e.name);
-  return names;
 }
 
 std::string fullStrategyName(const std::string& name) {
@@ -120,15 +113,17 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
 
   SweepPlan plan;
   plan.params_ = spec.params;
-  StrategyRegistry registry = builtinStrategies();
+  plan.registry_ = std::make_shared<const StrategyRegistry>(builtinStrategies());
+  const StrategyRegistry& registry = *plan.registry_;
   for (const std::string& name : spec.strategies) (void)registry.get(name);
   for (const std::string& name : spec.distributions) (void)parseDistribution(name);
 
-  // --param: the grid's own axes are options, not parameters; strategy parameters must belong
-  // to at least one of the swept strategies.
-  std::map<std::string, std::set<std::string>> strategyNames;
+  // Strategy parameters (--param's and the scenario files') must belong to at least one of the
+  // swept strategies; each run then takes those of its own strategy (resolveScenario).
+  std::set<std::string> sweptNames;
   for (const std::string& s : spec.strategies)
-    strategyNames[s] = strategyParameterNames(registry.get(s));
+    for (const std::string& name : registry.get(s).parameterNames()) sweptNames.insert(name);
+  // --param: the grid's own axes are options, not parameters.
   for (const std::string& assignment : spec.params) {
     std::pair<std::string, std::string> split;
     try {
@@ -140,28 +135,29 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
       throw InputError("--param '" + assignment + "': use --" + split.first + " in a sweep");
     if (assignment.find(' ') != std::string::npos)
       throw InputError("--param '" + assignment + "': spaces are not allowed in a sweep");
-    if (isStrategyParameter(split.first)) {
-      bool known = false;
-      for (const auto& [strategy, names] : strategyNames) known |= names.count(split.first) > 0;
-      if (!known)
-        throw UnknownNameError("--param '" + assignment +
-                               "': none of the swept strategies has this parameter");
-    }
+    if (isStrategyParameter(split.first) && sweptNames.count(split.first) == 0)
+      throw UnknownNameError("--param '" + assignment +
+                             "': none of the swept strategies has this parameter");
   }
 
   for (const std::string& name : spec.scenarios) {
-    Scenario base;
+    ScenarioSource source;
     try {
-      base = loadScenario(name);
+      source = readScenarioSource(name);
+      (void)resolveScenario(source, ScenarioOverrides{});  // the file on its own is whole
     } catch (const InputError& e) {
       throw InputError(std::string("--scenarios: ") + e.what());
     }
-    plan.scenarios_.emplace(name, std::move(base));
+    for (const auto& [param, value] : source.base.strategyParams)
+      if (sweptNames.count(fullStrategyName(param)) == 0)
+        throw UnknownNameError("--scenarios: " + name + ": strategy parameter '" + param +
+                               "': none of the swept strategies has this parameter");
+    plan.scenarios_.emplace(name, std::move(source));
   }
 
   std::set<RunKey> keys;
   for (const std::string& scenarioName : spec.scenarios) {
-    const Scenario& base = plan.scenarios_.at(scenarioName);
+    const Scenario base = resolveScenario(plan.scenarios_.at(scenarioName), ScenarioOverrides{});
     const std::vector<int> sizes =
         spec.rovers.empty() ? std::vector<int>{base.rovers} : spec.rovers;
     const double minutes = spec.minutes.value_or(base.minutes);
@@ -173,9 +169,10 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
               spec.seeds.front()};
           // Checks the parameters and the combination once per cell of the grid; a seed
           // changes nothing that validate() looks at.
-          const Scenario probe = plan.scenarioFor(key);
           try {
-            probe.validate();
+            (void)plan.scenarioFor(key);
+          } catch (const UnknownNameError&) {
+            throw;
           } catch (const InputError& e) {
             throw InputError("scenario '" + scenarioName + "' with " + std::to_string(rovers) +
                              " rovers: " + e.what());
@@ -194,42 +191,15 @@ Scenario SweepPlan::scenarioFor(const RunKey& key) const {
   const auto found = scenarios_.find(key.scenario);
   if (found == scenarios_.end())
     throw UnknownNameError("scenario '" + key.scenario + "' is not in this sweep");
-  Scenario s = found->second;
-  s.strategy = key.strategy;
-  s.distribution = key.distribution;
-  s.rovers = key.rovers;
-  s.minutes = key.minutes;
-  s.seed = key.seed;
-
-  // Strategy parameters (the scenario file's, then --param) apply where the strategy has them:
-  // a sweep over several strategies sets each one's own. A fresh registry per call keeps this
-  // free of shared state.
-  StrategyRegistry registry = builtinStrategies();
-  const std::set<std::string> accepted = strategyParameterNames(registry.get(key.strategy));
-  std::vector<std::pair<std::string, std::string>> assignments;
-  for (const auto& [name, value] : s.strategyParams)
-    if (accepted.count(fullStrategyName(name)) > 0) assignments.emplace_back(name, value);
-
-  ParameterTable table;
-  s.describe(table);
-  ParameterTable strategyTable;
-  registry.get(key.strategy).describe(strategyTable, kStrategyPrefix);
-  for (const std::string& assignment : params_) {
-    const auto [name, value] = splitAssignment(assignment);
-    try {
-      if (isStrategyParameter(name)) {
-        if (accepted.count(name) == 0) continue;
-        strategyTable.set(name, value);  // checks the value now, not in the middle of a sweep
-        assignments.emplace_back(name, value);
-      } else {
-        table.set(name, value);
-      }
-    } catch (const InputError& e) {
-      throw InputError("--param '" + assignment + "': " + e.what());
-    }
-  }
-  s.strategyParams = std::move(assignments);
-  return s;
+  ScenarioOverrides overrides;
+  overrides.strategy = key.strategy;
+  overrides.distribution = key.distribution;
+  overrides.rovers = key.rovers;
+  overrides.minutes = key.minutes;
+  overrides.seed = key.seed;
+  overrides.params = params_;
+  overrides.skipOtherStrategiesParams = true;  // a sweep over several strategies sets each one's
+  return resolveScenario(found->second, overrides, registry_.get());
 }
 
 }  // namespace swarmplan::experiment

@@ -8,37 +8,17 @@
 
 namespace swarmplan::ros1 {
 
-void applyParams(const std::vector<std::string>& assignments, DriverSettings& settings,
-                 StrategyEntry* strategy) {
+DriverSettings resolveDriverSettings(const std::string& presetOrFile,
+                                     ScenarioOverrides overrides,
+                                     const StrategyRegistry* strategies) {
+  DriverSettings settings;
   ParameterTable driverTable;
   settings.driver.describe(driverTable, "driver.");
   settings.swarmie.describe(driverTable, "swarmie.");
-  ParameterTable strategyTable;
-  if (strategy != nullptr) strategy->describe(strategyTable, "strategy.");
-  ParameterTable scenarioTable;
-  settings.scenario.describe(scenarioTable);
-  for (const std::string& assignment : assignments) {
-    std::pair<std::string, std::string> split;
-    try {
-      split = splitAssignment(assignment);
-    } catch (const InputError& e) {
-      throw InputError(std::string("--param: ") + e.what());
-    }
-    const auto& [name, value] = split;
-    ParameterTable* table = &scenarioTable;
-    if (name.rfind("driver.", 0) == 0 || name.rfind("swarmie.", 0) == 0) table = &driverTable;
-    if (name.rfind("strategy.", 0) == 0) {
-      if (strategy == nullptr)
-        throw InputError("--param '" + assignment + "': strategy parameters need --strategy");
-      table = &strategyTable;
-    }
-    try {
-      table->set(name, value);
-    } catch (const InputError& e) {
-      throw InputError("--param '" + assignment + "': " + e.what());
-    }
-  }
-  settings.scenario.validate();
+  overrides.routes.push_back({"driver.", &driverTable});
+  overrides.routes.push_back({"swarmie.", &driverTable});
+  settings.scenario = resolveScenario(readScenarioSource(presetOrFile), overrides, strategies);
+  return settings;
 }
 
 std::vector<std::string> parseRoverNames(const std::string& list, const std::string& option) {

@@ -26,9 +26,10 @@ int runRosPlanMode(const RosPlanOptions& o) {
                      std::to_string(plan.routes.size()) + " routes (0.." +
                      std::to_string(plan.routes.size() - 1) + ")");
   if (!(o.duration >= 0.0)) throw InputError("--duration: must be >= 0");
-  DriverSettings settings{loadScenario(o.scenario), {}, {}};
-  settings.scenario.rovers = static_cast<int>(plan.routes.size());
-  applyParams(o.params, settings, nullptr);
+  ScenarioOverrides overrides;
+  overrides.rovers = static_cast<int>(plan.routes.size());
+  overrides.params = o.params;
+  const DriverSettings settings = resolveDriverSettings(o.scenario, overrides, nullptr);
   const std::vector<Pose2> starts = settings.scenario.resolvedStartPoses();
   const Pose2 start = starts.at(static_cast<std::size_t>(o.index));
   const RoverRoute& route = plan.routes[static_cast<std::size_t>(o.index)];

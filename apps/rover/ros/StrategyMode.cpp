@@ -1,8 +1,10 @@
 // `swarmplan-rover --strategy NAME --rovers A,B,...`: runs a swarmplan strategy live. Rover k
 // of the list gets RoverId k, the scenario's start pose k, a RosRoverIO over its topics and a
-// BehaviourController with the strategy, exactly as runSimulation builds them; the Bus is one
-// shared topic. Each tick (driver.rate, ROS time) a rover with fresh odometry is stepped and a
-// stale one is sent stop.
+// BehaviourController built by buildControllers (RoverAssembly.hpp), as the simulator builds
+// them: the run's seed for its strategy and path planner, the shared map. The Bus is one
+// shared topic; the shared map listens on it as one more recipient and is updated once per
+// tick. Each tick (driver.rate, ROS time) a rover with fresh odometry is stepped and a stale one
+// is sent stop.
 #include <iostream>
 #include <memory>
 
@@ -12,7 +14,10 @@
 #include "RosModes.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/SeedOption.hpp"
+#include "swarmplan/maps/SharedMap.hpp"
+#include "swarmplan/scenario/RoverAssembly.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
+#include "swarmplan/swarm/SharedMapFeed.hpp"
 
 namespace swarmplan::ros1 {
 
@@ -22,29 +27,30 @@ int runRosStrategyMode(const RosStrategyOptions& o) {
   if (!(o.duration >= 0.0)) throw InputError("--duration: must be >= 0");
   if (o.busTopic.empty() || o.busTopic.front() != '/')
     throw InputError("--bus-topic '" + o.busTopic + "': a global topic name starts with '/'");
-  StrategyRegistry strategies = builtinStrategies();
-  StrategyEntry& entry = strategies.get(o.strategy);
-  DriverSettings settings{loadScenario(o.scenario), {}, {}};
-  settings.scenario.rovers = static_cast<int>(names.size());
-  settings.scenario.strategy = o.strategy;
-  if (!o.seed.empty()) settings.scenario.seed = parseSeedOption(o.seed);
-  applyParams(o.params, settings, &entry);
+  const StrategyRegistry strategies = builtinStrategies();
+  ScenarioOverrides overrides;
+  overrides.strategy = o.strategy;
+  overrides.rovers = static_cast<int>(names.size());
+  if (!o.seed.empty()) overrides.seed = parseSeedOption(o.seed);
+  overrides.params = o.params;
+  const DriverSettings settings = resolveDriverSettings(o.scenario, overrides, &strategies);
   const Scenario& scenario = settings.scenario;
   const std::vector<Pose2> starts = scenario.resolvedStartPoses();
-  const Field field = scenario.buildField();
-  // What the strategies may know of the field, as in runSimulation: the walls and the zone,
-  // and the rocks only when the scenario says they are known.
-  const Field knownField = scenario.world.obstaclesKnown
-                               ? field
-                               : Field::create(field.name(), PolygonWithHoles{field.outer(), {}},
-                                               field.zone(), field.name());
+  const Field knownField = knownFieldOf(scenario.buildField(), scenario.world.obstaclesKnown);
+  SharedMap map(scenario.world.map.resolution);
+  std::vector<std::unique_ptr<BehaviourController>> controllers =
+      buildControllers(scenario, strategies, starts, SwarmEnvironment{&knownField, &map, nullptr});
 
   RosNode node("swarmplan_rover_swarm");
   std::vector<RoverId> ids;
   for (std::size_t i = 0; i < names.size(); ++i) ids.push_back(RoverId{static_cast<int>(i)});
-  RosBus bus(o.busTopic, ids);
+  // The shared map hears the bus as one more local recipient, with an id no rover has.
+  const RoverId mapListener{static_cast<int>(names.size())};
+  std::vector<RoverId> recipients = ids;
+  recipients.push_back(mapListener);
+  RosBus bus(o.busTopic, recipients);
+  SharedMapFeed mapFeed(bus, mapListener, map);
   std::vector<std::unique_ptr<RosRoverIO>> ios;
-  std::vector<std::unique_ptr<BehaviourController>> controllers;
   std::vector<RosRoverIO*> all;
   for (std::size_t i = 0; i < names.size(); ++i) {
     RosRoverConfig config;
@@ -56,16 +62,6 @@ int runRosStrategyMode(const RosStrategyOptions& o) {
     config.swarmie = settings.swarmie;
     ios.push_back(std::make_unique<RosRoverIO>(config, &bus));
     all.push_back(ios.back().get());
-    StrategySetup setup;
-    setup.id = ids[i];
-    setup.swarmSize = static_cast<int>(names.size());
-    setup.seed = scenario.seed;
-    setup.field = &knownField;
-    setup.start = starts[i];
-    BehaviourEnvironment environment;
-    environment.knownField = &knownField;
-    controllers.push_back(std::make_unique<BehaviourController>(
-        entry.make(setup), scenario.behaviour, starts[i], environment));
   }
   std::cout << "swarmplan-rover: strategy " << o.strategy << " on " << names.size() << " rovers ("
             << toString(profile) << " profile, bus " << o.busTopic << ", "
@@ -92,11 +88,14 @@ int runRosStrategyMode(const RosStrategyOptions& o) {
       wasStale[i] = false;
       controllers[i]->step(SimTime{now}, io);
     }
+    mapFeed.update(SimTime{now});
     if (o.duration > 0.0 && now - t0 >= o.duration) break;
   }
   stopAll(node, all, settings.driver);
   std::cout << "swarmplan-rover: stopped " << names.size() << " rovers after " << now - t0 << " s; "
             << bus.heard() << " bus messages heard" << std::endl;
+  std::cout << "shared map: " << map.visitedCells() << " visited cells, " << map.obstacleCells()
+            << " obstacle cells; run seed " << scenario.seed << std::endl;
   for (std::size_t i = 0; i < names.size(); ++i)
     std::cout << "  " << names[i] << ": " << controllers[i]->stateName() << std::endl;
   return 0;

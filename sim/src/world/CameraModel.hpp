@@ -12,7 +12,7 @@
 #include "CubeStore.hpp"
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/maps/SimTime.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/sim/WorldState.hpp"
 #include "swarmplan/swarm/RoverIO.hpp"
 

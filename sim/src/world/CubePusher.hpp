@@ -10,7 +10,7 @@
 
 #include "CubeStore.hpp"
 #include "StaticObstacles.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/sim/WorldState.hpp"
 
 namespace swarmplan::detail {

@@ -15,7 +15,7 @@
 #include "CubeStore.hpp"
 #include "StaticObstacles.hpp"
 #include "swarmplan/maps/Random.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/sim/WorldState.hpp"
 #include "swarmplan/swarm/RoverIO.hpp"
 

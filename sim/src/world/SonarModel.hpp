@@ -15,7 +15,7 @@
 #include "../StaticEdgeGrid.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/maps/SimTime.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/swarm/RoverIO.hpp"
 
 namespace swarmplan::detail {

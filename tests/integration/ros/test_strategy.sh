@@ -3,7 +3,8 @@
 # (swarmathon noise) over ROS collects cubes and every cube is accounted for (collected +
 # carried + in the field = total); then SIGINT to the driver leaves every rover stopped: its
 # last command is zero and it stands still from then on while the simulator runs on. The same
-# with the swarmie profile and ddsa.
+# with the swarmie profile and ddsa. The driver's rovers plan with the run's seed and fill the
+# shared map from the bus, as in the simulator.
 source "$(dirname "$0")/ros_common.sh" "$@"
 start_master
 
@@ -21,6 +22,18 @@ check_run() {
     pass "$profile/$strategy: SIGINT: the driver stops its rovers and exits 0"
   else
     fail "$profile/$strategy: driver after SIGINT: rc $WAIT_RC: $(tail -3 "drive_$profile.log")"
+  fi
+  # The rovers were built as the simulator builds them (buildControllers): with the run's seed,
+  # and with the shared map, which the driver feeds from the bus (what the sonars reported).
+  if python3 - "drive_$profile.log" <<'PY'; then
+import re, sys
+m = re.search(r"shared map: (\d+) visited cells, (\d+) obstacle cells; run seed (\d+)",
+              open(sys.argv[1]).read())
+sys.exit(0 if m and int(m.group(3)) == 3 and int(m.group(1)) + int(m.group(2)) > 0 else 1)
+PY
+    pass "$profile/$strategy: the rovers planned with the run's seed and filled the shared map"
+  else
+    fail "$profile/$strategy: shared map or seed: $(grep 'shared map' "drive_$profile.log")"
   fi
   sleep 1.5  # about 9 simulated seconds in which an unstopped rover would move
   stop_sim

@@ -318,8 +318,9 @@ TEST(DdsaStrategy, FinishesAtOnceWhenTheWholeSpiralLiesOutsideTheField) {
 
 TEST(DdsaStrategy, ParametersAreBoundUnderSnakeCaseNamesAndTakeEffect) {
   TypedStrategyEntry<DdsaStrategy, DdsaParams> entry("ddsa", "spiral");
+  const auto values = entry.defaults();
   ParameterTable table;
-  entry.describe(table, "strategy.ddsa.");
+  values->describe(table, "strategy.ddsa.");
   for (const char* name : {"gap", "zone_clearance", "max_leg", "wall_margin"})
     EXPECT_TRUE(table.has(std::string("strategy.ddsa.") + name)) << name;
   EXPECT_ANY_THROW(table.set("strategy.ddsa.gap", "0"));
@@ -327,7 +328,7 @@ TEST(DdsaStrategy, ParametersAreBoundUnderSnakeCaseNamesAndTakeEffect) {
   StrategySetup setup;
   setup.id = RoverId{2};
   setup.swarmSize = 3;
-  const auto s = entry.make(setup);
+  const auto s = entry.make(setup, *values);
   EXPECT_EQ(s->name(), "ddsa");
   SearchContext ctx = contextFor(2, 3, Vec2(0, 0), Vec2(0, 0));
   // Rover 2's spiral starts two gaps outside rover 0's first ring.

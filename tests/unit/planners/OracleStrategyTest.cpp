@@ -8,6 +8,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/planners/OracleStrategy.hpp"
+#include "swarmplan/planners/StrategyRegistry.hpp"
 
 using namespace swarmplan;
 
@@ -29,10 +30,9 @@ SearchContext at(const Vec2& p, double now = 0.0, int id = 0) {
   return ctx;
 }
 
-StrategySetup setupFor(const CubeOracle& oracle, int id = 0) {
+StrategySetup setupFor(const CubeOracle& /*truth: given to the constructor*/, int id = 0) {
   StrategySetup s;
   s.id = RoverId{id};
-  s.oracle = &oracle;
   return s;
 }
 
@@ -56,7 +56,7 @@ TEST(OracleStrategy, GoesForTheNearestCubeAndClaimsIt) {
   FakeOracle oracle;
   const Vec2 a(1.5, 0.5), b(-2.0, 0.0), c(0.0, 3.0);  // 1.58 m, 2 m and 3 m from the origin
   oracle.cubes = {c, b, a};
-  OracleStrategy s(setupFor(oracle), OracleParams{});
+  OracleStrategy s(setupFor(oracle), OracleParams{}, oracle);
   const Vec2 from(0.0, 0.0);
   const SearchProposal w = s.nextWaypoint(at(from, 5.0));
   ASSERT_FALSE(w.finished);
@@ -82,7 +82,7 @@ TEST(OracleStrategy, SkipsCubesOtherRoversClaimedAndTheirLatestClaimReplacesTheO
   FakeOracle oracle;
   const Vec2 a(1.0, 0.0), b(2.0, 0.0), c(3.0, 0.0);
   oracle.cubes = {a, b, c};
-  OracleStrategy s(setupFor(oracle, 0), OracleParams{});
+  OracleStrategy s(setupFor(oracle, 0), OracleParams{}, oracle);
   s.onTeamEvent(at({0, 0}, 1.0), claim(1, a, 1.0));
   s.onTeamEvent(at({0, 0}, 1.0), claim(2, b, 1.0));
   (void)s.nextWaypoint(at({0.0, 0.0}, 2.0));
@@ -91,7 +91,7 @@ TEST(OracleStrategy, SkipsCubesOtherRoversClaimedAndTheirLatestClaimReplacesTheO
   (void)s.nextWaypoint(at({0.0, 0.0}, 4.0));
   EXPECT_EQ(*s.target(), a);
   // Claims older than claim_max_age are ignored: b's claim (t = 1 s) lapses after 300 s.
-  OracleStrategy t(setupFor(oracle, 0), OracleParams{});
+  OracleStrategy t(setupFor(oracle, 0), OracleParams{}, oracle);
   t.onTeamEvent(at({0, 0}, 1.0), claim(1, a, 1.0));
   (void)t.nextWaypoint(at({0.0, 0.0}, 100.0));
   EXPECT_EQ(*t.target(), b);
@@ -105,8 +105,8 @@ TEST(OracleStrategy, ClashingClaimsGoToTheEarlierThenTheLowerId) {
   FakeOracle oracle;
   const Vec2 a(1.0, 0.0), b(0.0, 2.0);
   oracle.cubes = {a, b};
-  OracleStrategy low(setupFor(oracle, 1), OracleParams{});
-  OracleStrategy high(setupFor(oracle, 2), OracleParams{});
+  OracleStrategy low(setupFor(oracle, 1), OracleParams{}, oracle);
+  OracleStrategy high(setupFor(oracle, 2), OracleParams{}, oracle);
   (void)low.nextWaypoint(at({0.0, 0.0}, 5.0, 1));
   (void)high.nextWaypoint(at({0.0, 0.0}, 5.0, 2));
   ASSERT_EQ(*low.target(), a);
@@ -119,7 +119,7 @@ TEST(OracleStrategy, ClashingClaimsGoToTheEarlierThenTheLowerId) {
   EXPECT_EQ(*high.target(), b);
 
   // The earlier claim holds even against a lower id.
-  OracleStrategy first(setupFor(oracle, 3), OracleParams{});
+  OracleStrategy first(setupFor(oracle, 3), OracleParams{}, oracle);
   (void)first.nextWaypoint(at({0.0, 0.0}, 5.0, 3));
   first.onTeamEvent(at({0, 0}, 7.1, 3), claim(0, a, 7.0));
   (void)first.nextWaypoint(at({0.1, 0.0}, 8.0, 3));
@@ -131,7 +131,7 @@ TEST(OracleStrategy, LongDrivesAreSplitIntoLegs) {
   const Vec2 far(5.0, 0.0);
   oracle.cubes = {far};
   OracleParams p;
-  OracleStrategy s(setupFor(oracle), p);
+  OracleStrategy s(setupFor(oracle), p, oracle);
   Vec2 pos(0.0, 0.0);
   std::vector<double> legs;
   for (int i = 0; i < 10 && (far - pos).norm() > p.standoff + 1e-6; ++i) {
@@ -154,7 +154,7 @@ TEST(OracleStrategy, UnseenCubesAreSkippedAndNothingLeftMeansFinished) {
   const Vec2 a(1.0, 0.0), b(-3.0, 0.0);
   oracle.cubes = {a, b};
   OracleParams p;
-  OracleStrategy s(setupFor(oracle), p);
+  OracleStrategy s(setupFor(oracle), p, oracle);
   (void)s.nextWaypoint(at({0.0, 0.0}, 0.0));
   const Vec2 standoff = a - Vec2(p.standoff, 0.0);
   EXPECT_EQ(s.nextWaypoint(at(standoff, 1.0)).waypoint, a);  // attempt 1: onto the cube
@@ -170,8 +170,12 @@ TEST(OracleStrategy, UnseenCubesAreSkippedAndNothingLeftMeansFinished) {
   EXPECT_FALSE(s.target().has_value());
 }
 
-TEST(OracleStrategy, RefusesToRunWithoutGroundTruth) {
-  EXPECT_THROW(OracleStrategy(StrategySetup{}, OracleParams{}), InputError);
+TEST(OracleStrategy, OnlyItsFactoryIsGivenGroundTruthAndItRefusesToRunWithout) {
+  const StrategyRegistry registry = builtinStrategies();
+  for (const std::string& name : registry.names())
+    EXPECT_EQ(registry.get(name).needsGroundTruth(), name == "oracle") << name;
+  const StrategyEntry& entry = registry.get("oracle");
+  EXPECT_THROW((void)entry.make(StrategySetup{}, *entry.defaults()), InputError);
   OracleParams p;
   ParameterTable t;
   p.describe(t, "strategy.");
@@ -195,13 +199,13 @@ TEST(OracleStrategy, LeavesCubesToNearerRovers) {
   peer.sent = SimTime{10.0};
   peer.point = Vec2(1.5, 0.0);  // 0.5 m from a, 3.5 m from b
   {
-    OracleStrategy s(setupFor(oracle), OracleParams{});
+    OracleStrategy s(setupFor(oracle), OracleParams{}, oracle);
     s.onTeamEvent(at({0, 0}, 10.1), peer);
     (void)s.nextWaypoint(at({0.0, 0.0}, 11.0));
     EXPECT_EQ(*s.target(), b);
   }
   {
-    OracleStrategy s(setupFor(oracle), OracleParams{});
+    OracleStrategy s(setupFor(oracle), OracleParams{}, oracle);
     s.onTeamEvent(at({0, 0}, 10.1), peer);
     (void)s.nextWaypoint(at({0.0, 0.0}, 10.0 + OracleParams{}.peerMaxAge + 1.0));
     EXPECT_EQ(*s.target(), a) << "a stale pose";
@@ -209,7 +213,7 @@ TEST(OracleStrategy, LeavesCubesToNearerRovers) {
   {
     OracleParams p;
     p.nearestRoverFirst = false;
-    OracleStrategy s(setupFor(oracle), p);
+    OracleStrategy s(setupFor(oracle), p, oracle);
     s.onTeamEvent(at({0, 0}, 10.1), peer);
     (void)s.nextWaypoint(at({0.0, 0.0}, 11.0));
     EXPECT_EQ(*s.target(), a);
@@ -217,7 +221,7 @@ TEST(OracleStrategy, LeavesCubesToNearerRovers) {
   {
     // Every cube has a nearer rover: the nearest one after all.
     oracle.cubes = {a};
-    OracleStrategy s(setupFor(oracle), OracleParams{});
+    OracleStrategy s(setupFor(oracle), OracleParams{}, oracle);
     s.onTeamEvent(at({0, 0}, 10.1), peer);
     (void)s.nextWaypoint(at({0.0, 0.0}, 11.0));
     EXPECT_EQ(*s.target(), a);

@@ -269,7 +269,8 @@ TEST(PartitionedStrategy, ResumesOnTheLegItLeftAndThenHeadsForTheSameWaypoint) {
 TEST(PartitionedStrategy, IsRegisteredWithItsParameters) {
   StrategyRegistry reg = builtinStrategies();
   ParameterTable t;
-  reg.get("partitioned").describe(t, "strategy.");
+  const auto values = reg.get("partitioned").defaults();
+  values->describe(t, "strategy.");
   for (const char* name : {"strategy.method", "strategy.swath", "strategy.inset",
                            "strategy.peer_timeout", "strategy.min_part_area"})
     EXPECT_TRUE(t.has(name)) << name;

@@ -258,7 +258,8 @@ TEST(RelayStrategy, AFinishedSearchRoverBecomesADropoffRoverAndTheBandIsSplitAga
 TEST(RelayStrategy, IsRegistered) {
   StrategyRegistry reg = builtinStrategies();
   ParameterTable t;
-  reg.get("relay").describe(t, "strategy.");
+  const auto values = reg.get("relay").defaults();
+  values->describe(t, "strategy.");
   for (const char* name : {"strategy.band_fraction", "strategy.dropoff_rovers",
                            "strategy.edge_offset", "strategy.claim_timeout"})
     EXPECT_TRUE(t.has(name)) << name;

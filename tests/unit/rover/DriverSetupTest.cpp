@@ -21,29 +21,37 @@ TEST(DriverSetup, BadRoverListsAreRefused) {
   EXPECT_THROW((void)parseRoverNames("a,b,a", "--rovers"), InputError);
 }
 
+ScenarioOverrides withParams(std::vector<std::string> params) {
+  ScenarioOverrides o;
+  o.params = std::move(params);
+  return o;
+}
+
 TEST(DriverSetup, ParametersGoToTheirGroup) {
-  DriverSettings s{loadScenario("swarmathon-prelim"), {}, {}};
-  StrategyRegistry strategies = builtinStrategies();
-  StrategyEntry& entry = strategies.get("random-walk");
-  applyParams({"driver.odometry_timeout=0.8", "swarmie.skid_max=100", "drive.cruise_speed=0.3",
-               "strategy.step_length=0.7"},
-              s, &entry);
+  const StrategyRegistry strategies = builtinStrategies();
+  ScenarioOverrides o = withParams({"driver.odometry_timeout=0.8", "swarmie.skid_max=100",
+                                    "drive.cruise_speed=0.3", "strategy.step_length=0.7"});
+  o.strategy = "random-walk";
+  const DriverSettings s = resolveDriverSettings("swarmathon-prelim", o, &strategies);
   EXPECT_EQ(s.driver.odometryTimeout, 0.8);
   EXPECT_EQ(s.swarmie.skidMax, 100.0);
   EXPECT_EQ(s.scenario.behaviour.drive.cruiseSpeed, 0.3);
   ParameterTable t;
-  entry.describe(t, "strategy.");
+  const auto values = strategies.get("random-walk").parameters(s.scenario.strategyParams);
+  values->describe(t, "strategy.");
   EXPECT_EQ(t.get("strategy.step_length"), "0.7");
 }
 
 TEST(DriverSetup, BadParametersNameThemselves) {
-  DriverSettings s{loadScenario("swarmathon-prelim"), {}, {}};
-  EXPECT_THROW(applyParams({"driver.no_such=1"}, s, nullptr), InputError);
-  EXPECT_THROW(applyParams({"driver.odometry_timeout=-1"}, s, nullptr), InputError);
-  EXPECT_THROW(applyParams({"strategy.step_length=0.5"}, s, nullptr), InputError);
-  EXPECT_THROW(applyParams({"noequals"}, s, nullptr), InputError);
+  auto resolve = [](std::vector<std::string> params) {
+    (void)resolveDriverSettings("swarmathon-prelim", withParams(std::move(params)), nullptr);
+  };
+  EXPECT_THROW(resolve({"driver.no_such=1"}), InputError);
+  EXPECT_THROW(resolve({"driver.odometry_timeout=-1"}), InputError);
+  EXPECT_THROW(resolve({"strategy.step_length=0.5"}), InputError);
+  EXPECT_THROW(resolve({"noequals"}), InputError);
   try {
-    applyParams({"driver.rate=abc"}, s, nullptr);
+    resolve({"driver.rate=abc"});
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("driver.rate=abc"), std::string::npos) << e.what();

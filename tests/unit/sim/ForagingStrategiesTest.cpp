@@ -14,10 +14,11 @@
 
 #include "CubesAccountedFor.hpp"
 #include "WorldTestSupport.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 #include "swarmplan/sim/WorldCubeOracle.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 namespace swarmplan {
 namespace {
@@ -144,8 +145,7 @@ TEST(DropoffRegression, NoRoverStaysInTheDropOffForAMinute) {
   for (const auto& [strategy, seed] :
        std::vector<std::pair<std::string, std::uint64_t>>{{"smss", 4}, {"smss", 6}, {"ddsa", 1}}) {
     Scenario s = prelimRound(strategy, seed, 20.0);
-    s.noise = "ideal";
-    applyNoiseProfile(s.world, s.noise);
+    applyWorldProfile(s, "ideal");
     RunOptions o = lean();
     const RunResult r = runSimulation(s, registry, o);
     EXPECT_LT(longestDropoff(r.trace), 60.0) << strategy << " seed " << seed;

@@ -6,6 +6,7 @@
 
 #include "StrategyRunSupport.hpp"
 #include "WorldTestSupport.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/PartitionedStrategy.hpp"
 
 namespace swarmplan {
@@ -26,8 +27,7 @@ Scenario emptyField(int rovers, double minutes) {
   s.minutes = minutes;
   s.distribution = "uniform";
   s.world.cubes.count = 0;
-  s.noise = "ideal";
-  applyNoiseProfile(s.world, "ideal");
+  applyWorldProfile(s, "ideal");
   return s;
 }
 

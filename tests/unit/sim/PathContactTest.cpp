@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
@@ -50,8 +51,7 @@ TEST(PathContacts, WithoutSonarsThePlannedPathsAloneKeepCarryingRoversOffTheRock
   int plannedDropoffs = 0;
   for (std::uint64_t seed : {1u, 2u, 3u}) {
     Scenario s = rocksKnown(seed);
-    s.noise = "ideal";
-    applyNoiseProfile(s.world, "ideal");
+    applyWorldProfile(s, "ideal");
     s.behaviour.avoidance.triggerRange = 0.0;
     const RunResult withPaths = runSimulation(s, registry, quiet());
     planned += withPaths.contacts.rockWhileCarrying;

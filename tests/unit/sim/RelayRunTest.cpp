@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "StrategyRunSupport.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/RelayStrategy.hpp"
 
 namespace swarmplan {
@@ -31,8 +32,7 @@ void checkConserved(const std::string& noise, std::uint64_t seed, bool exact) {
   s.seed = seed;
   s.distribution = "uniform";
   s.world.cubes.count = 96;
-  s.noise = noise;
-  applyNoiseProfile(s.world, noise);
+  applyWorldProfile(s, noise);
   const StrategyRegistry registry = builtinStrategies();
   StrategyRun run(s, registry);
   run.world().runUntil(SimTime{s.minutes * 60.0});
@@ -116,7 +116,7 @@ TEST(RelayRun, ADropoffRoverBetweenTwoCubesPicksOneUp) {
   s.minutes = 3.0;
   s.seed = 2;
   s.distribution = "uniform";
-  applyNoiseProfile(s.world, s.noise);
+  applyWorldProfile(s, s.profile);
   const StrategyRegistry registry = builtinStrategies();
   StrategyRun run(s, registry);
   run.world().runUntil(SimTime{s.minutes * 60.0});

@@ -1,4 +1,5 @@
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/sim/CubeLayout.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -138,7 +139,7 @@ TEST(Scenario, ValidateRejectsImpossibleValues) {
   s.distribution = "gaussian";
   EXPECT_NE(messageOf(s).find("gaussian"), std::string::npos);
   s = ok;
-  s.noise = "loud";
+  s.profile = "loud";
   EXPECT_NE(messageOf(s).find("loud"), std::string::npos);
   // The field frame's origin is the zone's centre: controllers start with home at (0, 0).
   s = ok;
@@ -179,7 +180,7 @@ params:
   EXPECT_EQ(s.seed, 18446744073709551615ULL);
   EXPECT_EQ(s.strategy, "anthill");
   EXPECT_EQ(s.distribution, "clustered");
-  EXPECT_EQ(s.noise, "ideal");
+  EXPECT_EQ(s.profile, "ideal");
   EXPECT_DOUBLE_EQ(s.arena.side, 16.0);
   EXPECT_EQ(s.arena.rocks, 2);
   EXPECT_DOUBLE_EQ(s.arena.start.axisRadius, 1.4);
@@ -210,7 +211,7 @@ TEST_F(ScenarioFiles, DefaultsComeFromThePrelimPreset) {
   EXPECT_EQ(s.rovers, 3);
   EXPECT_DOUBLE_EQ(s.arena.side, 15.0);
   EXPECT_EQ(s.distribution, "power-law");
-  EXPECT_EQ(s.noise, "swarmathon");
+  EXPECT_EQ(s.profile, "swarmathon");
   const WorldParams defaults;
   EXPECT_EQ(s.world.gps.noiseSigma, defaults.gps.noiseSigma);
 }

@@ -9,8 +9,9 @@
 
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/sim/CubeLayout.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/World.hpp"
+#include "swarmplan/scenario/RoverAssembly.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
 
 namespace swarmplan::testing {
@@ -26,21 +27,10 @@ class StrategyRun final : public WorldObserver {
     const CubeLayout layout =
         placeCubes(field_, parseDistribution(s.distribution), s.world.cubes, starts, s.seed);
     world_ = std::make_unique<World>(field_, s.world, starts, layout.cubes, s.seed);
-    StrategyEntry& entry = registry.get(s.strategy);
-    std::vector<std::unique_ptr<Controller>> controllers;
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      StrategySetup setup;
-      setup.id = RoverId{static_cast<int>(i)};
-      setup.swarmSize = static_cast<int>(starts.size());
-      setup.seed = s.seed;
-      setup.field = &known_;
-      setup.start = starts[i];
-      BehaviourEnvironment env;
-      env.knownField = &known_;
-      controllers.push_back(
-          std::make_unique<BehaviourController>(entry.make(setup), s.behaviour, starts[i], env));
-    }
-    world_->setControllers(std::move(controllers));
+    std::vector<std::unique_ptr<BehaviourController>> built =
+        buildControllers(s, registry, starts, SwarmEnvironment{&known_, nullptr, nullptr});
+    world_->setControllers(std::vector<std::unique_ptr<Controller>>(
+        std::make_move_iterator(built.begin()), std::make_move_iterator(built.end())));
     world_->setFailures(s.failures);
     world_->addObserver(this);
     tracks_.assign(starts.size(), {});

@@ -9,7 +9,7 @@
 #include "TempFolderTest.hpp"
 #include "WorldTestSupport.hpp"
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 #include "swarmplan/sim/World.hpp"
 

@@ -1,4 +1,5 @@
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 #include <gtest/gtest.h>
 
@@ -170,7 +171,9 @@ TEST(WorldParams, IdealProfileZeroesEveryNoiseAndKeepsTheRest) {
   WorldParams w;
   w.sonar.maxRange = 2.5;  // not a noise field: must survive
   w.tick = 0.05;
-  applyNoiseProfile(w, "ideal");
+  ParameterTable table;
+  w.describe(table);
+  applyWorldProfile(table, "ideal");
   EXPECT_EQ(w.sonar.noiseSigma, 0.0);
   EXPECT_EQ(w.gps.noiseSigma, 0.0);
   EXPECT_EQ(w.gps.driftSigma, 0.0);
@@ -182,7 +185,7 @@ TEST(WorldParams, IdealProfileZeroesEveryNoiseAndKeepsTheRest) {
   EXPECT_EQ(w.sonar.maxRange, 2.5);
   EXPECT_EQ(w.tick, 0.05);
 
-  applyNoiseProfile(w, "swarmathon");
+  applyWorldProfile(table, "swarmathon");
   const WorldParams defaults;
   EXPECT_EQ(w.sonar.noiseSigma, defaults.sonar.noiseSigma);
   EXPECT_EQ(w.gps.noiseSigma, defaults.gps.noiseSigma);
@@ -198,8 +201,10 @@ TEST(WorldParams, IdealProfileZeroesEveryNoiseAndKeepsTheRest) {
 
 TEST(WorldParams, UnknownProfileListsTheKnownOnes) {
   WorldParams w;
+  ParameterTable table;
+  w.describe(table);
   try {
-    applyNoiseProfile(w, "noisy");
+    applyWorldProfile(table, "noisy");
     FAIL() << "no exception";
   } catch (const UnknownNameError& e) {
     const std::string msg = e.what();

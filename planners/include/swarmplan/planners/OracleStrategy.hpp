@@ -48,9 +48,10 @@ struct OracleParams {
 
 class OracleStrategy final : public SearchStrategy {
  public:
-  /// Throws InputError when setup.oracle is null (the strategy needs the simulator's ground
-  /// truth) or a distance is not positive.
-  OracleStrategy(const StrategySetup& setup, const OracleParams& params);
+  /// `groundTruth` (the simulator's) must outlive the strategy. Throws InputError when a
+  /// distance is not positive.
+  OracleStrategy(const StrategySetup& setup, const OracleParams& params,
+                 const CubeOracle& groundTruth);
   [[nodiscard]] std::string_view name() const override { return "oracle"; }
   SearchProposal nextWaypoint(const SearchContext& ctx) override;
   void onPickup(const SearchContext& ctx, const Vec2& where) override;

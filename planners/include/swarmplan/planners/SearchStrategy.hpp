@@ -117,7 +117,6 @@ struct StrategySetup {
   const Field* field = nullptr;  ///< what the rovers know of the field (see docs/ARCHITECTURE.md)
   Pose2 start;
   const SharedMapView* map = nullptr;    ///< the swarm's shared map, when the run has one
-  const CubeOracle* oracle = nullptr;    ///< ground truth, for the `oracle` strategy only
 };
 
 }  // namespace swarmplan

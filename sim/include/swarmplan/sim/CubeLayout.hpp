@@ -7,15 +7,10 @@
 #include <vector>
 
 #include "swarmplan/maps/Field.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/CubeDistribution.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 namespace swarmplan {
-
-enum class CubeDistribution { Uniform, Clustered, PowerLaw };
-
-/// "uniform", "clustered", "power-law"; throws UnknownNameError otherwise.
-[[nodiscard]] CubeDistribution parseDistribution(const std::string& name);
-[[nodiscard]] std::string toString(CubeDistribution d);
 
 struct CubePile {
   Vec2 centre;

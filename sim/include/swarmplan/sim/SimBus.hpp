@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "swarmplan/maps/Random.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/swarm/Bus.hpp"
 
 namespace swarmplan {

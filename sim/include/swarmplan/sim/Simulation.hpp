@@ -12,7 +12,7 @@
 #include "swarmplan/maps/CoverageGrid.hpp"
 #include "swarmplan/maps/SharedMap.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/World.hpp"
 
 namespace swarmplan {

@@ -15,22 +15,14 @@
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/maps/RoverId.hpp"
 #include "swarmplan/maps/SimTime.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/RoverFailure.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/sim/WorldState.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 
 namespace swarmplan {
 
 class SimBus;
-
-/// A rover that stops for good at time `at` (s): from the first tick at or after it, its
-/// controller is no longer stepped, its wheels stop, its gripper stays as it is (a held cube
-/// stays held), it stays where it is as an obstacle that others cannot push, and it sends
-/// nothing. `rover` is the 0-based rover index (as in trace.csv).
-struct RoverFailure {
-  int rover = 0;
-  double at = 0.0;
-};
 
 /// Receives every tick's state; the trace recorder and the picture's track sampler use it.
 class WorldObserver {

@@ -52,6 +52,8 @@ class BehaviourController final : public Controller {
   [[nodiscard]] Pose2 poseEstimate() const;
   [[nodiscard]] Vec2 homeEstimate() const;
   [[nodiscard]] const SearchStrategy& strategy() const;
+  /// What it was built with beyond its sensors (known field, shared map, planner seed).
+  [[nodiscard]] const BehaviourEnvironment& environment() const;
 
  private:
   struct Impl;

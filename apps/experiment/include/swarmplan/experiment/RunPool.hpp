@@ -1,8 +1,8 @@
 #pragma once
 // RunPool: runs a list of RunKeys of a SweepPlan on worker threads and hands the finished
-// RunRecords to the thread that polls it. Each worker owns its strategy registry (a registry
-// entry holds the parameter values that runSimulation sets per run, so registries are never
-// shared between threads); the plan is only read. The only lock guards the result queue.
+// RunRecords to the thread that polls it. The workers share the plan and its strategy registry,
+// both immutable (a run hands its strategy parameters to the factory as values). The only lock
+// guards the result queue.
 // executeRun is the pure part: the outcome of one run, all columns but wall_seconds a function
 // of the key alone.
 
@@ -23,8 +23,8 @@
 
 namespace swarmplan::experiment {
 
-/// Runs `key` (without trace or tracks) with `registry`, which the caller does not share with
-/// another thread while this runs; measures wall_seconds.
+/// Runs `key` (without trace or tracks) with `registry` (immutable: any thread may share it);
+/// measures wall_seconds.
 [[nodiscard]] RunRecord executeRun(const SweepPlan& plan, const RunKey& key,
                                    const StrategyRegistry& registry);
 

@@ -9,11 +9,13 @@
 #include <compare>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 
 namespace swarmplan::experiment {
 
@@ -62,10 +64,13 @@ class SweepPlan {
   [[nodiscard]] const std::vector<RunKey>& runs() const { return runs_; }
   /// The scenario of `key` (its scenario must be one of the plan's), ready for runSimulation.
   [[nodiscard]] Scenario scenarioFor(const RunKey& key) const;
+  /// The strategies of the plan's runs (immutable, shared by the sweep's threads).
+  [[nodiscard]] const StrategyRegistry& strategies() const { return *registry_; }
 
  private:
-  std::map<std::string, Scenario> scenarios_;  ///< loaded once, by the name given
+  std::map<std::string, ScenarioSource> scenarios_;  ///< read once, by the name given
   std::vector<std::string> params_;
+  std::shared_ptr<const StrategyRegistry> registry_;  ///< immutable: shared by the threads
   std::vector<RunKey> runs_;
 };
 

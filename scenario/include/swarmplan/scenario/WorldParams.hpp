@@ -1,7 +1,7 @@
 #pragma once
 // Every number of the simulated competition world, with the spec's values as defaults
-// (../shared/spec/SWARMATHON.md). Units: m, s, rad, Hz. `applyNoiseProfile` switches the
-// sensor noise between `swarmathon` (default) and `ideal` (noise-free, drift-free).
+// (../shared/spec/SWARMATHON.md). Units: m, s, rad, Hz. Named sets of values (the `ideal` and
+// `swarmathon` noise, ...) are world profiles (WorldProfiles.hpp).
 
 #include <string>
 
@@ -142,9 +142,5 @@ struct WorldParams {
   /// ranges live only in describe().
   void validate() const;
 };
-
-/// "swarmathon" (the defaults) or "ideal" (every noise and drift set to zero, grabs always
-/// succeed). Throws UnknownNameError for other names.
-void applyNoiseProfile(WorldParams& params, const std::string& profile);
 
 }  // namespace swarmplan

@@ -1,4 +1,4 @@
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -9,6 +9,9 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/scenario/CubeDistribution.hpp"
+#include "swarmplan/scenario/ScenarioResolver.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan {
 
@@ -51,8 +54,7 @@ void Scenario::validate() const {
                        std::to_string(f.at) + " s: the time must be a finite number >= 0");
   }
   (void)parseDistribution(distribution);
-  WorldParams probe;
-  applyNoiseProfile(probe, noise);
+  (void)worldProfile(profile);
 
   const Field field = buildField();
   // The field frame's origin is the zone's centre (docs/CONVENTIONS.md): the rules' start
@@ -97,7 +99,7 @@ class ScenarioReader {
  public:
   explicit ScenarioReader(std::string file) : file_(std::move(file)) {}
 
-  Scenario read(const std::string& text) {
+  ScenarioSource read(const std::string& text) {
     YAML::Node root;
     try {
       root = YAML::Load(text);
@@ -108,9 +110,8 @@ class ScenarioReader {
     if (!root.IsMap()) fail("a scenario must be a YAML mapping");
 
     static const std::set<std::string> known = {
-        "preset",       "name",  "rovers", "minutes", "seed",   "strategy",
-        "distribution", "noise", "arena",  "field",   "params", "start_poses",
-        "failures"};
+        "preset", "name",  "rovers", "minutes", "seed",        "strategy", "distribution",
+        "noise",  "profile", "arena", "field",   "params",      "start_poses", "failures"};
     for (const auto& kv : root) {
       const std::string key = kv.first.as<std::string>();
       if (!known.count(key)) fail("unknown key '" + key + "'");
@@ -121,29 +122,36 @@ class ScenarioReader {
         root["preset"].IsDefined() ? scalar(root["preset"], "preset") : "swarmathon-prelim";
     const ArenaPreset* preset = nullptr;
     rethrow("preset", [&] { preset = &arenaPreset(presetName); });
-    Scenario s = fromPreset(*preset);
+    ScenarioSource source;
+    source.origin = file_;
+    source.isFile = true;
+    Scenario& s = source.base;
+    s = fromPreset(*preset);
     s.name =
         root["name"].IsDefined() ? scalar(root["name"], "name") : fs::path(file_).stem().string();
 
-    ParameterTable table;
-    s.describe(table);
     if (root["seed"].IsDefined()) s.seed = parseSeed(scalar(root["seed"], "seed"));
     if (root["rovers"].IsDefined())
-      set(table, "rovers", scalar(root["rovers"], "rovers"), "rovers");
+      source.parameters.push_back({"rovers", scalar(root["rovers"], "rovers"), "rovers"});
     if (root["minutes"].IsDefined())
-      set(table, "minutes", scalar(root["minutes"], "minutes"), "minutes");
+      source.parameters.push_back({"minutes", scalar(root["minutes"], "minutes"), "minutes"});
     if (root["strategy"].IsDefined()) s.strategy = scalar(root["strategy"], "strategy");
     if (root["distribution"].IsDefined()) {
       s.distribution = scalar(root["distribution"], "distribution");
       rethrow("distribution", [&] { (void)parseDistribution(s.distribution); });
     }
-    if (root["noise"].IsDefined()) s.noise = scalar(root["noise"], "noise");
-    // The profile comes first, so that `params:` can override single noise values.
-    rethrow("noise", [&] { applyNoiseProfile(s.world, s.noise); });
+    if (root["noise"].IsDefined() && root["profile"].IsDefined())
+      fail("give the world profile once: 'profile' (or its older name 'noise')");
+    for (const char* key : {"profile", "noise"}) {
+      if (!root[key].IsDefined()) continue;
+      source.profile = scalar(root[key], key);
+      rethrow(key, [&] { (void)worldProfile(source.profile); });
+    }
 
     if (root["arena"].IsDefined()) {
       if (!root["arena"].IsMap()) fail("arena must be a mapping of arena parameters");
-      for (const auto& [key, value] : flatten(root["arena"], "arena.")) set(table, key, value, key);
+      for (const auto& [key, value] : flatten(root["arena"], "arena."))
+        source.parameters.push_back({key, value, key});
     }
     if (root["params"].IsDefined()) {
       if (!root["params"].IsMap()) fail("params must be a mapping of parameter names to values");
@@ -151,7 +159,7 @@ class ScenarioReader {
         if (key.rfind("strategy.", 0) == 0) {
           s.strategyParams.emplace_back(key, value);
         } else {
-          set(table, key, value, "params." + key);
+          source.parameters.push_back({key, value, "params." + key});
         }
       }
     }
@@ -165,8 +173,7 @@ class ScenarioReader {
     }
     if (root["start_poses"].IsDefined()) s.startPoses = poses(root["start_poses"]);
     if (root["failures"].IsDefined()) s.failures = failures(root["failures"]);
-    rethrow("scenario", [&] { s.validate(); });
-    return s;
+    return source;
   }
 
  private:
@@ -186,12 +193,6 @@ class ScenarioReader {
   std::string scalar(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) fail("key '" + key + "' must be a single value");
     return n.Scalar();
-  }
-
-  void set(ParameterTable& table, const std::string& name, const std::string& value,
-           const std::string& key) const {
-    if (!table.has(name)) throw UnknownNameError(file_ + ": unknown key '" + key + "'");
-    rethrow(key, [&] { table.set(name, value); });
   }
 
   std::uint64_t parseSeed(const std::string& text) const {
@@ -300,8 +301,13 @@ RoverFailure parseRoverFailure(const std::string& text) {
   return RoverFailure{rover, seconds};
 }
 
-Scenario loadScenario(const std::string& presetOrPath) {
-  if (const ArenaPreset* preset = findPreset(presetOrPath)) return fromPreset(*preset);
+ScenarioSource readScenarioSource(const std::string& presetOrPath) {
+  if (const ArenaPreset* preset = findPreset(presetOrPath)) {
+    ScenarioSource source;
+    source.origin = presetOrPath;
+    source.base = fromPreset(*preset);
+    return source;
+  }
   std::error_code ec;
   if (!fs::is_regular_file(presetOrPath, ec)) {
     std::string names;
@@ -316,6 +322,10 @@ Scenario loadScenario(const std::string& presetOrPath) {
     // Anything yaml-cpp throws past the checks above (a mapping used as a key, ...).
     throw InputError(presetOrPath + ": " + e.what());
   }
+}
+
+Scenario loadScenario(const std::string& presetOrPath) {
+  return resolveScenario(readScenarioSource(presetOrPath), ScenarioOverrides{});
 }
 
 }  // namespace swarmplan

@@ -1,4 +1,4 @@
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -151,32 +151,6 @@ void WorldParams::validate() const {
   if (camera.farRange < camera.nearRange)
     throw InputError("camera.far_range: must not be below camera.near_range, got " +
                      text(camera.farRange));
-}
-
-void applyNoiseProfile(WorldParams& params, const std::string& profile) {
-  if (profile == "ideal") {
-    params.sonar.noiseSigma = 0.0;
-    params.gps.noiseSigma = 0.0;
-    params.gps.driftSigma = 0.0;
-    params.imu.yawNoiseSigma = 0.0;
-    params.imu.yawDriftRate = 0.0;
-    params.odometry.linearNoise = 0.0;
-    params.odometry.angularNoise = 0.0;
-    params.gripper.successProbability = 1.0;
-  } else if (profile == "swarmathon") {
-    // Restores only the noise fields, so that other overrides survive a profile switch.
-    const WorldParams defaults;
-    params.sonar.noiseSigma = defaults.sonar.noiseSigma;
-    params.gps.noiseSigma = defaults.gps.noiseSigma;
-    params.gps.driftSigma = defaults.gps.driftSigma;
-    params.imu.yawNoiseSigma = defaults.imu.yawNoiseSigma;
-    params.imu.yawDriftRate = defaults.imu.yawDriftRate;
-    params.odometry.linearNoise = defaults.odometry.linearNoise;
-    params.odometry.angularNoise = defaults.odometry.angularNoise;
-    params.gripper.successProbability = defaults.gripper.successProbability;
-  } else {
-    throw UnknownNameError("unknown noise profile '" + profile + "' (known: swarmathon, ideal)");
-  }
 }
 
 }  // namespace swarmplan

@@ -1,8 +1,9 @@
 #pragma once
 // Scenario: everything a run is a pure function of, besides the strategy's own parameters:
-// the field, swarm size, round length, cube layout, world and behaviour parameters, noise
-// profile and seed. Built from a preset name or a YAML scenario file that starts from a preset
-// and may override every parameter (docs/SCENARIOS.md).
+// the field, swarm size, round length, cube layout, world and behaviour parameters, world
+// profile and seed. Read from a preset name or a YAML scenario file (ScenarioSource) and
+// resolved with the command line by resolveScenario (ScenarioResolver.hpp), which alone applies
+// the levels preset -> profile -> file -> command-line options -> --param (docs/SCENARIOS.md).
 
 #include <cstdint>
 #include <optional>
@@ -12,9 +13,8 @@
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/maps/Parameters.hpp"
-#include "swarmplan/sim/CubeLayout.hpp"
-#include "swarmplan/sim/World.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/RoverFailure.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/swarm/BehaviourParams.hpp"
 
 namespace swarmplan {
@@ -29,11 +29,11 @@ struct Scenario {
   std::uint64_t seed = 1;
   std::string strategy = "random-walk";
   std::string distribution = "power-law";
-  std::string noise = "swarmathon";
+  std::string profile = "swarmathon";  ///< the world profile (WorldProfiles.hpp) applied
   WorldParams world;
   BehaviourParams behaviour;
   /// "name=value" assignments for the strategy's parameters ("strategy.step_length=0.6"),
-  /// applied by whoever builds the strategies.
+  /// handed as values to the strategy's factory (StrategyEntry::parameters).
   std::vector<std::pair<std::string, std::string>> strategyParams;
   /// Rovers that stop mid-run (0-based rover index, time in s); see RoverFailure.
   std::vector<RoverFailure> failures;
@@ -49,11 +49,26 @@ struct Scenario {
   void validate() const;
 };
 
+/// What a preset or a scenario file says, before the levels are applied (resolveScenario).
+struct ScenarioSource {
+  /// One parameter assignment of the file, with the key that names it in errors.
+  struct Assignment {
+    std::string name, value, key;
+  };
+  std::string origin;   ///< the preset's name or the file's path
+  bool isFile = false;
+  /// The preset with the file's own keys: name, seed, strategy, distribution, field,
+  /// start_poses, failures (not its parameters, which come after the profile).
+  Scenario base;
+  std::string profile;  ///< the file's `profile:` (or `noise:`); empty: the default
+  std::vector<Assignment> parameters;  ///< rovers, minutes, arena.*, params: in file order
+};
+
 /// A preset by name (swarmathon-prelim, swarmathon-final, swarmathon-prelim-rocks) or a YAML
 /// scenario file by path. Throws UnknownNameError / InputError naming the file and key.
-[[nodiscard]] Scenario loadScenario(const std::string& presetOrPath);
+[[nodiscard]] ScenarioSource readScenarioSource(const std::string& presetOrPath);
 
-/// Parses "ROVER@SECONDS" (the CLI's --fail); throws InputError naming `text`.
-[[nodiscard]] RoverFailure parseRoverFailure(const std::string& text);
+/// readScenarioSource, resolved with no command line (resolveScenario).
+[[nodiscard]] Scenario loadScenario(const std::string& presetOrPath);
 
 }  // namespace swarmplan

@@ -1,0 +1,39 @@
+#include "swarmplan/scenario/RoverAssembly.hpp"
+
+#include "swarmplan/maps/Random.hpp"
+
+namespace swarmplan {
+
+Field knownFieldOf(const Field& field, bool obstaclesKnown) {
+  if (obstaclesKnown) return field;
+  return Field::create(field.name(), PolygonWithHoles{field.outer(), {}}, field.zone(),
+                       field.name());
+}
+
+std::vector<std::unique_ptr<BehaviourController>> buildControllers(
+    const Scenario& scenario, const StrategyRegistry& strategies,
+    const std::vector<Pose2>& starts, const SwarmEnvironment& environment) {
+  const StrategyEntry& entry = strategies.get(scenario.strategy);
+  const std::unique_ptr<StrategyParameters> parameters = entry.parameters(scenario.strategyParams);
+  std::vector<std::unique_ptr<BehaviourController>> controllers;
+  controllers.reserve(starts.size());
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    StrategySetup setup;
+    setup.id = RoverId{static_cast<int>(i)};
+    setup.swarmSize = static_cast<int>(starts.size());
+    setup.seed = scenario.seed;
+    setup.field = environment.knownField;
+    setup.start = starts[i];
+    setup.map = environment.map;
+    BehaviourEnvironment behaviour;
+    behaviour.knownField = environment.knownField;
+    behaviour.map = environment.map;
+    behaviour.plannerSeed = Rng(scenario.seed, RngCategory::Planner, i).next();
+    controllers.push_back(std::make_unique<BehaviourController>(
+        entry.make(setup, *parameters, environment.groundTruth), scenario.behaviour, starts[i],
+        behaviour));
+  }
+  return controllers;
+}
+
+}  // namespace swarmplan
