@@ -19,7 +19,7 @@
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/viewer/ReplayFile.hpp"
 #include "swarmplan/viewer/ViewerPages.hpp"
 

@@ -9,7 +9,7 @@
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
 #include "swarmplan/sim/ReplayRecorder.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 namespace swarmplan::viewer {
 
