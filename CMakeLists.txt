@@ -34,6 +34,7 @@ add_subdirectory(maps)
 add_subdirectory(planners)
 add_subdirectory(gis)
 add_subdirectory(swarm)
+add_subdirectory(scenario)
 add_subdirectory(sim)
 add_subdirectory(apps)
 

@@ -13,7 +13,7 @@
 
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/sim/ReplayRecorder.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
 namespace swarmplan {
