@@ -1,5 +1,6 @@
 #include "swarmplan/swarm/MapWriter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
@@ -37,6 +38,7 @@ MapWriter::MapWriter(SharedMap& map, const MapWriterParams& params, const Field*
       throw InputError("map writer: peer_radius, peer_speed, peer_max_age, hold, clear_radius "
                        "and wall_margin must be finite and >= 0");
   map_.setObstacleLifetime(params.obstacleLifetime);
+  cell_ = std::max(1e-3, params.peerRadius + params.peerSpeed * params.peerMaxAge);
 }
 
 void MapWriter::hear(const Envelope& e) {
@@ -51,6 +53,7 @@ void MapWriter::hear(const Envelope& e) {
     if (peers_.size() <= e.from.index()) peers_.resize(e.from.index() + 1);
     std::deque<PoseSample>& samples = peers_[e.from.index()].samples;
     samples.push_back(PoseSample{p->pose.position, e.sent.seconds});
+    indexStale_ = true;
     // Older samples than any held echo can still need are forgotten.
     const double keep = params_.peerMaxAge + params_.hold;
     while (samples.size() > 1 && samples.front().sent < e.sent.seconds - keep) samples.pop_front();
@@ -58,16 +61,42 @@ void MapWriter::hear(const Envelope& e) {
   }
 }
 
+std::int64_t MapWriter::cellOf(const Vec2& p) const {
+  // Cells of a 2^20-wide grid about the origin: far beyond any field the map can hold.
+  const auto k = [&](double v) {
+    return static_cast<std::int64_t>(std::clamp(std::floor(v / cell_), -524288.0, 524287.0));
+  };
+  return (k(p.x()) + 524288) * 1048576 + (k(p.y()) + 524288);
+}
+
+void MapWriter::indexSamples() {
+  index_.clear();
+  for (std::size_t id = 0; id < peers_.size(); ++id)
+    for (const PoseSample& s : peers_[id].samples)
+      if (std::isfinite(s.position.x()) && std::isfinite(s.position.y()))
+        index_.push_back(IndexedSample{cellOf(s.position), id, s});
+  std::sort(index_.begin(), index_.end(), [](const IndexedSample& a, const IndexedSample& b) {
+    return a.cell < b.cell;
+  });
+  indexStale_ = false;
+}
+
 bool MapWriter::explainedByPeer(const Echo& echo) const {
-  for (std::size_t id = 0; id < peers_.size(); ++id) {
-    if (id == echo.from.index()) continue;
-    for (const PoseSample& s : peers_[id].samples) {
-      const double dt = std::abs(s.sent - echo.sent);
-      if (dt > params_.peerMaxAge) continue;
-      const double reach = params_.peerRadius + params_.peerSpeed * dt;
-      if ((s.position - echo.point).squaredNorm() <= reach * reach) return true;
+  if (!std::isfinite(echo.point.x()) || !std::isfinite(echo.point.y())) return false;
+  const std::int64_t centre = cellOf(echo.point);
+  for (const std::int64_t dx : {-1048576, 0, 1048576})
+    for (const std::int64_t dy : {-1, 0, 1}) {
+      const std::int64_t cell = centre + dx + dy;
+      auto it = std::lower_bound(index_.begin(), index_.end(), cell,
+                                 [](const IndexedSample& a, std::int64_t c) { return a.cell < c; });
+      for (; it != index_.end() && it->cell == cell; ++it) {
+        if (it->peer == echo.from.index()) continue;
+        const double dt = std::abs(it->sample.sent - echo.sent);
+        if (dt > params_.peerMaxAge) continue;
+        const double reach = params_.peerRadius + params_.peerSpeed * dt;
+        if ((it->sample.position - echo.point).squaredNorm() <= reach * reach) return true;
+      }
     }
-  }
   return false;
 }
 
@@ -79,6 +108,7 @@ bool MapWriter::explainedByWall(const Vec2& point) const {
 
 std::size_t MapWriter::update(SimTime now) {
   while (!held_.empty() && held_.front().sent + params_.hold <= now.seconds + 1e-9) {
+    if (indexStale_) indexSamples();
     const Echo echo = held_.front();
     held_.pop_front();
     if (explainedByPeer(echo)) {

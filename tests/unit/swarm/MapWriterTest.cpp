@@ -8,6 +8,7 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/Random.hpp"
 
 namespace swarmplan {
 namespace {
@@ -125,6 +126,42 @@ TEST(MapWriter, VisitedPointsGoStraightIn) {
   writer.update(SimTime{0.1});
   EXPECT_EQ(map.visitedCells(), 1u);
   EXPECT_EQ(map.obstacleCells(), 0u);
+}
+
+TEST(MapWriter, ExplainsExactlyTheEchoesABruteForceSearchOfEveryPoseExplains) {
+  // Many rovers in a 30 m field: the writer's cell index must find what a scan of every pose
+  // sample finds, neither more nor less.
+  SharedMap map(0.05);
+  MapWriterParams p = params();
+  MapWriter writer(map, p, nullptr);
+  Rng rng(17);
+  std::vector<Envelope> poses;
+  for (int t = 0; t < 4; ++t)
+    for (int id = 0; id < 40; ++id)
+      poses.push_back(pose(id, t * 1.0 + rng.uniform(0.0, 0.1),
+                           Vec2(rng.uniform(-15.0, 15.0), rng.uniform(-15.0, 15.0))));
+  for (const Envelope& e : poses) writer.hear(e);
+  std::size_t expected = 0;
+  for (int k = 0; k < 400; ++k) {
+    const int from = static_cast<int>(rng.uniform(0.0, 40.0));
+    const double t = rng.uniform(2.5, 3.5);  // the samples of t = 0 are too old to count
+    const Vec2 point(rng.uniform(-15.0, 15.0), rng.uniform(-15.0, 15.0));
+    bool explained = false;
+    for (const Envelope& e : poses) {
+      if (e.from.value == from) continue;
+      const double dt = std::abs(e.sent.seconds - t);
+      const double reach = p.peerRadius + p.peerSpeed * dt;
+      if (dt <= p.peerMaxAge &&
+          (std::get<PoseMessage>(e.message).pose.position - point).norm() <= reach)
+        explained = true;
+    }
+    expected += explained ? 1 : 0;
+    writer.hear(echo(from, t, point));
+  }
+  writer.update(SimTime{10.0});
+  ASSERT_GT(expected, 20u);
+  ASSERT_LT(expected, 380u);
+  EXPECT_EQ(writer.counts().peerEchoes, expected);
 }
 
 TEST(MapWriter, RefusesImpossibleParameters) {

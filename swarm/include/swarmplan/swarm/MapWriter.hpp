@@ -17,6 +17,7 @@
 // and by anything else that keeps a swarm map from a Bus. Not thread-safe.
 
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <span>
 #include <string>
@@ -92,6 +93,14 @@ class MapWriter {
     Vec2 point;
     double sent = 0.0;
   };
+  /// One pose sample in the index of every peer's samples: its cell first (sort key).
+  struct IndexedSample {
+    std::int64_t cell = 0;
+    std::size_t peer = 0;
+    PoseSample sample;
+  };
+  [[nodiscard]] std::int64_t cellOf(const Vec2& p) const;
+  void indexSamples();
   [[nodiscard]] bool explainedByPeer(const Echo& echo) const;
   [[nodiscard]] bool explainedByWall(const Vec2& point) const;
 
@@ -99,6 +108,11 @@ class MapWriter {
   MapWriterParams params_;
   const Field* knownField_;
   std::vector<Peer> peers_;   ///< by rover id
+  /// Every peer's samples sorted by cells of side `cell_` (the farthest a sample can explain an
+  /// echo from), rebuilt when a pose arrived since: an echo asks the 3 x 3 cells around it.
+  std::vector<IndexedSample> index_;
+  double cell_ = 1.0;
+  bool indexStale_ = true;
   std::deque<Echo> held_;     ///< in the order heard
   MapWriterCounts counts_;
 };
