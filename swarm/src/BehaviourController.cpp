@@ -827,5 +827,7 @@ Vec2 BehaviourController::homeEstimate() const {
 const SearchStrategy& BehaviourController::strategy() const {
   return *impl_->strategy;
 }
+int BehaviourController::pathPlans() const { return impl_->navigator.plansMade(); }
+long BehaviourController::pathWork() const { return impl_->navigator.workSpent(); }
 
 }  // namespace swarmplan

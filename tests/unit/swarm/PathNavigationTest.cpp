@@ -68,6 +68,8 @@ BehaviourParams noSonar(bool paths) {
 struct Drive {
   std::vector<Vec2> track;  ///< true positions, every tick
   bool reached = false;     ///< the strategy was asked for the next waypoint
+  int plans = 0;            ///< paths the behaviour planned
+  long work = 0;            ///< and the planning work they took
 };
 
 /// Drives from (-3, 4) to `goal` for at most `seconds`, with the rock in the fake world.
@@ -92,6 +94,8 @@ Drive driveAcross(const Field& known, const BehaviourParams& bp, const Vec2& goa
     d.reached = strategy->asked.size() >= 2;
     return !d.reached;
   });
+  d.plans = c.pathPlans();
+  d.work = c.pathWork();
   return d;
 }
 
@@ -169,6 +173,49 @@ TEST(PathNavigation, TheSamePlannerSeedGivesTheSameDrive) {
   const Drive b = driveAcross(known, bp, goal, nullptr, 7);
   ASSERT_TRUE(a.reached);
   EXPECT_EQ(a.track, b.track);
+}
+
+TEST(PathNavigation, AnEchoBesideOrBehindTheRoverDoesNotMakeItPlan) {
+  const Field known = fieldWithRock(false);
+  FakeObstacleMap map;
+  // North from the start (-3, 4), away from the fake world's rock: echoes 0.4 m behind and
+  // 0.5 m beside the start lie within clearance + margin of the start, not of the way ahead.
+  const Vec2 goal(-3.0, 9.0);
+  map.set({Vec2(-3.0, 3.6), Vec2(-2.5, 4.0)});
+  const Drive d = driveAcross(known, noSonar(true), goal, &map);
+  ASSERT_TRUE(d.reached) << d.plans << " plans, at " << d.track.back().transpose();
+  EXPECT_EQ(d.plans, 0);
+  // One on the way ahead does.
+  map.set({Vec2(-3.0, 6.5)});
+  const Drive blocked = driveAcross(known, noSonar(true), goal, &map);
+  EXPECT_TRUE(blocked.reached);
+  EXPECT_GE(blocked.plans, 1);
+}
+
+TEST(PathNavigation, PlanningWorkStaysWithinTheRoversBudgetPerSecond) {
+  // The goal is walled in by obstacle points: every plan fails, having spent its whole budget,
+  // and the rover keeps wanting another. Its work over the drive stays within the bucket (two
+  // budgets) plus work_rate per second, however often the straight line is blocked.
+  const Field known = fieldWithRock(false);
+  FakeObstacleMap map;
+  std::vector<Vec2> ring;
+  for (int k = 0; k < 64; ++k) {
+    const double a = 2.0 * kPi * k / 64.0;
+    ring.emplace_back(3.0 + 1.0 * std::cos(a), 4.0 + 1.0 * std::sin(a));
+  }
+  map.set(ring);
+  BehaviourParams bp = noSonar(true);
+  bp.path.retryPeriod = 0.0;  // retry at once: only the bucket holds the rover back
+  const double seconds = 60.0;
+  const Drive d = driveAcross(known, bp, Vec2(3.0, 4.0), &map, 1, {}, seconds);
+  ASSERT_GE(d.plans, 2) << "the rover never had to plan: the test shows nothing";
+  const double bound = 2.0 * bp.path.workBudget + bp.path.workRate * seconds;
+  EXPECT_LE(static_cast<double>(d.work), bound + bp.path.workBudget);
+  EXPECT_GT(d.work, 0);
+  // A faster refill allows more work.
+  bp.path.workRate = 40000.0;
+  const Drive more = driveAcross(known, bp, Vec2(3.0, 4.0), &map, 1, {}, seconds);
+  EXPECT_GT(more.work, d.work);
 }
 
 TEST(PathNavigation, AnUnknownPlannerNameIsAnInputError) {

@@ -52,6 +52,10 @@ class BehaviourController final : public Controller {
   [[nodiscard]] Pose2 poseEstimate() const;
   [[nodiscard]] Vec2 homeEstimate() const;
   [[nodiscard]] const SearchStrategy& strategy() const;
+  /// Paths planned so far, and the planning work they took (PathPlanner's work units; bounded
+  /// by path.work_rate, docs/BEHAVIOUR.md).
+  [[nodiscard]] int pathPlans() const;
+  [[nodiscard]] long pathWork() const;
 
  private:
   struct Impl;
