@@ -252,6 +252,32 @@ TEST(BehaviourController, AvoidanceTurnsAwayFromTheNearerSideAndResumes) {
   EXPECT_GE(rig.strategy->asked.size(), 2u);
 }
 
+// Rovers all round: in front and at the sides 0.4 m off, behind two more 0.47 m off with a gap
+// between them. Whichever way the rover turns, some sonar reads under the 0.5 m trigger, so
+// plain avoidance turns in place for ever; after crowd_turn_time the rover escapes toward its
+// widest sonar (it has the crowd range, 0.45 m, of room there) and leaves the avoid state.
+TEST(BehaviourController, ARoverInACrowdStopsTurningAndEscapes) {
+  const auto crowdRun = [](double crowdTurnTime) {
+    test::FakeWorldOptions o;
+    BehaviourParams bp;
+    bp.avoidance.crowdTurnTime = crowdTurnTime;
+    const Vec2 start(5.0, 5.0);
+    Rig rig(o, Pose2{start, 0.0}, {{10.0, 5.0}, {10.0, 6.0}}, bp);
+    for (const double deg : {0.0, 45.0, -45.0, 90.0, -90.0, 135.0, -135.0}) {
+      const double a = deg * kPi / 180.0;
+      const double r = std::abs(deg) > 100.0 ? 0.67 : 0.6;
+      rig.io.obstacles.push_back({start + r * Vec2(std::cos(a), std::sin(a)), 0.2});
+    }
+    rig.run(30.0);
+    return rig.states;
+  };
+  EXPECT_EQ(crowdRun(1e9), std::vector<std::string>{"avoid"});  // turning for ever
+  const std::vector<std::string> escaped = crowdRun(BehaviourParams{}.avoidance.crowdTurnTime);
+  ASSERT_GE(escaped.size(), 2u);
+  EXPECT_EQ(escaped[0], "avoid");
+  EXPECT_EQ(escaped[1], "search");
+}
+
 TEST(BehaviourController, SameInputsGiveTheSameCommands) {
   auto once = [] {
     test::FakeWorldOptions o;
