@@ -4,7 +4,8 @@
 # Checks: a sim run directory holds map.bt (OctoMap's binary signature), coverage.json (its keys,
 # consistent with summary.json's coverage and coverage_over_time) and, with --picture,
 # coverage.png; `swarmplan map --run` draws that picture again byte for byte; `--map` draws a
-# .bt alone and over a field, in PNG and SVG; bad input exits 2 with one line on stderr and
+# .bt alone and over a field, in PNG and SVG; `--cells` writes the cells as x,y,state rows that
+# agree with summary.json; bad input exits 2 with one line on stderr and
 # writes nothing.
 set -uo pipefail
 
@@ -118,5 +119,63 @@ check_bad "--field unknown" --map run/map.bt --field no-such-field --out bad.png
 check_bad "--field with --run" --run run --field swarmathon-prelim --out bad.png
 check_bad "--width out of range" --run run --width 5 --out bad.png
 check_bad "--out into a missing folder" --run run --out no/such/dir/bad.png
+
+# --- the map's cells as CSV, readable without OctoMap ---------------------------------------
+if "$BIN" map --map run/map.bt --cells cells.csv >cells.out 2>cells.err &&
+  "$BIN" map --run run --cells cells-run.csv --out cells-run.png >/dev/null 2>&1; then
+  pass "map --cells writes cells.csv (with and without a picture)"
+else
+  fail "map --cells: $(cat cells.err)"
+fi
+cmp -s cells.csv cells-run.csv && pass "--map and --run give the same cells" ||
+  fail "--map and --run cells differ"
+is_png cells-run.png && pass "--cells with --out also draws the picture" ||
+  fail "--cells with --out drew no picture"
+# Every row a cell centre of the map's resolution, states visited/occupied only, ordered; the
+# counts those of summary.json's map.
+if python3 - run/summary.json cells.csv <<'PY'
+import csv, json, sys
+summary = json.load(open(sys.argv[1]))["map"]
+rows = list(csv.reader(open(sys.argv[2])))
+assert rows[0] == ["x", "y", "state"], rows[0]
+body = rows[1:]
+res = summary["resolution"]
+seen = {"visited": 0, "occupied": 0}
+keys = []
+for x, y, state in body:
+    assert state in seen, state
+    seen[state] += 1
+    for v in (float(x), float(y)):
+        k = v / res - 0.5
+        assert abs(k - round(k)) < 1e-6, (x, y)
+    keys.append((float(x), float(y), state))
+assert keys == sorted(keys), "rows not ordered by x, y, state"
+assert seen["occupied"] == summary["obstacle_cells"], (seen, summary)
+assert seen["visited"] == summary["visited_cells"], (seen, summary)
+assert seen["occupied"] > 0, "no obstacle cell in a rocky round: the check shows nothing"
+PY
+then
+  pass "cells.csv: centres, states and counts agree with summary.json"
+else
+  fail "cells.csv disagrees with summary.json"
+fi
+check_cells_bad() {
+  local what=$1
+  shift
+  rm -f bad.csv
+  local rc=0
+  "$BIN" map "$@" >bad.out 2>bad.err || rc=$?
+  if [ "$rc" -ne 2 ] || [ "$(wc -l <bad.err)" -ne 1 ]; then
+    fail "$what: exit $rc, stderr $(head -c 300 bad.err)"
+  elif ls bad.csv bad.csv.tmp* bad.png >/dev/null 2>&1; then
+    fail "$what: output left behind"
+  else
+    pass "$what -> exit 2: $(cat bad.err)"
+  fi
+}
+check_cells_bad "--cells not .csv" --map run/map.bt --cells bad.txt
+check_cells_bad "--cells into a missing folder" --map run/map.bt --cells no/such/bad.csv
+check_cells_bad "--cells with a bad --out: nothing written" --map run/map.bt --cells bad.csv \
+  --out bad.jpg
 
 cli_checks_end
