@@ -10,6 +10,7 @@
 #include "swarmplan/gis/GdalFieldReader.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/planners/plan/Export.hpp"
+#include "ErrorOf.hpp"
 #include "TempFolderTest.hpp"
 
 namespace swarmplan {
@@ -17,15 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::errorOf;
 
 // An L-shaped field near Albuquerque (about 110 m x 90 m) with a square rock, longitude first.
 const Ring kOuter = {{-106.6510, 35.0840}, {-106.6498, 35.0840}, {-106.6498, 35.0844},

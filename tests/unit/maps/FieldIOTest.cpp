@@ -9,6 +9,7 @@
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldGeometry.hpp"
+#include "ErrorOf.hpp"
 #include "TempFolderTest.hpp"
 
 namespace swarmplan {
@@ -16,15 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::errorOf;
 
 /// A fresh folder per test, removed afterwards.
 class FieldIOFiles : public testing::TempFolderTest {};

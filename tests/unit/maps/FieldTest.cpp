@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "ErrorOf.hpp"
+
 #include <algorithm>
 #include <limits>
 
@@ -11,15 +13,7 @@ namespace swarmplan {
 namespace {
 
 /// Runs f and returns the InputError's message ("" when nothing was thrown).
-template <class F>
-std::string errorOf(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::errorOf;
 
 PolygonWithHoles square(double side) {
   PolygonWithHoles p;
