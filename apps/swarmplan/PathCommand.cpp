@@ -1,11 +1,13 @@
 // `swarmplan path`: plan a collision-free path for one rover from a point to a point through a
-// field (walls and rocks grown by a clearance) and write it as a GeoJSON LineString in local
+// field (walls and rocks grown by a clearance) and write it as a GeoJSON LineString, in WGS84
+// (RFC 7946: longitude, latitude) when the field came in geographic coordinates, else in local
 // field-frame metres, optionally with a picture. Outputs are written only for an exact path,
 // each one atomically and all of them or none. Exit codes: 0 a path was found; 3 no path
 // (approximate, timeout, invalid start or goal: the outcome is printed, nothing is written);
 // 2 bad input (main()).
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -14,6 +16,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -28,6 +31,7 @@
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/planners/path/PathPlanner.hpp"
+#include "swarmplan/planners/plan/Export.hpp"
 #include "swarmplan/render/Canvas.hpp"
 #include "swarmplan/render/NumberText.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
@@ -67,20 +71,37 @@ Vec2 parsePoint(const std::string& option, const std::string& text) {
   return {number(text.substr(0, comma)), number(text.substr(comma + 1))};
 }
 
+/// The path as a GeoJSON Feature: through the datum in WGS84 longitude, latitude (the plan
+/// exporters' positions), else in field-frame metres as they come.
 std::string pathGeoJson(const PathResult& r, const Field& field, const PathPlannerOptions& o,
-                        std::uint64_t seed) {
+                        std::uint64_t seed, const std::optional<Datum>& datum) {
   nlohmann::ordered_json coordinates = nlohmann::ordered_json::array();
-  for (const Vec2& p : r.waypoints) coordinates.push_back({p.x(), p.y()});
+  std::optional<LocalTangentPlane> plane;
+  if (datum) plane.emplace(*datum);
+  for (const Vec2& p : r.waypoints) {
+    if (plane) {
+      const std::array<double, 2> g = geoJsonPosition(*plane, p);
+      coordinates.push_back({g[0], g[1]});
+    } else {
+      coordinates.push_back({p.x(), p.y()});
+    }
+  }
+  nlohmann::ordered_json properties;
+  properties["frame"] = plane ? "WGS84 longitude, latitude in degrees" : "field ENU metres";
+  if (datum)  // the origin of --from and --to: where the file's metres were
+    properties["datum"] = {{"latitude", datum->latitude},
+                           {"longitude", datum->longitude},
+                           {"altitude", datum->altitude}};
+  properties["field"] = field.name();
+  properties["outcome"] = std::string(toString(r.outcome));
+  properties["length_m"] = r.length;
+  properties["planner"] = o.planner;
+  properties["clearance_m"] = o.clearance;
+  properties["seed"] = seed;
+  properties["work"] = r.work;
   nlohmann::ordered_json j;
   j["type"] = "Feature";
-  j["properties"] = {{"frame", "field ENU metres"},
-                     {"field", field.name()},
-                     {"outcome", std::string(toString(r.outcome))},
-                     {"length_m", r.length},
-                     {"planner", o.planner},
-                     {"clearance_m", o.clearance},
-                     {"seed", seed},
-                     {"work", r.work}};
+  j["properties"] = properties;
   j["geometry"] = {{"type", "LineString"}, {"coordinates", coordinates}};
   return j.dump(2) + "\n";
 }
@@ -196,7 +217,7 @@ void runPath(const PathArgs& a) {
   std::cout << "length " << fixedText(r.length, 3) << " m, " << r.waypoints.size()
             << " waypoints\n";
 
-  const std::string geo = pathGeoJson(r, field, options, seed);
+  const std::string geo = pathGeoJson(r, field, options, seed, loaded.datum);
   StagedFiles files;
   if (!a.picture.empty())  // the temporary keeps the extension: the picture's format follows it
     drawPath(files.reserve(a.picture, fs::path(a.picture).extension().string()), field, r,
@@ -218,10 +239,14 @@ void addPathCommand(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "path",
       "Plan a collision-free path for one rover (OMPL, docs/PATHS.md) and write it as a GeoJSON "
-      "LineString in local metres. Exit 0: a path; 3: no path (outcome printed, nothing "
-      "written); 2: bad input.");
+      "LineString: WGS84 longitude, latitude when the field is geographic (--from and --to stay "
+      "metres east, north of the datum), else local metres. Exit 0: a path; 3: no path "
+      "(outcome printed, nothing written); 2: bad input.");
   addFieldOptions(*cmd, args->field);
-  cmd->add_option("--from", args->from, "start X,Y in metres (field frame)")->required();
+  cmd->add_option("--from", args->from,
+                  "start X,Y in metres (field frame; east, north of the datum for a geographic "
+                  "field)")
+      ->required();
   cmd->add_option("--to", args->to, "goal X,Y in metres (field frame)")->required();
   args->clearanceOpt = cmd->add_option(
       "--clearance", args->clearance,
@@ -238,7 +263,9 @@ void addPathCommand(CLI::App& app) {
                   "seconds before planning is abandoned as a timeout (an outer guard; the "
                   "budget is what makes results reproducible)")
       ->capture_default_str();
-  cmd->add_option("--out", args->out, "GeoJSON file to write")->capture_default_str();
+  cmd->add_option("--out", args->out,
+                  "GeoJSON file to write (WGS84 when the field is geographic, else local metres)")
+      ->capture_default_str();
   cmd->add_option("--picture", args->picture, "also draw the path (.png or .svg)");
   cmd->callback([args]() { runPath(*args); });
 }

@@ -2,9 +2,9 @@
 # End-to-end test of fields from GIS files: one L-shaped WGS84 field with a rock, without a
 # collection zone, as GeoJSON (written here), and as Shapefile, KML and GeoPackage (UTM 13N)
 # written by GDAL's ogr2ogr. Each is partitioned; the plans must agree. What we write
-# (plan.geojson, exported GeoJSON and KML) is read back by ogr2ogr, an independent reader,
-# whose coordinates, taken to the datum's ENU frame by a geodesic conversion written here in
-# Python, must land on the plan's metres. Bad geographic input: exit 2, one line, no file.
+# (plan.geojson, exported GeoJSON and KML, the LineString of `path`) is read back by ogr2ogr,
+# an independent reader, whose coordinates, taken to the datum's ENU frame by a geodesic
+# conversion written here in Python, must land on the plan's metres. Bad geographic input: exit 2, one line, no file.
 # Needs gdal-bin (scripts/install-deps); without ogr2ogr the test fails, it does not skip.
 # Usage: gis_cli.sh BINARY SCRATCH_DIR
 set -u
@@ -59,6 +59,15 @@ for f in plan.geojson export.geojson export.kml; do
   ogr2ogr -f CSV "$S/$f.csv" "$src" -lco GEOMETRY=AS_WKT >/dev/null 2>&1 || fail "ogr2ogr cannot read $f"
   ogrinfo -ro -al -so "$src" >"$S/$f.ogrinfo" 2>&1 || fail "ogrinfo cannot read $f"
 done
+
+# `path` on the geographic field writes WGS84: around the rock, from and to in metres about
+# the field's centroid (the same datum as the plan's).
+"$BIN" path --field "$S/farm.geojson" --from -40,-10 --to 40,-20 --out "$S/path.geojson" \
+  >"$S/path.stdout" 2>"$S/path.stderr" || fail "path: exit $? ($(head -c 300 "$S/path.stderr"))"
+grep -q "^datum: .*centroid" "$S/path.stdout" || fail "path does not print the centroid datum"
+ogr2ogr -f CSV "$S/path.geojson.csv" "$S/path.geojson" -lco GEOMETRY=AS_WKT >/dev/null 2>&1 ||
+  fail "ogr2ogr cannot read path.geojson"
+ogrinfo -ro -al -so "$S/path.geojson" >"$S/path.geojson.ogrinfo" 2>&1 || fail "ogrinfo cannot read path.geojson"
 
 python3 - "$S" <<'PY' || fail "plan and coordinate checks"
 import csv, json, math, re, sys
@@ -120,6 +129,34 @@ for r in rows:
         near_all(wkt_points(r["WKT"]), outer, 0.02, "plan.geojson field")
     if r["kind"] == "path":
         near_all(wkt_points(r["WKT"]), waypoints, 0.02, "plan.geojson path")
+# The path as GDAL reads it, back in metres: from and to where asked, the length it states,
+# and clear of the rock by the clearance (less the 1 cm of 7 decimals).
+path = json.load(open(S + "/path.geojson"))
+pp = path["properties"]
+ok(pp["frame"].startswith("WGS84") and pp["outcome"] == "exact", "path properties %s" % pp)
+ok(all(abs(pp["datum"][k] - dat[k]) < 1e-12 for k in ("latitude", "longitude", "altitude")),
+   "path datum %s is not the plan's %s" % (pp["datum"], dat))
+rows = list(csv.DictReader(open(S + "/path.geojson.csv")))
+ok(len(rows) == 1 and rows[0]["WKT"].startswith("LINESTRING"), "path.geojson as GDAL reads it")
+pts = [enu(x, y) for x, y in wkt_points(rows[0]["WKT"])]
+ok(len(pts) >= 3, "the rock is in the way: expected a bend, got %s" % pts)
+ok(math.dist(pts[0], (-40, -10)) < 0.02 and math.dist(pts[-1], (40, -20)) < 0.02,
+   "path ends %s %s" % (pts[0], pts[-1]))
+length = sum(math.dist(pts[i], pts[i + 1]) for i in range(len(pts) - 1))
+ok(abs(length - pp["length_m"]) < 0.05, "path length %.4f vs %.4f" % (length, pp["length_m"]))
+def pseg(q, a, b):
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    t = max(0.0, min(1.0, ((q[0] - a[0]) * dx + (q[1] - a[1]) * dy) / (dx * dx + dy * dy)))
+    return math.hypot(a[0] + t * dx - q[0], a[1] + t * dy - q[1])
+def side(o, a, b):
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+def segseg(a, b, c, d):  # 0 when they cross, else the nearest end to the other segment
+    if side(a, b, c) * side(a, b, d) < 0 and side(c, d, a) * side(c, d, b) < 0: return 0.0
+    return min(pseg(a, c, d), pseg(b, c, d), pseg(c, a, b), pseg(d, a, b))
+rock = base["field"]["holes"][0]
+gap = min(segseg(pts[i], pts[i + 1], rock[j - 1], rock[j])
+          for j in range(len(rock)) for i in range(len(pts) - 1))
+ok(gap > pp["clearance_m"] - 0.02, "path %.4f m from the rock" % gap)
 for f, tol in (("export.geojson", 0.02), ("export.kml", 0.001)):
     rows = list(csv.DictReader(open("%s/%s.csv" % (S, f))))
     lines = [r for r in rows if r["WKT"].startswith("LINESTRING")]

@@ -168,6 +168,12 @@ ExportedPlan readExport(const std::string& text, ExportFormat format,
   throw InputError(source + ": unknown export format");
 }
 
+std::array<double, 2> geoJsonPosition(const LocalTangentPlane& plane, const Vec2& enu) {
+  const GeoPoint g = plane.toGeographic(enu);
+  return {exportdetail::roundTo(g.longitude, kGeoJsonDecimals),
+          exportdetail::roundTo(g.latitude, kGeoJsonDecimals)};
+}
+
 namespace exportdetail {
 
 std::string shortestText(double v) {

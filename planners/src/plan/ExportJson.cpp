@@ -2,6 +2,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "ExportDetail.hpp"
@@ -13,7 +14,6 @@ namespace {
 
 using json = nlohmann::ordered_json;
 
-constexpr int kGeoJsonDecimals = 7;
 constexpr const char* kFrameWgs84 = "WGS84 longitude, latitude in degrees";
 constexpr const char* kFrameLocal = "local ENU metres, origin at the zone centre (no datum)";
 
@@ -25,8 +25,8 @@ class Positions {
   }
   [[nodiscard]] json operator()(const Vec2& p) const {
     if (!plane_) return json::array({roundTo(p.x(), kGeoJsonDecimals), roundTo(p.y(), kGeoJsonDecimals)});
-    const GeoPoint g = plane_->toGeographic(p);
-    return json::array({roundTo(g.longitude, kGeoJsonDecimals), roundTo(g.latitude, kGeoJsonDecimals)});
+    const std::array<double, 2> g = geoJsonPosition(*plane_, p);
+    return json::array({g[0], g[1]});
   }
   [[nodiscard]] json line(const std::vector<Vec2>& points) const {
     json a = json::array();

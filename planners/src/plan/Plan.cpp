@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -463,12 +464,8 @@ std::string planToGeoJson(const Plan& plan) {
   if (plan.datum) plane.emplace(*plan.datum);
   auto position = [&](const Vec2& p) {
     if (!plane) return pointJson(p);
-    const GeoPoint g = plane->toGeographic(p);
-    auto round7 = [](double v) {
-      const double r = std::round(v * 1e7) / 1e7;
-      return r == 0.0 ? 0.0 : r;
-    };
-    return json::array({round7(g.longitude), round7(g.latitude)});
+    const std::array<double, 2> g = geoJsonPosition(*plane, p);
+    return json::array({g[0], g[1]});
   };
   auto positions = [&](const std::vector<Vec2>& points) {
     json a = json::array();

@@ -21,6 +21,7 @@
 //   the shortest text that reads back to the same double.
 // Thread-safe: no shared state.
 
+#include <array>
 #include <memory>
 #include <optional>
 #include <string>
@@ -73,6 +74,15 @@ class LocalTangentPlane {
   Datum datum_;
   std::shared_ptr<const Projection> projection_;
 };
+
+/// Decimals of a GeoJSON position in degrees (RFC 7946's advice: about 1 cm).
+inline constexpr int kGeoJsonDecimals = 7;
+
+/// The GeoJSON position (RFC 7946) of a field-frame point: {longitude, latitude} in degrees
+/// through `plane`, rounded to kGeoJsonDecimals, -0 as 0. Every GeoJSON writer that writes
+/// WGS84 (plan.geojson, the geojson export, `swarmplan path`) goes through it.
+[[nodiscard]] std::array<double, 2> geoJsonPosition(const LocalTangentPlane& plane,
+                                                    const Vec2& enu);
 
 struct ExportOptions {
   std::optional<Datum> datum;
