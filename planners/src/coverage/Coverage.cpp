@@ -105,7 +105,7 @@ std::string percent(double fraction) {
 /// The certificate's one line on what is left: what no path can reach (and why), then what
 /// the path misses of the rest.
 std::string describeLeft(const CoverageCertificate& c, const std::vector<PolygonWithHoles>& part,
-                         double inset, double swath) {
+                         double inset, double swath, CoveragePattern pattern) {
   double area = 0.0;
   for (const PolygonWithHoles& p : part) area += swarmplan::area(p);
   std::string out;
@@ -128,7 +128,10 @@ std::string describeLeft(const CoverageCertificate& c, const std::vector<Polygon
     s.setf(std::ios::fixed);
     s.precision(2);
     s << (out.empty() ? "" : "; ") << missed * area << " m2 (" << percent(missed)
-      << ") reachable but missed: swath ends at slanted edges";
+      << ") reachable but missed: "
+      << (pattern == CoveragePattern::Lawnmower
+              ? "swath ends at slanted edges"
+              : "blunt corners and splits between rings, where no closing pass goes");
     out += s.str();
   }
   return out;
@@ -251,7 +254,8 @@ CoveragePath planCoverage(const std::vector<PolygonWithHoles>& part, const Cover
     result.length += (result.waypoints[i + 1] - result.waypoints[i]).norm();
   for (double a : turnAngles(result.waypoints))
     if (a > kTurnThreshold) ++result.turns;
-  result.certificate.left = describeLeft(result.certificate, pieces, inset, options.swathWidth);
+  result.certificate.left =
+      describeLeft(result.certificate, pieces, inset, options.swathWidth, options.pattern);
   return result;
 }
 

@@ -165,7 +165,13 @@ Ring rectangle(double w, double h, double angle = 0.0, Vec2 origin = Vec2(0, 0))
   return ring;
 }
 
-constexpr int kFields = 24;
+// Random fields per property test: 24 in the suite; COVERAGE_FIELDS=300 (with COVERAGE_STATS=1
+// for a STAT line per field) is how docs/COVERAGE.md's table is measured.
+int fieldCount() {
+  const char* n = std::getenv("COVERAGE_FIELDS");
+  return n != nullptr ? std::max(2, std::atoi(n)) : 24;
+}
+const int kFields = fieldCount();
 
 TEST(Coverage, LawnmowerStaysInsideAndCoversRandomFields) {
   double worstCoverage = 1.0;
@@ -187,7 +193,11 @@ TEST(Coverage, LawnmowerStaysInsideAndCoversRandomFields) {
     EXPECT_NEAR(monteCarlo, path.certificate.coveredFraction, 0.03) << "seed " << seed;
     worstCoverage = std::min(worstCoverage, path.certificate.coveredFraction);
     if (std::getenv("COVERAGE_STATS"))
-      std::printf("STAT lawn0 cov %.4f mc %.4f\n", path.certificate.coveredFraction, monteCarlo);
+      std::printf(
+          "STAT lawnmower inset 0.0 cov %.4f of-reachable %.4f band 0 mc %.4f length %.1f "
+          "turns %d\n",
+          path.certificate.coveredFraction, coveredOfReachable(path.certificate), monteCarlo,
+          path.length, path.turns);
   }
   RecordProperty("worstCoverage", std::to_string(worstCoverage));
 }
@@ -214,7 +224,11 @@ TEST(Coverage, LawnmowerWithInsetStaysClearAndMissesOnlyTheBand) {
     EXPECT_GE(coveredOfReachable(path.certificate), 0.99)
         << "seed " << seed << ": " << path.certificate.left;
     if (std::getenv("COVERAGE_STATS"))
-      std::printf("STAT lawn3 cov %.4f band %.4f\n", path.certificate.coveredFraction, band);
+      std::printf(
+          "STAT lawnmower inset 0.3 cov %.4f of-reachable %.4f band %.4f mc -1 length %.1f "
+          "turns %d\n",
+          path.certificate.coveredFraction, coveredOfReachable(path.certificate), band, path.length,
+          path.turns);
   }
 }
 
@@ -231,13 +245,29 @@ TEST(Coverage, SpiralsStayInsideAndCover) {
       EXPECT_TRUE(pathStrictlyInside(part, path.waypoints))
           << toString(pattern) << " seed " << seed;
       EXPECT_EQ(path.certificate.maxExcursion, 0.0) << "seed " << seed;
-      // Mitred rings cut the tips of sharp convex corners, so spirals get a slightly lower bound.
+      // The closing passes into corners keep the clearance too.
+      for (const Vec2& p : path.waypoints)
+        ASSERT_GE(distanceToBoundary(part[0], p), options.inset - 1e-6) << "seed " << seed;
+      // The first ring's swath reaches the wall (the inset band is reachable at a 1 m swath)
+      // and closing passes go into the corners the rings' round ends miss: as for the
+      // lawnmower, at least 99 % of what the swath can reach.
       const double band = options.inset * perimeterOf(part[0]) / area(part[0]);
-      EXPECT_GE(path.certificate.coveredFraction, 0.96 - band)
+      EXPECT_GE(path.certificate.coveredFraction, 0.97 - band)
           << toString(pattern) << " seed " << seed;
+      EXPECT_GE(coveredOfReachable(path.certificate), 0.99)
+          << toString(pattern) << " seed " << seed << ": " << path.certificate.left;
+      double monteCarlo = -1.0;
+      if (options.inset == 0.0) {  // an independent estimate agrees with the certificate
+        monteCarlo =
+            monteCarloCoverage(part, path.waypoints, 0.5, static_cast<std::uint64_t>(seed), 1500);
+        EXPECT_NEAR(monteCarlo, path.certificate.coveredFraction, 0.03) << "seed " << seed;
+      }
       if (std::getenv("COVERAGE_STATS"))
-        std::printf("STAT spiral inset %.1f cov %.4f band %.4f\n", options.inset,
-                    path.certificate.coveredFraction, band);
+        std::printf(
+            "STAT %s inset %.1f cov %.4f of-reachable %.4f band %.4f mc %.4f length %.1f turns "
+            "%d\n",
+            toString(pattern).c_str(), options.inset, path.certificate.coveredFraction,
+            coveredOfReachable(path.certificate), band, monteCarlo, path.length, path.turns);
     }
   }
 }
@@ -309,34 +339,50 @@ TEST(Coverage, GapsBesideHolesAndInInnerCornersAreClosed) {
   const Ring ell = {{0, 0}, {20, 0}, {20, 6.3}, {8, 6.3}, {8, 15}, {0, 15}};
   const Ring rock = {{12, 2.7}, {12, 4.1}, {15, 4.1}, {15, 2.7}};
   const std::vector<PolygonWithHoles> part{{ell, {rock}}};
-  for (const double inset : {0.0, 0.2}) {
-    CoverageOptions options;
-    options.swathWidth = 1.0;
-    options.inset = inset;
-    options.heading = 0.0;
-    const CoveragePath path = planCoverage(part, options);
-    EXPECT_TRUE(pathStrictlyInside(part, path.waypoints)) << inset;
-    EXPECT_GE(coveredOfReachable(path.certificate), 0.99) << inset << ": " << path.certificate.left;
-    // An independent estimate agrees with the certificate.
-    EXPECT_NEAR(monteCarloCoverage(part, path.waypoints, 0.5 * options.swathWidth, 7, 20000),
-                path.certificate.coveredFraction, 0.01);
-  }
+  // The spiral's rings meet the rock's rings in necks and cut the L's corners: neck and corner
+  // passes close those.
+  for (CoveragePattern pattern : {CoveragePattern::Lawnmower, CoveragePattern::SpiralIn})
+    for (const double inset : {0.0, 0.2}) {
+      CoverageOptions options;
+      options.pattern = pattern;
+      options.swathWidth = 1.0;
+      options.inset = inset;
+      options.heading = 0.0;
+      const CoveragePath path = planCoverage(part, options);
+      const std::string what = toString(pattern) + " inset " + std::to_string(inset);
+      EXPECT_TRUE(pathStrictlyInside(part, path.waypoints)) << what;
+      EXPECT_GE(coveredOfReachable(path.certificate), 0.99)
+          << what << ": " << path.certificate.left;
+      // An independent estimate agrees with the certificate.
+      EXPECT_NEAR(monteCarloCoverage(part, path.waypoints, 0.5 * options.swathWidth, 7, 20000),
+                  path.certificate.coveredFraction, 0.01)
+          << what;
+    }
 }
 
 TEST(Coverage, TheCertificateSaysWhatIsOutOfReach) {
   // An inset wider than half the swath leaves a band along the walls no path can cover.
+  // The spiral's first ring then runs on the inset line itself. (At 0.8 m the reach would end
+  // exactly on the centre of one of the certificate's rows, which the straight passes on the
+  // inset line cover but the reach sampling sees as the region's edge; at 0.7 m it ends
+  // between two rows.)
   const std::vector<PolygonWithHoles> part{{rectangle(20, 10), {}}};
-  CoverageOptions options;
-  options.swathWidth = 1.0;
-  options.inset = 0.8;
-  options.heading = 0.0;
-  const CoveragePath path = planCoverage(part, options);
-  // The reachable area is the rectangle shrunk by 0.8 - 0.5 = 0.3 m (corners rounded).
-  const double reachable = (20 - 0.6) * (10 - 0.6) / 200.0;
-  EXPECT_NEAR(path.certificate.reachableFraction, reachable, 0.01);
-  EXPECT_GE(coveredOfReachable(path.certificate), 0.99);
-  EXPECT_NE(path.certificate.left.find("out of reach"), std::string::npos) << path.certificate.left;
-  EXPECT_NE(path.certificate.left.find("wider than half"), std::string::npos);
+  for (CoveragePattern pattern : {CoveragePattern::Lawnmower, CoveragePattern::SpiralIn}) {
+    CoverageOptions options;
+    options.pattern = pattern;
+    options.swathWidth = 1.0;
+    options.inset = 0.7;
+    options.heading = 0.0;
+    const CoveragePath path = planCoverage(part, options);
+    // The reachable area is the rectangle shrunk by 0.7 - 0.5 = 0.2 m (corners rounded).
+    const double reachable = (20 - 0.4) * (10 - 0.4) / 200.0;
+    EXPECT_NEAR(path.certificate.reachableFraction, reachable, 0.01) << toString(pattern);
+    EXPECT_GE(coveredOfReachable(path.certificate), 0.99) << toString(pattern);
+    EXPECT_TRUE(pathStrictlyInside(part, path.waypoints)) << toString(pattern);
+    EXPECT_NE(path.certificate.left.find("out of reach"), std::string::npos)
+        << path.certificate.left;
+    EXPECT_NE(path.certificate.left.find("wider than half"), std::string::npos);
+  }
 }
 
 TEST(Coverage, ThinRectangleGetsSwathsAlongItsLongSide) {
