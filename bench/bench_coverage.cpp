@@ -102,7 +102,10 @@ void BM_CoverageSpiral1km2(benchmark::State& state) {
     benchmark::DoNotOptimize(path.waypoints.data());
   }
   state.counters["waypoints"] = static_cast<double>(path.waypoints.size());
+  state.counters["length_km"] = path.length / 1000.0;
+  state.counters["turns"] = path.turns;
   state.counters["covered"] = path.certificate.coveredFraction;
+  state.counters["of_reachable"] = coveredOfReachable(path.certificate);
   state.counters["excursion_m"] = path.certificate.maxExcursion;
 }
 BENCHMARK(BM_CoverageSpiral1km2)->Unit(benchmark::kMillisecond)->Iterations(1);
