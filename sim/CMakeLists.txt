@@ -1,5 +1,7 @@
 add_library(swarmplan_sim
   src/WorldParams.cpp
+  src/WorldProfiles.cpp
+  src/PinholeCamera.cpp
   src/CubeLayout.cpp
   src/Scenario.cpp
   src/World.cpp

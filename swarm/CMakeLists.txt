@@ -1,5 +1,7 @@
 add_library(swarmplan_swarm
   src/BehaviourParams.cpp
+  src/BaseCodeParams.cpp
+  src/BaseCodeController.cpp
   src/BehaviourController.cpp
   src/HomeEstimator.cpp
   src/PoseEstimator.cpp

@@ -12,6 +12,7 @@
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/sim/WorldProfiles.hpp"
 
 namespace swarmplan::cli {
 
@@ -19,6 +20,7 @@ namespace {
 
 struct ScenariosOptions {
   bool parameters = false;
+  bool profiles = false;
   std::string scenario = "swarmathon-prelim";
 };
 
@@ -47,6 +49,24 @@ void printParameters(const std::string& presetOrPath) {
   }
 }
 
+void printProfiles() {
+  std::cout << "ideal\n  every noise and drift zero, grabs always succeed\n\n"
+               "swarmathon\n  the default: the rules' rovers (../shared/spec/SWARMATHON.md)\n\n";
+  for (const std::string& name : worldProfileNames()) {
+    const std::vector<ProfileValue> values = worldProfileValues(name);
+    std::size_t width = 0;
+    for (const ProfileValue& v : values) width = std::max(width, v.name.size() + v.value.size() + 3);
+    std::cout << name << "\n  the swarmathon noise, then (name = value, status, source;"
+                         " C read in the source, D derived, U unconfirmed, F fitted):\n";
+    for (const ProfileValue& v : values)
+      std::cout << "  " << std::left << std::setw(static_cast<int>(width))
+                << (v.name + " = " + v.value) << "  " << v.status << "  " << v.source << "\n";
+    std::cout << "\n";
+  }
+  std::cout << "Use one with `swarmplan sim --profile NAME` or `noise: NAME` in a scenario file;\n"
+               "--param still overrides any value.\n";
+}
+
 }  // namespace
 
 void addScenariosCommand(CLI::App& app) {
@@ -55,11 +75,15 @@ void addScenariosCommand(CLI::App& app) {
       app.add_subcommand("scenarios", "List the scenario presets with their descriptions.");
   cmd->add_flag("--parameters", options->parameters,
                 "list every scenario parameter (name, value, unit, help) instead");
+  cmd->add_flag("--profiles", options->profiles,
+                "list the world profiles with every value and its source instead");
   cmd->add_option("--scenario", options->scenario,
                   "with --parameters: the preset or scenario file whose values to show")
       ->capture_default_str();
   cmd->callback([options] {
-    if (options->parameters) {
+    if (options->profiles) {
+      printProfiles();
+    } else if (options->parameters) {
       printParameters(options->scenario);
     } else {
       printPresets();

@@ -2,6 +2,7 @@
 // summary.json, trace.csv and (with --picture) run.png into an output directory, all or nothing.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <iostream>
@@ -40,6 +41,7 @@ struct SimOptions {
   std::string strategy;
   std::string distribution;
   std::string noise;
+  std::string behaviour;
   int rovers = 0;
   double minutes = 0.0;
   std::string seed;
@@ -51,6 +53,8 @@ struct SimOptions {
   CLI::Option* strategyOpt = nullptr;
   CLI::Option* distributionOpt = nullptr;
   CLI::Option* noiseOpt = nullptr;
+  CLI::Option* profileOpt = nullptr;
+  CLI::Option* behaviourOpt = nullptr;
   CLI::Option* roversOpt = nullptr;
   CLI::Option* minutesOpt = nullptr;
   CLI::Option* seedOpt = nullptr;
@@ -118,9 +122,15 @@ void applyCommandLine(Scenario& scenario, StrategyRegistry& strategies, const Si
   // Names are checked here, before anything runs, so that errors name the option.
   StrategyEntry& entry = strategies.get(scenario.strategy);
   (void)parseDistribution(scenario.distribution);
-  if (given(o.noiseOpt)) {
+  if (given(o.noiseOpt) || given(o.profileOpt)) {
     applyNoiseProfile(scenario.world, o.noise);
     scenario.noise = o.noise;
+  }
+  if (given(o.behaviourOpt)) {
+    if (o.behaviour != "swarmplan" && o.behaviour != "base-code")
+      throw UnknownNameError("--behaviour '" + o.behaviour +
+                             "': not a behaviour (known: swarmplan, base-code)");
+    scenario.controller = o.behaviour;
   }
 
   for (const std::string& f : o.failures) {
@@ -170,6 +180,7 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
   j["strategy"] = scenario.strategy;
   j["distribution"] = scenario.distribution;
   j["noise"] = scenario.noise;
+  j["behaviour"] = scenario.controller;
   j["rovers"] = scenario.rovers;
   j["seed"] = scenario.seed;
   j["minutes"] = scenario.minutes;
@@ -189,15 +200,43 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
                 {"obstacle_cells", run.map->obstacleCells()},
                 {"resolution", run.map->resolution()}};
   nlohmann::ordered_json stats = nlohmann::ordered_json::array();
+  // Where the round's time went: per rover and summed over the swarm, seconds per state and
+  // visits (seconds / visits is a visit's mean length: a pickup, a drop-off).
+  std::vector<StateTime> swarm;
   for (const RoverStats& s : run.roverStats) {
+    nlohmann::ordered_json time = nlohmann::ordered_json::object();
+    for (const StateTime& st : s.stateTime) {
+      time[st.state] = {{"seconds", st.seconds}, {"visits", st.episodes}};
+      auto it = std::find_if(swarm.begin(), swarm.end(),
+                             [&](const StateTime& x) { return x.state == st.state; });
+      if (it == swarm.end()) swarm.push_back(st);
+      else {
+        it->seconds += st.seconds;
+        it->episodes += st.episodes;
+      }
+    }
     stats.push_back({{"id", s.id},
                      {"distance_m", s.distance},
                      {"pickups", s.pickups},
                      {"failed_grabs", s.failedGrabs},
+                     {"grab_attempts", s.pickups + s.failedGrabs},
                      {"dropoffs", s.dropoffs},
+                     {"slips", s.slips},
+                     {"pile_stucks", s.pileStucks},
+                     {"stuck_seconds", s.stuckSeconds},
+                     {"time_use", time},
                      {"final_state", s.finalState}});
   }
   j["rovers_stats"] = stats;
+  double roverSeconds = 0.0;
+  for (const StateTime& st : swarm) roverSeconds += st.seconds;
+  nlohmann::ordered_json timeUse = nlohmann::ordered_json::object();
+  for (const StateTime& st : swarm)
+    timeUse[st.state] = {{"seconds", st.seconds},
+                         {"share", roverSeconds > 0.0 ? st.seconds / roverSeconds : 0.0},
+                         {"visits", st.episodes},
+                         {"mean_visit_seconds", st.episodes > 0 ? st.seconds / st.episodes : 0.0}};
+  j["time_use"] = timeUse;
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   for (const RoverFailure& f : scenario.failures) failures.push_back({{"rover", f.rover}, {"at", f.at}});
   j["failures"] = failures;
@@ -294,6 +333,14 @@ void addSimCommand(CLI::App& app) {
   o.noiseOpt = sim->add_option("--noise", o.noise,
                                "sensor noise profile: swarmathon (the rovers' noise) or ideal")
                    ->type_name("NAME");
+  o.profileOpt = sim->add_option("--profile", o.noise,
+                                 "world profile: ideal, swarmathon, gazebo or physical "
+                                 "(`swarmplan scenarios --profiles`); --noise is an alias")
+                     ->type_name("NAME");
+  o.behaviourOpt = sim->add_option("--behaviour", o.behaviour,
+                                   "the rovers' controller: swarmplan (default) or base-code "
+                                   "(the competition's base code, basecode.* parameters)")
+                       ->type_name("NAME");
   sim->add_option("--out", o.out, "output directory (replaced only when the run succeeds)")
       ->type_name("DIR")
       ->required();
@@ -309,7 +356,8 @@ void addSimCommand(CLI::App& app) {
       ->type_name("ROVER@SECONDS");
   // A repeated option takes its last value, so that a script can append overrides.
   for (CLI::Option* opt :
-       {o.strategyOpt, o.distributionOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.noiseOpt})
+       {o.strategyOpt, o.distributionOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.noiseOpt,
+        o.profileOpt, o.behaviourOpt})
     opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sim->callback([options] { runSimCommand(*options); });
 }

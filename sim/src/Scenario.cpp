@@ -15,6 +15,8 @@ namespace swarmplan {
 void Scenario::describe(ParameterTable& table) {
   world.describe(table, "");
   behaviour.describe(table, "");
+  table.add("behaviour", &controller, "the rovers' controller: swarmplan or base-code");
+  basecode.describe(table, "basecode.");
   arena.describe(table, "arena.");
   table.add("rovers", &rovers, "", "rovers in the swarm", 1, 100000);
   table.add("minutes", &minutes, "min", "length of the round", 1e-6, 1e6);
@@ -51,6 +53,9 @@ void Scenario::validate() const {
                        std::to_string(f.at) + " s: the time must be a finite number >= 0");
   }
   (void)parseDistribution(distribution);
+  if (controller != "swarmplan" && controller != "base-code")
+    throw UnknownNameError(who + ": behaviour '" + controller +
+                           "' is not a behaviour (known: swarmplan, base-code)");
   WorldParams probe;
   applyNoiseProfile(probe, noise);
 

@@ -12,6 +12,7 @@
 #include "swarmplan/sim/SimBus.hpp"
 #include "swarmplan/sim/TraceRecorder.hpp"
 #include "swarmplan/sim/WorldCubeOracle.hpp"
+#include "swarmplan/swarm/BaseCodeController.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
 
 namespace swarmplan {
@@ -101,6 +102,43 @@ class MapFeeder final : public WorldObserver {
   std::vector<Envelope> inbox_;
 };
 
+/// Adds up, per rover, the simulated time spent in each controller state and how often each
+/// state was entered (RoverStats::stateTime). A tick counts for the state the rover was in
+/// after it.
+class StateTimer final : public WorldObserver {
+ public:
+  explicit StateTimer(int rovers) : states_(static_cast<std::size_t>(rovers)),
+                                    last_(static_cast<std::size_t>(rovers), -1) {}
+
+  void afterTick(const World& world) override {
+    const double dt = world.params().tick;
+    for (std::size_t i = 0; i < states_.size(); ++i) {
+      const std::string_view name = world.rovers()[i].stopped
+                                        ? std::string_view("stopped")
+                                        : world.controller(RoverId{static_cast<int>(i)}).stateName();
+      std::vector<StateTime>& list = states_[i];
+      int k = last_[i];
+      if (k < 0 || list[static_cast<std::size_t>(k)].state != name) {
+        k = -1;
+        for (std::size_t j = 0; j < list.size(); ++j)
+          if (list[j].state == name) k = static_cast<int>(j);
+        if (k < 0) {
+          list.push_back(StateTime{std::string(name), 0.0, 0});
+          k = static_cast<int>(list.size()) - 1;
+        }
+        ++list[static_cast<std::size_t>(k)].episodes;
+        last_[i] = k;
+      }
+      list[static_cast<std::size_t>(k)].seconds += dt;
+    }
+  }
+  std::vector<StateTime> take(std::size_t i) { return std::move(states_[i]); }
+
+ private:
+  std::vector<std::vector<StateTime>> states_;
+  std::vector<int> last_;
+};
+
 /// Sets the scenario's strategy parameters on the registry entry and restores the previous
 /// values when it goes out of scope, so that a run never leaks its parameters into the next.
 class StrategyParameterScope {
@@ -139,6 +177,9 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
                         const RunOptions& options) {
   if (!(scenario.minutes > 0.0) || !std::isfinite(scenario.minutes))
     throw InputError("scenario '" + scenario.name + "': minutes must be > 0");
+  if (scenario.controller != "swarmplan" && scenario.controller != "base-code")
+    throw UnknownNameError("scenario '" + scenario.name + "': behaviour '" + scenario.controller +
+                           "' is not a behaviour (known: swarmplan, base-code)");
   Field field = scenario.buildField();
   const std::vector<Pose2> starts = scenario.resolvedStartPoses();
   const CubeLayout layout = placeCubes(field, parseDistribution(scenario.distribution),
@@ -196,8 +237,14 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
       environment.knownField = &knownField;
       environment.map = map.get();
       environment.plannerSeed = Rng(scenario.seed, RngCategory::Planner, i).next();
-      controllers.push_back(std::make_unique<BehaviourController>(
-          entry.make(setup), scenario.behaviour, starts[i], environment));
+      if (scenario.controller == "base-code") {
+        setup.map = nullptr;  // the base code has no shared map
+        controllers.push_back(
+            std::make_unique<BaseCodeController>(entry.make(setup), scenario.basecode, starts[i]));
+      } else {
+        controllers.push_back(std::make_unique<BehaviourController>(
+            entry.make(setup), scenario.behaviour, starts[i], environment));
+      }
     }
     world.setControllers(std::move(controllers));
   }
@@ -205,6 +252,8 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
 
   result.tracks.assign(starts.size(), {});
   RunSampler sampler(result, options, coverage);
+  StateTimer stateTimer(static_cast<int>(starts.size()));
+  world.addObserver(&stateTimer);
   TraceRecorder trace(scenario.world.traceInterval);
   world.addObserver(&feeder);  // first: the sampler reads this tick's coverage
   world.addObserver(&sampler);
@@ -230,6 +279,10 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
     s.pickups = rovers[i].pickups;
     s.failedGrabs = rovers[i].failedGrabs;
     s.dropoffs = rovers[i].dropoffs;
+    s.slips = rovers[i].slips;
+    s.pileStucks = rovers[i].pileStucks;
+    s.stuckSeconds = rovers[i].stuckSeconds;
+    s.stateTime = stateTimer.take(i);
     s.finalState = rovers[i].stopped ? std::string("stopped")
                                      : std::string(world.controller(RoverId{s.id}).stateName());
     result.roverStats.push_back(std::move(s));

@@ -7,16 +7,19 @@
 #include <math.h>  // sincos
 #endif
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <utility>
 
 #include "LinkedBins.hpp"
 #include "PointBins.hpp"
 #include "SensorModels.hpp"
+#include "SonarRays.hpp"
 #include "StaticEdgeGrid.hpp"
 #include "UniformGrid.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Random.hpp"
+#include "swarmplan/sim/PinholeCamera.hpp"
 #include "swarmplan/sim/SimBus.hpp"
 #include "swarmplan/sim/SimRoverIO.hpp"
 
@@ -149,6 +152,9 @@ struct Schedule {
 struct RoverSim {
   Rng sensorRng;
   Rng gripperRng;
+  Rng hazardRng;
+  double yawRateBias = 0.0;  ///< imu.yaw_rate_bias_rate's walk
+  bool onPile = false;       ///< a pile was under the body at the last push
   Schedule sonar, camera, gps, imu;
   detail::GpsDrift gpsDrift;
   detail::ImuBias imuBias;
@@ -165,6 +171,7 @@ struct RoverSim {
   RoverSim(std::uint64_t seed, int index, const WorldParams& p)
       : sensorRng(seed, RngCategory::Sensors, static_cast<std::uint64_t>(index)),
         gripperRng(seed, RngCategory::Gripper, static_cast<std::uint64_t>(index)),
+        hazardRng(seed, RngCategory::Hazards, static_cast<std::uint64_t>(index)),
         sonar(p.sonar.rate),
         camera(p.camera.rate),
         gps(p.gps.rate),
@@ -207,6 +214,11 @@ struct World::Impl {
   double sonarArcPad = 0.0;     ///< sagitta between arc samples
   double sonarAims[3][2] = {};  ///< per cone: aim (cos, sin)
   double cameraTanHalfFov = 0.0;
+  // The pinhole model (camera.pinhole): the camera, and what it covers in the rover frame on
+  // the plane of the cubes' tops (the coverage footprint) and the box of candidate tags.
+  std::optional<PinholeCamera> pinhole;
+  std::array<Vec2, 4> pinholeFootprint{};
+  Vec2 pinholeLo{0.0, 0.0}, pinholeHi{0.0, 0.0};
   double cameraZoneReach = 0.0;  ///< a frame may see a zone tag only this near the zone's centre
   detail::GpsDrift::Step gpsStep;  ///< the drift's factors over one GPS period
 
@@ -249,6 +261,9 @@ struct World::Impl {
   void sense(double t);
   void senseSonar(int i, double t);
   void captureFrame(int i, double t);
+  void capturePinholeFrame(int i, CameraFrame& f);
+  void senseSonarRays(int i, double t);
+  bool detected(int i);
   void control(double t);
   void act(double t, double tEnd);
   void decideGrab(int i);
@@ -283,6 +298,24 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     cameraTanHalfFov = std::tan(0.5 * params.camera.horizontalFov);
     cameraZoneReach = params.camera.farRange * std::sqrt(1.0 + cameraTanHalfFov * cameraTanHalfFov) +
                       0.75 * field.zone().side;
+    if (params.camera.pinhole) {
+      pinhole.emplace(params.camera);
+      pinholeFootprint = pinhole->footprint(0.5 * params.cubes.size);
+      // Candidates: the footprints on the ground (nest tags) and on the cubes' tops, padded by a
+      // tag's half-diagonal.
+      const std::array<Vec2, 4> ground = pinhole->footprint(0.0);
+      pinholeLo = pinholeHi = ground[0];
+      const std::array<const std::array<Vec2, 4>*, 2> rings = {&ground, &pinholeFootprint};
+      for (const auto* ring : rings)
+        for (const Vec2& c : *ring) {
+          pinholeLo = pinholeLo.cwiseMin(c);
+          pinholeHi = pinholeHi.cwiseMax(c);
+        }
+      const double pad = std::max(params.camera.cubeTagSize, params.camera.zoneTagSize);
+      pinholeLo -= Vec2(pad, pad);
+      pinholeHi += Vec2(pad, pad);
+      cameraZoneReach = std::max(pinholeHi.norm(), pinholeLo.norm()) + 0.75 * field.zone().side;
+    }
     gpsStep = detail::GpsDrift::step(Schedule(params.gps.rate).period, params.gps.driftSigma,
                                      params.gps.driftTau);
     for (int k = 0; k < 3; ++k) {
@@ -348,9 +381,23 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     setCubeOnGround(static_cast<int>(c), cubePositions[c]);
   }
 
-  // Zone tags every zoneTagSpacing along the zone's four edges, starting at each corner.
+  // Zone tags every zoneTagSpacing along the zone's four edges, starting at each corner; or
+  // (zoneTagRows > 0) the cells of a zoneTagSpacing grid within zoneTagRows cells of the edge.
   const Ring zoneRing = field.zone().ring();
-  for (std::size_t k = 0; k < zoneRing.size(); ++k) {
+  if (params.camera.zoneTagRows > 0) {
+    const CollectionZone& zone = field.zone();
+    const double pitch = params.camera.zoneTagSpacing;
+    const int cells = std::max(1, static_cast<int>(std::floor(zone.side / pitch + 1e-9)));
+    const int rows = params.camera.zoneTagRows;
+    const double first = -0.5 * (cells - 1) * pitch;
+    for (int a = 0; a < cells; ++a)
+      for (int b = 0; b < cells; ++b) {
+        const int edgeDistance = std::min({a, b, cells - 1 - a, cells - 1 - b});
+        if (edgeDistance < rows)
+          zoneTags.push_back(zone.centre + Vec2(first + a * pitch, first + b * pitch));
+      }
+  }
+  for (std::size_t k = 0; k < zoneRing.size() && params.camera.zoneTagRows == 0; ++k) {
     const Vec2& a = zoneRing[k];
     const Vec2& b = zoneRing[(k + 1) % zoneRing.size()];
     const double len = (b - a).norm();
@@ -432,16 +479,32 @@ void World::Impl::sense(double t) {
                              ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma)
                              : 0.0));
       imu.yawRate = rt.angularVelocity;
+      if (params.imu.yawRateBiasRate > 0.0) {
+        if (t > 0.0) r.yawRateBias += r.sensorRng.normal(0.0, params.imu.yawRateBiasRate *
+                                                                  std::sqrt(r.imu.period));
+        imu.yawRate += r.yawRateBias;
+      }
+      if (params.imu.yawRateNoiseSigma > 0.0)
+        imu.yawRate += r.sensorRng.normal(0.0, params.imu.yawRateNoiseSigma);
       imu.stamp = SimTime{t};
     }
     if (r.gps.due(t)) {
       if (t > 0.0) r.gpsDrift.advance(r.sensorRng, gpsStep);
       const double s = params.gps.noiseSigma;
-      const Vec2 noise = s > 0.0 ? Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s))
-                                 : Vec2(0.0, 0.0);
+      const double sy = params.gps.noiseSigmaY >= 0.0 ? params.gps.noiseSigmaY : s;
+      Vec2 noise(0.0, 0.0);
+      if (sy == s) {
+        if (s > 0.0) noise = Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s));
+      } else {
+        if (s > 0.0) noise.x() = r.sensorRng.normal(0.0, s);
+        if (sy > 0.0) noise.y() = r.sensorRng.normal(0.0, sy);
+      }
       rio.setGps(GpsFix{rt.pose.position + r.gpsDrift.value + noise, SimTime{t}});
     }
-    if (r.sonar.due(t)) senseSonar(i, t);
+    if (r.sonar.due(t)) {
+      if (params.sonar.rays > 0) senseSonarRays(i, t);
+      else senseSonar(i, t);
+    }
     if (r.camera.due(t)) captureFrame(i, t);
     // Deliver the frames whose latency has passed, oldest first.
     while (r.pendingCount > 0) {
@@ -661,6 +724,10 @@ void World::Impl::captureFrame(int i, double t) {
   ++r.pendingCount;
   f.captured = SimTime{t};
   f.tags.clear();
+  if (pinhole) {
+    capturePinholeFrame(i, f);
+    return;
+  }
 
   const CameraParams& cp = params.camera;
   const Pose2& pose = truth[i].pose;
@@ -681,7 +748,7 @@ void World::Impl::captureFrame(int i, double t) {
   const RoverFrame frame(pose.position, fwd);
   cubeBins.forEach(lo, hi, [&](int c) {
     const Vec2 rel = frame.toLocal(cubes[c].position);
-    if (detail::inFootprint(rel, cp.nearRange, cp.farRange, tanHalf))
+    if (detail::inFootprint(rel, cp.nearRange, cp.farRange, tanHalf) && detected(i))
       f.tags.push_back(TagDetection{TagKind::Cube, rel});
   });
   // Zone tags: skip the loop unless the footprint can reach the zone.
@@ -690,10 +757,108 @@ void World::Impl::captureFrame(int i, double t) {
   if ((pose.position - zone.centre).squaredNorm() <= reach * reach) {
     for (const Vec2& tag : zoneTags) {
       const Vec2 rel = frame.toLocal(tag);
-      if (detail::inFootprint(rel, cp.nearRange, cp.farRange, tanHalf))
+      if (detail::inFootprint(rel, cp.nearRange, cp.farRange, tanHalf) && detected(i))
         f.tags.push_back(TagDetection{TagKind::Zone, rel});
     }
   }
+}
+
+bool World::Impl::detected(int i) {
+  const double p = params.camera.detectionProbability;
+  return p >= 1.0 || sim[i].sensorRng.bernoulli(p);
+}
+
+void World::Impl::capturePinholeFrame(int i, CameraFrame& f) {
+  const CameraParams& cp = params.camera;
+  const Pose2& pose = truth[i].pose;
+  const Vec2 fwd = this->fwd[static_cast<std::size_t>(i)];
+  const Vec2 left(-fwd.y(), fwd.x());
+  auto toField = [&](const Vec2& rel) { return pose.position + rel.x() * fwd + rel.y() * left; };
+  CameraCapture capture{i, {}};
+  for (std::size_t k = 0; k < 4; ++k) capture.footprint[k] = toField(pinholeFootprint[k]);
+  captures.push_back(capture);
+  // The field box of the rover-frame candidate box.
+  const Vec2 corners[4] = {toField(pinholeLo), toField(Vec2(pinholeLo.x(), pinholeHi.y())),
+                           toField(pinholeHi), toField(Vec2(pinholeHi.x(), pinholeLo.y()))};
+  Vec2 lo = corners[0], hi = corners[0];
+  for (const Vec2& c : corners) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  const RoverFrame frame(pose.position, fwd);
+  auto candidate = [&](const Vec2& rel) {
+    return rel.x() >= pinholeLo.x() && rel.x() <= pinholeHi.x() && rel.y() >= pinholeLo.y() &&
+           rel.y() <= pinholeHi.y();
+  };
+  cubeBins.forEach(lo, hi, [&](int c) {
+    const Vec2 rel = frame.toLocal(cubes[c].position);
+    if (!candidate(rel)) return;
+    if (pinhole->seesUprightTag(rel, 0.5 * params.cubes.size, cp.cubeTagSize) && detected(i))
+      f.tags.push_back(TagDetection{TagKind::Cube, rel});
+  });
+  const CollectionZone& zone = field.zone();
+  if ((pose.position - zone.centre).squaredNorm() <= cameraZoneReach * cameraZoneReach) {
+    for (const Vec2& tag : zoneTags) {
+      const Vec2 rel = frame.toLocal(tag);
+      if (!candidate(rel)) continue;
+      if (pinhole->seesFlatTag(rel, 0.0, cp.zoneTagSize) && detected(i))
+        f.tags.push_back(TagDetection{TagKind::Zone, rel});
+    }
+  }
+}
+
+void World::Impl::senseSonarRays(int i, double t) {
+  const SonarParams& sp = params.sonar;
+  const Pose2& pose = truth[i].pose;
+  const Vec2 fwd = this->fwd[static_cast<std::size_t>(i)];
+  const Vec2 left(-fwd.y(), fwd.x());
+  const double r = params.body.contactRadius;
+  const double aims[3] = {sp.sideAngle, 0.0, -sp.sideAngle};
+  const double sides[3] = {sp.sideOffset, 0.0, -sp.sideOffset};
+  const Vec2 base = pose.position + sp.mountOffset * fwd;
+  // Everything within range of the sonars lies in this box.
+  const double reach = sp.maxRange + r + sp.sideOffset;
+  const Vec2 lo = base - Vec2(reach, reach), hi = base + Vec2(reach, reach);
+  // Every ray of the three sonars, then one pass over the edges and rovers in range.
+  constexpr int kMaxRays = 64;
+  Vec2 origins[3];
+  Vec2 dirs[3][kMaxRays];
+  double best[3] = {detail::kNoHit, detail::kNoHit, detail::kNoHit};
+  const int rays = std::min(sp.rays, kMaxRays);
+  for (int k = 0; k < 3; ++k) {
+    origins[k] = base + sides[k] * left;
+    for (int ray = 0; ray < rays; ++ray) {
+      const double offset =
+          rays == 1 ? 0.0 : sp.raySpread * (2.0 * ray / static_cast<double>(rays - 1) - 1.0);
+      const double a = aims[k] + offset;
+      const double c = std::cos(a), s = std::sin(a);
+      dirs[k][ray] = Vec2(fwd.x() * c - fwd.y() * s, fwd.x() * s + fwd.y() * c);
+    }
+  }
+  if (!edges.noneWithin(base))
+    edges.forEach(lo, hi, [&](const detail::Edge& e) {
+      for (int k = 0; k < 3; ++k)
+        for (int ray = 0; ray < rays; ++ray)
+          best[k] = std::min(best[k], detail::raySegmentDistance(origins[k], dirs[k][ray], e.a, e.b));
+    });
+  const double reach2 = reach * reach;
+  roverBins.forEachWithPosition(lo, hi, [&](int j, const Vec2& other) {
+    if (j == i || (other - base).squaredNorm() > reach2) return;
+    for (int k = 0; k < 3; ++k)
+      for (int ray = 0; ray < rays; ++ray)
+        best[k] = std::min(best[k], detail::rayDiscDistance(origins[k], dirs[k][ray], other, r));
+  });
+  SonarReadings& out = io[i].sonarReadings();
+  for (int k = 0; k < 3; ++k) {
+    if (best[k] > sp.maxRange) {
+      out.range[k] = sp.maxRange;
+      continue;
+    }
+    const double noisy =
+        best[k] + (sp.noiseSigma > 0.0 ? sim[i].sensorRng.normal(0.0, sp.noiseSigma) : 0.0);
+    out.range[k] = std::clamp(noisy, sp.minRange, sp.maxRange);
+  }
+  out.stamp = SimTime{t};
 }
 
 // -------------------------------------------------------------------------------- control
@@ -738,6 +903,14 @@ void World::Impl::act(double t, double tEnd) {
         release(i);
         r.gripper = GripperState::Open;
       }
+    } else if (r.gripper == GripperState::Holding && gp.slipHazard > 0.0 &&
+               truth[i].carriedCube >= 0 &&
+               r.gripperRng.bernoulli(1.0 - std::exp(-gp.slipHazard * (tEnd - t)))) {
+      // The held cube slips out: on the ground at the gripper point, the fingers closed on
+      // nothing.
+      release(i);
+      ++truth[i].slips;
+      r.gripper = GripperState::Empty;
     }
   }
 }
@@ -808,6 +981,17 @@ void World::Impl::integrate(double dt) {
     double v = std::clamp(std::isfinite(cmd.linear) ? cmd.linear : 0.0, -b.maxSpeed, b.maxSpeed);
     double w = std::clamp(std::isfinite(cmd.angular) ? cmd.angular : 0.0, -b.maxTurnRate,
                           b.maxTurnRate);
+    if (now() + kTimeEps < params.startDelay) v = w = 0.0;
+    if (b.turnTimeConstant > 0.0)  // first-order lag behind the command, exact over the tick
+      w = rt.angularVelocity + (w - rt.angularVelocity) * (1.0 - std::exp(-dt / b.turnTimeConstant));
+    if (rt.stuck) {
+      if (v < 0.0) {
+        rt.stuck = false;  // backing off the pile frees the rover
+      } else {
+        rt.stuckSeconds += dt;
+        v = w = 0.0;
+      }
+    }
     // Skid steer: each side's wheel speed is limited too, which caps combined motion.
     const double half = 0.5 * b.wheelbase;
     const double left = std::clamp(v - w * half, -b.maxSpeed, b.maxSpeed);
@@ -1021,6 +1205,7 @@ void World::Impl::pushCubes() {
     const Pose2& pose = truth[i].pose;
     const Pose2& before = sim[i].previous;
     if (pose.position == before.position && pose.yaw == before.yaw) continue;
+    const bool pileHazard = params.body.pileStuckProbability > 0.0;
     scratchCubes.clear();
     const Vec2 p = pose.position;
     const RoverFrame frame(pose.position, fwd[static_cast<std::size_t>(i)]);
@@ -1030,6 +1215,17 @@ void World::Impl::pushCubes() {
                        const Vec2 rel = frame.toLocal(cubes[c].position);
                        if (std::abs(rel.x()) < hl && std::abs(rel.y()) < hw) scratchCubes.push_back(c);
                      });
+    if (pileHazard) {
+      // A new contact with a pile (enough cubes under the body after fewer) may lift the rover
+      // onto it.
+      const bool onPile = static_cast<int>(scratchCubes.size()) >= params.body.pileMinCubes;
+      if (onPile && !sim[i].onPile && !truth[i].stuck && truth[i].linearVelocity > 0.0 &&
+          sim[i].hazardRng.bernoulli(params.body.pileStuckProbability)) {
+        truth[i].stuck = true;
+        ++truth[i].pileStucks;
+      }
+      sim[i].onPile = onPile;
+    }
     if (scratchCubes.empty()) continue;
     const Vec2 fwd(frame.c, frame.s);
     const Vec2 left(-fwd.y(), fwd.x());

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/sim/WorldProfiles.hpp"
 
 namespace swarmplan {
 
@@ -22,6 +23,13 @@ void RoverBodyParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "gripper_reach", &gripperReach, "m", "gripper point ahead of the centre", 0.0, 10.0);
   t.add(p + "grasp_radius", &graspRadius, "m",
         "radius around the gripper point a cube is grabbed in", 1e-4, 10.0);
+  t.add(p + "turn_time_constant", &turnTimeConstant, "s",
+        "lag of the turn rate behind its command (0: instant)", 0.0, 100.0);
+  t.add(p + "pile_stuck_probability", &pileStuckProbability, "",
+        "probability that a contact with a pile leaves the rover stuck on it until it reverses",
+        0.0, 1.0);
+  t.add(p + "pile_min_cubes", &pileMinCubes, "", "cubes under the body at once that make a pile",
+        2, 1000);
 }
 
 void SonarParams::describe(ParameterTable& t, const std::string& p) {
@@ -32,6 +40,10 @@ void SonarParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "noise_sigma", &noiseSigma, "m", "Gaussian range noise", 0.0, kBig);
   t.add(p + "rate", &rate, "Hz", "readings per second", 1e-3, 1e4);
   t.add(p + "mount_offset", &mountOffset, "m", "sonars ahead of the centre", 0.0, 10.0);
+  t.add(p + "rays", &rays, "", "rays per sonar (0: the cone model)", 0, 64);
+  t.add(p + "ray_spread", &raySpread, "rad", "outermost ray from a sonar's aim (rays > 1)", 0.0,
+        kPi / 2);
+  t.add(p + "side_offset", &sideOffset, "m", "left/right sonars this far to each side", 0.0, 10.0);
 }
 
 double CameraParams::footprintWidth() const {
@@ -48,6 +60,23 @@ void CameraParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "rate", &rate, "Hz", "frames captured per second", 1e-3, 1e4);
   t.add(p + "zone_tag_spacing", &zoneTagSpacing, "m", "spacing of the tags on the zone's edge",
         1e-3, kBig);
+  t.add(p + "zone_tag_rows", &zoneTagRows, "",
+        "rows of nest tags inside the zone's edge (0: one tag per spacing on the edge itself)", 0,
+        1000);
+  t.add(p + "pinhole", &pinhole, "pinhole camera: tags seen only whole and large enough in the image");
+  t.add(p + "mount_x", &mountX, "m", "camera ahead of the rover centre (pinhole)", -10.0, 10.0);
+  t.add(p + "mount_y", &mountY, "m", "camera left of the axis (pinhole)", -10.0, 10.0);
+  t.add(p + "height", &height, "m", "camera above the ground (pinhole)", 1e-3, 10.0);
+  t.add(p + "pitch", &pitch, "rad", "camera pitched down (pinhole)", 0.0, kPi / 2);
+  t.add(p + "image_width", &imageWidth, "px", "image width (pinhole)", 1, 100000);
+  t.add(p + "image_height", &imageHeight, "px", "image height (pinhole)", 1, 100000);
+  t.add(p + "min_tag_pixels", &minTagPixels, "px", "shortest tag edge detected (pinhole)", 0.0,
+        1e5);
+  t.add(p + "cube_tag_size", &cubeTagSize, "m", "side of the tag on a cube's face (pinhole)", 1e-4,
+        10.0);
+  t.add(p + "zone_tag_size", &zoneTagSize, "m", "side of a nest tag (pinhole)", 1e-4, 10.0);
+  t.add(p + "detection_probability", &detectionProbability, "",
+        "probability that a tag in view is detected in a frame", 0.0, 1.0);
 }
 
 void GripperParams::describe(ParameterTable& t, const std::string& p) {
@@ -56,11 +85,14 @@ void GripperParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "open_time", &openTime, "s", "time to release a cube", 0.0, kBig);
   t.add(p + "success_probability", &successProbability, "",
         "probability that a grab on a cube in the grasp area succeeds", 0.0, 1.0);
+  t.add(p + "slip_hazard", &slipHazard, "1/s", "hazard of a held cube slipping out", 0.0, kBig);
 }
 
 void GpsParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "rate", &rate, "Hz", "fixes per second", 1e-3, 1e4);
   t.add(p + "noise_sigma", &noiseSigma, "m", "white noise per fix and axis", 0.0, kBig);
+  t.add(p + "noise_sigma_y", &noiseSigmaY, "m",
+        "white noise of y when >= 0 (negative: noise_sigma for both axes)", -1.0, kBig);
   t.add(p + "drift_sigma", &driftSigma, "m", "stationary std. deviation of the slow drift", 0.0,
         kBig);
   t.add(p + "drift_tau", &driftTau, "s", "correlation time of the drift", 1e-3, kBig);
@@ -71,6 +103,10 @@ void ImuParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "yaw_noise_sigma", &yawNoiseSigma, "rad", "white heading noise per reading", 0.0, kPi);
   t.add(p + "yaw_drift_rate", &yawDriftRate, "rad/s^0.5", "random-walk drift of the heading", 0.0,
         kPi);
+  t.add(p + "yaw_rate_noise_sigma", &yawRateNoiseSigma, "rad/s",
+        "white noise of the yaw rate per reading", 0.0, kPi);
+  t.add(p + "yaw_rate_bias_rate", &yawRateBiasRate, "rad/s^1.5",
+        "random-walk bias of the yaw rate", 0.0, kPi);
 }
 
 void OdometryParams::describe(ParameterTable& t, const std::string& p) {
@@ -116,6 +152,8 @@ void WorldParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "world.push_cubes", &pushCubes, "rover bodies push loose cubes out of the way");
   t.add(p + "world.trace_interval", &traceInterval, "s",
         "time between trace rows per rover (0: every tick)", 0.0, kBig);
+  t.add(p + "world.start_delay", &startDelay, "s", "time before the wheels follow any command", 0.0,
+        kBig);
   t.add(p + "world.obstacles_known", &obstaclesKnown,
         "strategies are told where the rocks are (off: only the walls and the zone)");
   body.describe(t, p + "body.");
@@ -152,8 +190,12 @@ void applyNoiseProfile(WorldParams& params, const std::string& profile) {
     params.odometry.linearNoise = defaults.odometry.linearNoise;
     params.odometry.angularNoise = defaults.odometry.angularNoise;
     params.gripper.successProbability = defaults.gripper.successProbability;
+  } else if (isWorldProfile(profile)) {
+    applyNoiseProfile(params, "swarmathon");
+    applyWorldProfile(params, profile);
   } else {
-    throw UnknownNameError("unknown noise profile '" + profile + "' (known: swarmathon, ideal)");
+    throw UnknownNameError("unknown noise profile '" + profile +
+                           "' (known: swarmathon, ideal, gazebo, physical)");
   }
 }
 

@@ -91,9 +91,9 @@ TEST(WorldParams, EveryNumericFieldIsBoundAndItsDefaultIsInRange) {
   WorldParams w;
   ParameterTable t;
   w.describe(t, "");
-  // 4 world + 8 body + 7 sonar + 6 camera + 4 gripper + 4 gps + 3 imu + 2 odometry + 9 cubes
-  // + 2 bus + 1 map + 1 coverage: a new field must be bound too.
-  EXPECT_EQ(t.entries().size(), 51u);
+  // 5 world + 11 body + 10 sonar + 18 camera + 5 gripper + 5 gps + 5 imu + 2 odometry
+  // + 9 cubes + 2 bus + 1 map + 1 coverage: a new field must be bound too.
+  EXPECT_EQ(t.entries().size(), 74u);
   for (const auto& e : t.entries()) {
     if (!isNumeric(e)) continue;
     EXPECT_LT(e.min, e.max) << e.name;

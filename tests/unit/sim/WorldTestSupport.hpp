@@ -36,6 +36,16 @@ inline WorldParams idealParams() {
   return p;
 }
 
+/// The `gazebo` world profile with every noise off and no start delay: its geometry alone.
+inline WorldParams quietGazeboParams() {
+  WorldParams p;
+  applyNoiseProfile(p, "gazebo");
+  p.sonar.noiseSigma = p.gps.noiseSigma = p.imu.yawNoiseSigma = 0.0;
+  p.gps.noiseSigmaY = p.imu.yawRateNoiseSigma = p.imu.yawRateBiasRate = 0.0;
+  p.startDelay = 0.0;
+  return p;
+}
+
 /// A controller whose step is a lambda.
 class ScriptedController final : public Controller {
  public:

@@ -17,6 +17,7 @@ enum class RngCategory : std::uint64_t {
   Strategy = 4,   ///< per-rover search decisions
   Planner = 5,    ///< path planner samplers
   Bus = 6,        ///< message loss
+  Hazards = 7,    ///< per-rover world hazards (riding up onto a pile)
 };
 
 class Rng {

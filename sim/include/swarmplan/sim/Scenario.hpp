@@ -15,6 +15,7 @@
 #include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/sim/World.hpp"
 #include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/swarm/BaseCodeParams.hpp"
 #include "swarmplan/swarm/BehaviourParams.hpp"
 
 namespace swarmplan {
@@ -32,6 +33,10 @@ struct Scenario {
   std::string noise = "swarmathon";
   WorldParams world;
   BehaviourParams behaviour;
+  /// The rovers' controller (parameter `behaviour`): "swarmplan" (BehaviourController, the
+  /// default) or "base-code" (BaseCodeController with `basecode`).
+  std::string controller = "swarmplan";
+  BaseCodeParams basecode;
   /// "name=value" assignments for the strategy's parameters ("strategy.step_length=0.6"),
   /// applied by whoever builds the strategies.
   std::vector<std::pair<std::string, std::string>> strategyParams;

@@ -17,12 +17,24 @@
 
 namespace swarmplan {
 
+/// Where a rover's time went: seconds in one controller state and the number of times it was
+/// entered (so seconds / episodes is the mean length of a visit: a pickup, a drop-off).
+struct StateTime {
+  std::string state;
+  double seconds = 0.0;
+  int episodes = 0;
+};
+
 struct RoverStats {
   int id = 0;
   double distance = 0.0;
   int pickups = 0;
   int failedGrabs = 0;
   int dropoffs = 0;
+  int slips = 0;              ///< held cubes that slipped out
+  int pileStucks = 0;         ///< times it rode up onto a pile
+  double stuckSeconds = 0.0;  ///< s stuck on piles
+  std::vector<StateTime> stateTime;  ///< in order of first entry
   std::string finalState;
 };
 

@@ -41,6 +41,10 @@ struct RoverTruth {
   int failedGrabs = 0;
   int dropoffs = 0;       ///< cubes released inside the zone
   bool stopped = false;   ///< failed (RoverFailure): no longer stepped, sends nothing
+  int slips = 0;          ///< held cubes that slipped out (gripper.slip_hazard)
+  int pileStucks = 0;     ///< times the rover rode up onto a pile (body.pile_stuck_probability)
+  bool stuck = false;     ///< on a pile now: no forward motion or turn until it reverses
+  double stuckSeconds = 0.0;  ///< s spent stuck on piles
 };
 
 /// A rover that stops for good at time `at` (s): from the first tick at or after it, its

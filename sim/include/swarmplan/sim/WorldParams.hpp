@@ -19,6 +19,12 @@ struct RoverBodyParams {
   double maxTurnRate = 3.3;    ///< rad/s
   double gripperReach = 0.2;   ///< m ahead of the centre: where a held cube sits
   double graspRadius = 0.08;   ///< m around the gripper point in which a cube can be grabbed
+  /// s, first-order lag of the turn rate behind its command (0: instant)
+  double turnTimeConstant = 0.0;
+  /// Probability that a contact with a pile (pileMinCubes or more cubes under the body at once,
+  /// after fewer) lifts the rover onto it: stuck (no forward motion, no turn) until it reverses.
+  double pileStuckProbability = 0.0;
+  int pileMinCubes = 2;  ///< cubes under the body that make a pile
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
@@ -31,6 +37,11 @@ struct SonarParams {
   double noiseSigma = 0.005;              ///< m
   double rate = 5.0;                      ///< Hz
   double mountOffset = 0.13;              ///< m ahead of the centre
+  /// Rays per sonar: 0 = the cone model; n > 0 = n rays spread evenly over +-raySpread around
+  /// each sonar's aim, the range being the nearest hit of any ray (Gazebo's ray sensor).
+  int rays = 0;
+  double raySpread = 0.478;  ///< rad, outermost ray from the aim (rays > 1)
+  double sideOffset = 0.0;   ///< m, left/right sonars this far to each side of the axis
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
@@ -42,6 +53,24 @@ struct CameraParams {
   double latency = 0.6;                       ///< s from capture to delivery
   double rate = 10.0;                         ///< Hz, frames captured
   double zoneTagSpacing = 0.25;               ///< m between the zone's edge tags
+  /// 0: one tag every zoneTagSpacing on the zone's edge, from each corner; n > 0: n rows of
+  /// tags on a zoneTagSpacing grid just inside the edge (the competition's nest mat)
+  int zoneTagRows = 0;
+  /// The pinhole model (pinhole = true): a tag is seen only when all four corners project
+  /// into the image and every edge is at least minTagPixels long; near/far_range are unused
+  /// and the footprint follows from the geometry (sim/src/PinholeCamera.hpp).
+  bool pinhole = false;
+  double mountX = 0.145;              ///< m, camera ahead of the rover centre
+  double mountY = -0.016;             ///< m, camera left of the axis
+  double height = 0.176;              ///< m, camera above the ground
+  double pitch = 36.0 * kPi / 180.0;  ///< rad, pitched down
+  int imageWidth = 320;               ///< px
+  int imageHeight = 240;              ///< px
+  double minTagPixels = 6.0;          ///< px, shortest tag edge the detector finds
+  double cubeTagSize = 0.038;         ///< m, side of the tag on a cube's face
+  double zoneTagSize = 0.038;         ///< m, side of a nest tag (flat on the ground)
+  /// Probability that a tag in view is detected in a frame (both camera models)
+  double detectionProbability = 1.0;
   /// Width of the ground footprint at mid-range: the default lawnmower swath.
   [[nodiscard]] double footprintWidth() const;
 
@@ -53,13 +82,16 @@ struct GripperParams {
   double liftTime = 0.5;            ///< s after closing for the wrist to lift (2 s in all)
   double openTime = 0.3;            ///< s to release
   double successProbability = 0.85; ///< of a grab on a cube inside the grasp area
+  /// 1/s, hazard of a held cube slipping out (dropped at the gripper point; state Empty)
+  double slipHazard = 0.0;
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
 
 struct GpsParams {
   double rate = 5.0;         ///< Hz
-  double noiseSigma = 0.45;  ///< m, white noise per fix and axis
+  double noiseSigma = 0.45;  ///< m, white noise per fix and axis (x, and y unless noiseSigmaY)
+  double noiseSigmaY = -1.0; ///< m, white noise of y when >= 0 (else noiseSigma)
   double driftSigma = 0.3;   ///< m, stationary std. deviation of the slow drift per axis
   double driftTau = 60.0;    ///< s, correlation time of the drift
 
@@ -70,6 +102,8 @@ struct ImuParams {
   double rate = 10.0;          ///< Hz
   double yawNoiseSigma = 0.01; ///< rad, white noise per reading
   double yawDriftRate = 0.0002;///< rad/s^(1/2), random-walk drift of the heading
+  double yawRateNoiseSigma = 0.0;  ///< rad/s, white noise of the yaw rate per reading
+  double yawRateBiasRate = 0.0;    ///< rad/s^(3/2), random-walk bias of the yaw rate
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
@@ -120,6 +154,7 @@ struct WorldParams {
   double tick = 0.1;  ///< s, control and integration period (10 Hz)
   bool pushCubes = true;  ///< rover bodies push loose cubes out of the way
   double traceInterval = 1.0;  ///< s between trace rows per rover (0: every tick)
+  double startDelay = 0.0;     ///< s before the wheels follow any command
   /// Whether strategies are told the field's holes (rocks); off, as in the competition, they
   /// know only the walls and the zone and meet rocks through their sonars.
   bool obstaclesKnown = false;
@@ -139,7 +174,8 @@ struct WorldParams {
 };
 
 /// "swarmathon" (the defaults) or "ideal" (every noise and drift set to zero, grabs always
-/// succeed). Throws UnknownNameError for other names.
+/// succeed), or a world profile of WorldProfiles.hpp ("gazebo", "physical": the swarmathon
+/// noise fields first, then the profile's values). Throws UnknownNameError for other names.
 void applyNoiseProfile(WorldParams& params, const std::string& profile);
 
 }  // namespace swarmplan

@@ -1,0 +1,110 @@
+#include "swarmplan/sim/WorldProfiles.hpp"
+
+#include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/sim/WorldParams.hpp"
+
+namespace swarmplan {
+
+namespace {
+
+// SBC = BCLab-UNM/SwarmBaseCode-ROS master 013bc3d; spec = ../shared/spec/COMPETITION_SIM.md.
+// F values are the fit of scripts/calibrate (docs/FIDELITY.md): change them only by running it.
+const std::vector<ProfileValue>& gazeboValues() {
+  static const std::vector<ProfileValue> values = {
+      {"world.start_delay", "15", "D", "SBC ROSAdapter: 30 s of wall clock at a real-time factor of about 0.5"},
+      {"camera.pinhole", "true", "C", "SBC swarmie model.sdf: a camera, not a footprint"},
+      {"camera.mount_x", "0.145", "C", "SBC model.sdf camera pose (0.145, -0.016, 0.088) on the base"},
+      {"camera.mount_y", "-0.016", "C", "SBC model.sdf camera pose"},
+      {"camera.height", "0.176", "D", "spec: 0.088 m on a base whose centre is 0.088 m up"},
+      {"camera.pitch", "0.628319", "C", "SBC model.sdf: 36 deg down"},
+      {"camera.horizontal_fov", "1.012291", "C", "SBC model.sdf: 58 deg"},
+      {"camera.image_width", "320", "C", "SBC model.sdf"},
+      {"camera.image_height", "240", "C", "SBC model.sdf"},
+      {"camera.rate", "6", "C", "SBC model.sdf: 6 Hz"},
+      {"camera.latency", "0.6", "C", "SBC PickUpController: a tag unseen for 0.61 s is lost; frames about 0.6 s late"},
+      {"camera.min_tag_pixels", "6", "C", "spec: the AprilTag detector needs >= 6 px edges"},
+      {"camera.cube_tag_size", "0.038", "C", "SBC cube model: 0.038 m tag on each face"},
+      {"camera.zone_tag_size", "0.04", "D", "SBC collection_disk texture: a tag in each 0.0484 m cell"},
+      {"camera.zone_tag_spacing", "0.0484", "D", "SBC collection_disk: 21 cells across 1.016 m"},
+      {"camera.zone_tag_rows", "3", "C", "SBC collection_disk texture: three rows along each edge"},
+      {"camera.detection_probability", "1", "F", "not published: fitted (scripts/calibrate)"},
+      {"sonar.rays", "3", "C", "SBC model.sdf: three ray sensors of three rays each"},
+      {"sonar.ray_spread", "0.478", "C", "SBC model.sdf: rays over +-0.478 rad"},
+      {"sonar.side_angle", "0.436", "C", "SBC model.sdf: side sonars at yaw +-0.436 rad"},
+      {"sonar.side_offset", "0.07", "C", "SBC model.sdf: side sonars at y +-0.07 m"},
+      {"sonar.mount_offset", "0.15", "C", "SBC model.sdf: sonars at x 0.15 m"},
+      {"sonar.min_range", "0.01", "C", "SBC model.sdf"},
+      {"sonar.max_range", "3", "C", "SBC model.sdf"},
+      {"sonar.noise_sigma", "0.005", "C", "SBC model.sdf"},
+      {"sonar.rate", "5", "C", "SBC model.sdf"},
+      {"gps.rate", "5", "C", "SBC model.sdf"},
+      {"gps.noise_sigma", "0.4", "C", "SBC model.sdf: GPS noise x 0.4 m"},
+      {"gps.noise_sigma_y", "0.5", "C", "SBC model.sdf: GPS noise y 0.5 m"},
+      {"gps.drift_sigma", "0", "D", "SBC model.sdf: drift frequency 0, so no drift"},
+      {"imu.yaw_noise_sigma", "0.01", "C", "SBC model.sdf: IMU heading noise 0.01 rad"},
+      {"imu.yaw_drift_rate", "0", "D", "Gazebo's IMU orientation is the truth plus white noise"},
+      {"imu.yaw_rate_noise_sigma", "0.015", "C", "SBC model.sdf: yaw-rate noise 0.015 rad/s"},
+      {"imu.yaw_rate_bias_rate", "0.000707", "D", "spec: bias walk about 0.03 rad/s after 30 min (0.03 / sqrt(1800))"},
+      {"odometry.linear_noise", "0", "C", "SBC odometry plugin: ground-truth velocities (\"TODO create some non-perfect odometry\")"},
+      {"odometry.angular_noise", "0", "C", "SBC odometry plugin: ground-truth velocities"},
+      {"gripper.close_time", "0.5", "D", "SBC PickUpController: fingers close at 1.5 s, wrist up at 2.0 s"},
+      {"gripper.lift_time", "0.5", "D", "SBC PickUpController: the wrist lifts 0.5 s after closing"},
+      {"gripper.success_probability", "1", "C", "SBC gripper plugin: attached when both finger contacts touch (geometry decides)"},
+      {"gripper.slip_hazard", "0", "F", "not published (SBC issue #57: the cube is dropped at some point): fitted"},
+      {"body.pile_stuck_probability", "0", "F", "not published (SBC model: rovers get stuck on piles): fitted"},
+  };
+  return values;
+}
+
+const std::vector<ProfileValue>& physicalValues() {
+  static const std::vector<ProfileValue> values = {
+      {"world.start_delay", "30", "C", "SBC ROSAdapter: 30 s start delay, real time on the rovers"},
+      {"camera.horizontal_fov", "0.802851", "D", "SBC camera calibration fx 376.7 px at 320 px: 46 deg"},
+      {"body.max_speed", "0.3", "U", "SBC arduino: motors capped at 120 of 255 PWM; speed at the cap not published"},
+      {"odometry.linear_noise", "0.05", "U", "wheel odometry slips on the real rovers; size not published"},
+      {"odometry.angular_noise", "0.05", "U", "wheel odometry slips; size not published"},
+      {"imu.yaw_noise_sigma", "0.05", "U", "magnetometer heading; noise not published"},
+      {"imu.yaw_drift_rate", "0.002", "U", "magnetometer calibration error per arena; modelled as a slow walk"},
+      {"gps.noise_sigma", "0.5", "U", "u-blox GPS; figure not published"},
+      {"gps.noise_sigma_y", "-1", "U", "u-blox GPS: both axes alike"},
+      {"gps.drift_sigma", "1.0", "U", "a slowly varying GPS bias; size not published"},
+      {"gps.drift_tau", "120", "U", "a slowly varying GPS bias; time not published"},
+  };
+  return values;
+}
+
+}  // namespace
+
+const std::vector<std::string>& worldProfileNames() {
+  static const std::vector<std::string> names = {"gazebo", "physical"};
+  return names;
+}
+
+bool isWorldProfile(const std::string& name) { return name == "gazebo" || name == "physical"; }
+
+std::vector<ProfileValue> worldProfileValues(const std::string& name) {
+  if (name == "gazebo") return gazeboValues();
+  if (name == "physical") {
+    std::vector<ProfileValue> all = gazeboValues();
+    for (const ProfileValue& v : physicalValues()) {
+      bool replaced = false;
+      for (ProfileValue& g : all)
+        if (g.name == v.name) {
+          g = v;
+          replaced = true;
+        }
+      if (!replaced) all.push_back(v);
+    }
+    return all;
+  }
+  throw UnknownNameError("unknown world profile '" + name + "' (known: gazebo, physical)");
+}
+
+void applyWorldProfile(WorldParams& params, const std::string& name) {
+  ParameterTable table;
+  params.describe(table);
+  for (const ProfileValue& v : worldProfileValues(name)) table.set(v.name, v.value);
+}
+
+}  // namespace swarmplan
