@@ -213,6 +213,8 @@ struct World::Impl {
   std::array<std::array<double, 2>, 9> sonarArc{};  ///< samples along the outer arc
   double sonarArcPad = 0.0;     ///< sagitta between arc samples
   double sonarAims[3][2] = {};  ///< per cone: aim (cos, sin)
+  /// The ray model (sonar.rays > 0): per sonar, each ray's direction relative to the heading.
+  std::array<std::vector<Vec2>, 3> sonarRays;
   double cameraTanHalfFov = 0.0;
   // The pinhole model (camera.pinhole): the camera, and what it covers in the rover frame on
   // the plane of the cubes' tops (the coverage footprint) and the box of candidate tags.
@@ -298,6 +300,16 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     cameraTanHalfFov = std::tan(0.5 * params.camera.horizontalFov);
     cameraZoneReach = params.camera.farRange * std::sqrt(1.0 + cameraTanHalfFov * cameraTanHalfFov) +
                       0.75 * field.zone().side;
+    if (sp.rays > 0) {
+      for (int k = 0; k < 3; ++k)
+        for (int ray = 0; ray < sp.rays; ++ray) {
+          const double offset =
+              sp.rays == 1 ? 0.0
+                           : sp.raySpread * (2.0 * ray / static_cast<double>(sp.rays - 1) - 1.0);
+          sonarRays[static_cast<std::size_t>(k)].push_back(
+              Vec2(std::cos(aims[k] + offset), std::sin(aims[k] + offset)));
+        }
+    }
     if (params.camera.pinhole) {
       pinhole.emplace(params.camera);
       pinholeFootprint = pinhole->footprint(0.5 * params.cubes.size);
@@ -799,6 +811,7 @@ void World::Impl::capturePinholeFrame(int i, CameraFrame& f) {
   const CollectionZone& zone = field.zone();
   if ((pose.position - zone.centre).squaredNorm() <= cameraZoneReach * cameraZoneReach) {
     for (const Vec2& tag : zoneTags) {
+      if (tag.x() < lo.x() || tag.x() > hi.x() || tag.y() < lo.y() || tag.y() > hi.y()) continue;
       const Vec2 rel = frame.toLocal(tag);
       if (!candidate(rel)) continue;
       if (pinhole->seesFlatTag(rel, 0.0, cp.zoneTagSize) && detected(i))
@@ -813,13 +826,13 @@ void World::Impl::senseSonarRays(int i, double t) {
   const Vec2 fwd = this->fwd[static_cast<std::size_t>(i)];
   const Vec2 left(-fwd.y(), fwd.x());
   const double r = params.body.contactRadius;
-  const double aims[3] = {sp.sideAngle, 0.0, -sp.sideAngle};
   const double sides[3] = {sp.sideOffset, 0.0, -sp.sideOffset};
   const Vec2 base = pose.position + sp.mountOffset * fwd;
-  // Everything within range of the sonars lies in this box.
-  const double reach = sp.maxRange + r + sp.sideOffset;
+  // Every wall or rock within range of the sonars lies in this box.
+  const double reach = sp.maxRange + sp.sideOffset;
   const Vec2 lo = base - Vec2(reach, reach), hi = base + Vec2(reach, reach);
-  // Every ray of the three sonars, then one pass over the edges and rovers in range.
+  // Every ray of the three sonars (fixed offsets from the heading, rotated), then the edges and
+  // the rovers in range.
   constexpr int kMaxRays = 64;
   Vec2 origins[3];
   Vec2 dirs[3][kMaxRays];
@@ -828,11 +841,8 @@ void World::Impl::senseSonarRays(int i, double t) {
   for (int k = 0; k < 3; ++k) {
     origins[k] = base + sides[k] * left;
     for (int ray = 0; ray < rays; ++ray) {
-      const double offset =
-          rays == 1 ? 0.0 : sp.raySpread * (2.0 * ray / static_cast<double>(rays - 1) - 1.0);
-      const double a = aims[k] + offset;
-      const double c = std::cos(a), s = std::sin(a);
-      dirs[k][ray] = Vec2(fwd.x() * c - fwd.y() * s, fwd.x() * s + fwd.y() * c);
+      const Vec2& o = sonarRays[static_cast<std::size_t>(k)][static_cast<std::size_t>(ray)];
+      dirs[k][ray] = Vec2(fwd.x() * o.x() - fwd.y() * o.y(), fwd.x() * o.y() + fwd.y() * o.x());
     }
   }
   if (!edges.noneWithin(base))
@@ -841,13 +851,33 @@ void World::Impl::senseSonarRays(int i, double t) {
         for (int ray = 0; ray < rays; ++ray)
           best[k] = std::min(best[k], detail::raySegmentDistance(origins[k], dirs[k][ray], e.a, e.b));
     });
-  const double reach2 = reach * reach;
-  roverBins.forEachWithPosition(lo, hi, [&](int j, const Vec2& other) {
-    if (j == i || (other - base).squaredNorm() > reach2) return;
-    for (int k = 0; k < 3; ++k)
-      for (int ray = 0; ray < rays; ++ray)
-        best[k] = std::min(best[k], detail::rayDiscDistance(origins[k], dirs[k][ray], other, r));
-  });
+  // Every ray lies in the wedge between the outermost two (under 180 degrees): a rover farther
+  // than a body (and the sonars' side offset) outside it meets no ray.
+  const Vec2 wedgeLeft = dirs[0][rays - 1], wedgeRight = dirs[2][0];
+  const bool wedge = sp.sideAngle >= 0.0 && sp.sideAngle + (rays > 1 ? sp.raySpread : 0.0) < 0.5 * kPi;
+  const double wedgePad = r + sp.sideOffset + 1e-6;
+  auto seeRovers = [&](const Vec2& boxLo, const Vec2& boxHi) {
+    // A rover whose nearest point is beyond every sonar's nearest hit (or the range) cannot
+    // change a reading.
+    const double bound =
+        std::min(std::max({best[0], best[1], best[2]}), sp.maxRange) + r + sp.sideOffset;
+    const double bound2 = bound * bound;
+    roverBins.forEachWithPosition(boxLo, boxHi, [&](int j, const Vec2& other) {
+      if (j == i) return;
+      const Vec2 q = other - base;
+      if (q.squaredNorm() > bound2) return;
+      if (wedge && (cross(wedgeRight, q) < -wedgePad || cross(q, wedgeLeft) < -wedgePad)) return;
+      for (int k = 0; k < 3; ++k)
+        for (int ray = 0; ray < rays; ++ray)
+          best[k] = std::min(best[k], detail::rayDiscDistance(origins[k], dirs[k][ray], other, r));
+    });
+  };
+  // The near neighbours first, so that their hits bound the scan of the whole box (a rover
+  // seen twice changes nothing: readings are minima).
+  const double nearBox = 1.0 + r + sp.sideOffset;
+  seeRovers(base - Vec2(nearBox, nearBox), base + Vec2(nearBox, nearBox));
+  const double far = std::min(std::max({best[0], best[1], best[2]}), sp.maxRange) + r + sp.sideOffset;
+  if (far > nearBox) seeRovers(base - Vec2(far, far), base + Vec2(far, far));
   SonarReadings& out = io[i].sonarReadings();
   for (int k = 0; k < 3; ++k) {
     if (best[k] > sp.maxRange) {

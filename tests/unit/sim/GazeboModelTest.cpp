@@ -13,6 +13,7 @@
 #include "WorldTestSupport.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/maps/Random.hpp"
 #include "swarmplan/sim/PinholeCamera.hpp"
 #include "swarmplan/sim/World.hpp"
 #include "swarmplan/sim/WorldParams.hpp"
@@ -226,6 +227,49 @@ TEST(RaySonar, NeverSeesACubeButSeesWallsAndRovers) {
   pair.setControllers(std::move(pc));
   pair.tick();
   EXPECT_NEAR(pl.sonar.back().range[1], 1.0 - p.sonar.mountOffset - p.body.contactRadius, 1e-9);
+}
+
+TEST(RaySonar, InACrowdEachSonarReadsTheNearestBodyOnAnyOfItsRays) {
+  const WorldParams p = quietGazebo();
+  Rng rng(7, RngCategory::Layout, 1);
+  std::vector<Pose2> starts{{Vec2(0.0, 0.0), 0.3}};
+  while (starts.size() < 60) {
+    const Vec2 q(rng.uniform(-4.0, 4.0), rng.uniform(-4.0, 4.0));
+    bool clear = true;
+    for (const Pose2& s : starts) clear = clear && (s.position - q).norm() > 2.0 * p.body.contactRadius + 0.05;
+    if (clear) starts.push_back({q, rng.uniform(-kPi, kPi)});
+  }
+  World world(squareField(30.0), p, starts, {}, 1);
+  FrameLog log;
+  std::vector<std::unique_ptr<Controller>> cs;
+  cs.push_back(logging(log));
+  for (std::size_t i = 1; i < starts.size(); ++i)
+    cs.push_back(std::make_unique<ScriptedController>([](SimTime, RoverIO&) {}));
+  world.setControllers(std::move(cs));
+  world.tick();
+  // The reference: every ray against every other rover's disc, solved as a quadratic here.
+  const Pose2& me = starts[0];
+  const Vec2 fwd(std::cos(me.yaw), std::sin(me.yaw)), left(-fwd.y(), fwd.x());
+  const double aims[3] = {p.sonar.sideAngle, 0.0, -p.sonar.sideAngle};
+  const double sides[3] = {p.sonar.sideOffset, 0.0, -p.sonar.sideOffset};
+  const double r = p.body.contactRadius;
+  int hits = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Vec2 o = me.position + p.sonar.mountOffset * fwd + sides[k] * left;
+    double best = p.sonar.maxRange;
+    for (int ray = 0; ray < p.sonar.rays; ++ray) {
+      const double a = me.yaw + aims[k] + p.sonar.raySpread * (2.0 * ray / (p.sonar.rays - 1) - 1.0);
+      const Vec2 d(std::cos(a), std::sin(a));
+      for (std::size_t j = 1; j < starts.size(); ++j) {
+        const Vec2 q = starts[j].position - o;
+        const double b = q.dot(d), c = q.squaredNorm() - r * r, disc = b * b - c;
+        if (b > 0.0 && disc >= 0.0) best = std::min(best, b - std::sqrt(disc));
+      }
+    }
+    hits += best < p.sonar.maxRange ? 1 : 0;
+    EXPECT_NEAR(log.sonar.back().range[static_cast<std::size_t>(k)], best, 1e-9) << k;
+  }
+  EXPECT_GE(hits, 2);  // the crowd is in view
 }
 
 // ---------------------------------------------------------------------------------- GPS
