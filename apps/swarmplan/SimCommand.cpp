@@ -224,6 +224,7 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
                      {"slips", s.slips},
                      {"pile_stucks", s.pileStucks},
                      {"stuck_seconds", s.stuckSeconds},
+                     {"relocations", s.relocations},
                      {"time_use", time},
                      {"final_state", s.finalState}});
   }

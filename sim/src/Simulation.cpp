@@ -282,6 +282,7 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
     s.slips = rovers[i].slips;
     s.pileStucks = rovers[i].pileStucks;
     s.stuckSeconds = rovers[i].stuckSeconds;
+    s.relocations = rovers[i].relocations;
     s.stateTime = stateTimer.take(i);
     s.finalState = rovers[i].stopped ? std::string("stopped")
                                      : std::string(world.controller(RoverId{s.id}).stateName());

@@ -155,6 +155,8 @@ struct RoverSim {
   Rng hazardRng;
   double yawRateBias = 0.0;  ///< imu.yaw_rate_bias_rate's walk
   bool onPile = false;       ///< a pile was under the body at the last push
+  double gpsOutageUntil = -1.0;  ///< s, no fixes before this
+  double stuckSince = 0.0;       ///< s stuck on the current pile
   Schedule sonar, camera, gps, imu;
   detail::GpsDrift gpsDrift;
   detail::ImuBias imuBias;
@@ -380,6 +382,8 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     prevFwd.push_back(fwd.back());
     r.pending.resize(ring);
     r.gpsDrift.start(r.sensorRng, params.gps.driftSigma);
+    if (params.imu.yawOffsetSigma > 0.0)  // the calibration error: a constant part of the bias
+      r.imuBias.value = r.hazardRng.normal(0.0, params.imu.yawOffsetSigma);
     io.emplace_back(RoverId{i}, n, &bus);
   }
   touchedWall.assign(static_cast<std::size_t>(n), 0);
@@ -500,8 +504,15 @@ void World::Impl::sense(double t) {
         imu.yawRate += r.sensorRng.normal(0.0, params.imu.yawRateNoiseSigma);
       imu.stamp = SimTime{t};
     }
-    if (r.gps.due(t)) {
+    // An outage (gps.outage_rate) starts at a due fix and lasts outage_duration: no fixes.
+    const bool gpsDue = r.gps.due(t);
+    if (gpsDue && params.gps.outageRate > 0.0 && t >= r.gpsOutageUntil &&
+        r.hazardRng.bernoulli(1.0 - std::exp(-params.gps.outageRate * r.gps.period)))
+      r.gpsOutageUntil = t + params.gps.outageDuration;
+    if (gpsDue) {
       if (t > 0.0) r.gpsDrift.advance(r.sensorRng, gpsStep);
+    }
+    if (gpsDue && t >= r.gpsOutageUntil) {
       const double s = params.gps.noiseSigma;
       const double sy = params.gps.noiseSigmaY >= 0.0 ? params.gps.noiseSigmaY : s;
       Vec2 noise(0.0, 0.0);
@@ -1020,6 +1031,15 @@ void World::Impl::integrate(double dt) {
       } else {
         rt.stuckSeconds += dt;
         v = w = 0.0;
+        if (params.body.relocateAfter > 0.0 &&
+            (sim[i].stuckSince += dt) >= params.body.relocateAfter - kTimeEps) {
+          // The rules' intervention: moved back off the pile (where the rover came from), freed.
+          const Vec2 back = rt.pose.position - params.body.relocateDistance * h0;
+          if (field.contains(back) && clearOfStatic(back, params.body.contactRadius))
+            rt.pose.position = back;
+          rt.stuck = false;
+          ++rt.relocations;
+        }
       }
     }
     // Skid steer: each side's wheel speed is limited too, which caps combined motion.
@@ -1252,6 +1272,7 @@ void World::Impl::pushCubes() {
       if (onPile && !sim[i].onPile && !truth[i].stuck && truth[i].linearVelocity > 0.0 &&
           sim[i].hazardRng.bernoulli(params.body.pileStuckProbability)) {
         truth[i].stuck = true;
+        sim[i].stuckSince = 0.0;
         ++truth[i].pileStucks;
       }
       sim[i].onPile = onPile;

@@ -30,6 +30,10 @@ void RoverBodyParams::describe(ParameterTable& t, const std::string& p) {
         0.0, 1.0);
   t.add(p + "pile_min_cubes", &pileMinCubes, "", "cubes under the body at once that make a pile",
         2, 1000);
+  t.add(p + "relocate_after", &relocateAfter, "s",
+        "stuck on a pile this long, the rover is moved back and freed (0: never)", 0.0, kBig);
+  t.add(p + "relocate_distance", &relocateDistance, "m", "how far a stuck rover is moved back",
+        0.0, 100.0);
 }
 
 void SonarParams::describe(ParameterTable& t, const std::string& p) {
@@ -93,6 +97,8 @@ void GpsParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "noise_sigma", &noiseSigma, "m", "white noise per fix and axis", 0.0, kBig);
   t.add(p + "noise_sigma_y", &noiseSigmaY, "m",
         "white noise of y when >= 0 (negative: noise_sigma for both axes)", -1.0, kBig);
+  t.add(p + "outage_rate", &outageRate, "1/s", "hazard of a GPS outage starting", 0.0, 100.0);
+  t.add(p + "outage_duration", &outageDuration, "s", "length of a GPS outage", 0.0, kBig);
   t.add(p + "drift_sigma", &driftSigma, "m", "stationary std. deviation of the slow drift", 0.0,
         kBig);
   t.add(p + "drift_tau", &driftTau, "s", "correlation time of the drift", 1e-3, kBig);
@@ -107,6 +113,8 @@ void ImuParams::describe(ParameterTable& t, const std::string& p) {
         "white noise of the yaw rate per reading", 0.0, kPi);
   t.add(p + "yaw_rate_bias_rate", &yawRateBiasRate, "rad/s^1.5",
         "random-walk bias of the yaw rate", 0.0, kPi);
+  t.add(p + "yaw_offset_sigma", &yawOffsetSigma, "rad",
+        "std. deviation of a constant heading offset per rover (calibration error)", 0.0, kPi);
 }
 
 void OdometryParams::describe(ParameterTable& t, const std::string& p) {

@@ -70,6 +70,12 @@ const std::vector<ProfileValue>& physicalValues() {
       {"gps.noise_sigma_y", "-1", "U", "u-blox GPS: both axes alike"},
       {"gps.drift_sigma", "1.0", "U", "a slowly varying GPS bias; size not published"},
       {"gps.drift_tau", "120", "U", "a slowly varying GPS bias; time not published"},
+      {"gps.outage_rate", "0.002", "U", "the rules cite the GPS node crashing; rate not published (one per ~8 min)"},
+      {"gps.outage_duration", "30", "U", "outages of tens of seconds (the issue); length not published"},
+      {"imu.yaw_offset_sigma", "0.1", "U", "magnetometer calibrated per arena; its error not published"},
+      {"gripper.success_probability", "0.7", "U", "gripper faults on the real rovers; rate not published"},
+      {"body.relocate_after", "30", "C", "rules 2018-2019: a rover stuck on cubes over 30 s is moved"},
+      {"body.relocate_distance", "1", "C", "rules: moved about 1 m"},
   };
   return values;
 }

@@ -391,6 +391,64 @@ TEST(GazeboHazards, ARoverOnAPileStaysStuckUntilItReverses) {
   EXPECT_GT(world.rovers()[0].stuckSeconds, 5.0);
 }
 
+TEST(PhysicalModels, AStuckRoverIsMovedBackAfterTheRulesDelay) {
+  WorldParams p = testing::idealParams();
+  p.body.pileStuckProbability = 1.0;
+  p.body.relocateAfter = 30.0;
+  std::vector<Vec2> pile;
+  for (double x = 0.6; x < 0.9; x += 0.06)
+    for (double y = -0.1; y <= 0.1; y += 0.06) pile.push_back(Vec2(x, y + 3.0));
+  World world(squareField(12.0), p, {{Vec2(0.0, 3.0), 0.0}}, pile, 1);
+  std::vector<std::unique_ptr<Controller>> cs;
+  cs.push_back(std::make_unique<ScriptedController>(
+      [](SimTime now, RoverIO& io) { io.drive({now.seconds < 20.0 ? 0.3 : 0.0, 0.0}); }));
+  world.setControllers(std::move(cs));
+  world.runUntil(SimTime{5.0});
+  ASSERT_TRUE(world.rovers()[0].stuck);
+  const Vec2 stuckAt = world.rovers()[0].pose.position;
+  world.runUntil(SimTime{5.0 + 25.0});
+  EXPECT_TRUE(world.rovers()[0].stuck);  // not yet 30 s
+  EXPECT_EQ(world.rovers()[0].relocations, 0);
+  world.runUntil(SimTime{5.0 + 32.0});
+  EXPECT_GE(world.rovers()[0].relocations, 1);
+  EXPECT_FALSE(world.rovers()[0].stuck);
+  // Moved 1 m back from where it stuck.
+  EXPECT_NEAR(world.rovers()[0].pose.position.x(), stuckAt.x() - p.body.relocateDistance, 1e-9);
+}
+
+TEST(PhysicalModels, GpsOutagesStopTheFixesForTheirDuration) {
+  WorldParams p = testing::idealParams();
+  p.gps.outageRate = 0.01;
+  p.gps.outageDuration = 30.0;
+  World world(squareField(12.0), p, {{Vec2(1.0, 1.0), 0.0}}, {}, 4);
+  std::vector<double> stamps;
+  std::vector<std::unique_ptr<Controller>> cs;
+  cs.push_back(std::make_unique<ScriptedController>([&stamps](SimTime, RoverIO& io) {
+    const auto fix = io.gps();
+    if (fix && (stamps.empty() || fix->stamp.seconds != stamps.back())) stamps.push_back(fix->stamp.seconds);
+  }));
+  world.setControllers(std::move(cs));
+  const double total = 20000.0;
+  world.runUntil(SimTime{total});
+  int outages = 0;
+  double silent = 0.0;
+  for (std::size_t k = 1; k < stamps.size(); ++k) {
+    const double gap = stamps[k] - stamps[k - 1];
+    if (gap > 1.0) {  // (a tick's rounding can stretch a gap between fixes to 0.3 s)
+      // One outage, or several back to back: a whole number of outage lengths.
+      const double n = std::round((gap - 1.0 / p.gps.rate) / p.gps.outageDuration);
+      EXPECT_GE(n, 1.0);
+      EXPECT_NEAR(gap - 1.0 / p.gps.rate, n * p.gps.outageDuration, 2.0 / p.gps.rate + 1e-6);
+      outages += static_cast<int>(n);
+      silent += gap - 1.0 / p.gps.rate;
+    }
+  }
+  // Outages start at rate 0.01/s between them: about total / (1/rate + duration) of them.
+  const double expected = total / (1.0 / p.gps.outageRate + p.gps.outageDuration);
+  EXPECT_NEAR(outages, expected, 4.0 * std::sqrt(expected));
+  EXPECT_NEAR(silent, outages * 30.0, outages * 0.3);
+}
+
 TEST(GazeboHazards, NoRoverMovesBeforeTheStartDelay) {
   WorldParams p = testing::idealParams();
   p.startDelay = 15.0;

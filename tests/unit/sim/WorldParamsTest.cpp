@@ -91,9 +91,9 @@ TEST(WorldParams, EveryNumericFieldIsBoundAndItsDefaultIsInRange) {
   WorldParams w;
   ParameterTable t;
   w.describe(t, "");
-  // 5 world + 11 body + 10 sonar + 18 camera + 5 gripper + 5 gps + 5 imu + 2 odometry
+  // 5 world + 13 body + 10 sonar + 18 camera + 5 gripper + 7 gps + 6 imu + 2 odometry
   // + 9 cubes + 2 bus + 1 map + 1 coverage: a new field must be bound too.
-  EXPECT_EQ(t.entries().size(), 74u);
+  EXPECT_EQ(t.entries().size(), 79u);
   for (const auto& e : t.entries()) {
     if (!isNumeric(e)) continue;
     EXPECT_LT(e.min, e.max) << e.name;

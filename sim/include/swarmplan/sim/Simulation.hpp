@@ -34,6 +34,7 @@ struct RoverStats {
   int slips = 0;              ///< held cubes that slipped out
   int pileStucks = 0;         ///< times it rode up onto a pile
   double stuckSeconds = 0.0;  ///< s stuck on piles
+  int relocations = 0;        ///< times moved off a pile (body.relocate_after)
   std::vector<StateTime> stateTime;  ///< in order of first entry
   std::string finalState;
 };

@@ -45,6 +45,7 @@ struct RoverTruth {
   int pileStucks = 0;     ///< times the rover rode up onto a pile (body.pile_stuck_probability)
   bool stuck = false;     ///< on a pile now: no forward motion or turn until it reverses
   double stuckSeconds = 0.0;  ///< s spent stuck on piles
+  int relocations = 0;        ///< times moved off a pile (body.relocate_after)
 };
 
 /// A rover that stops for good at time `at` (s): from the first tick at or after it, its

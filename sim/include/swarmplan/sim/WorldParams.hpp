@@ -25,6 +25,10 @@ struct RoverBodyParams {
   /// after fewer) lifts the rover onto it: stuck (no forward motion, no turn) until it reverses.
   double pileStuckProbability = 0.0;
   int pileMinCubes = 2;  ///< cubes under the body that make a pile
+  /// s stuck on a pile after which the rover is moved relocateDistance back and freed (the
+  /// rules' intervention on the physical rovers; 0: never)
+  double relocateAfter = 0.0;
+  double relocateDistance = 1.0;  ///< m
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
@@ -92,6 +96,8 @@ struct GpsParams {
   double rate = 5.0;         ///< Hz
   double noiseSigma = 0.45;  ///< m, white noise per fix and axis (x, and y unless noiseSigmaY)
   double noiseSigmaY = -1.0; ///< m, white noise of y when >= 0 (else noiseSigma)
+  double outageRate = 0.0;      ///< 1/s, hazard of an outage starting (no fixes during it)
+  double outageDuration = 30.0; ///< s
   double driftSigma = 0.3;   ///< m, stationary std. deviation of the slow drift per axis
   double driftTau = 60.0;    ///< s, correlation time of the drift
 
@@ -104,6 +110,9 @@ struct ImuParams {
   double yawDriftRate = 0.0002;///< rad/s^(1/2), random-walk drift of the heading
   double yawRateNoiseSigma = 0.0;  ///< rad/s, white noise of the yaw rate per reading
   double yawRateBiasRate = 0.0;    ///< rad/s^(3/2), random-walk bias of the yaw rate
+  /// rad, std. deviation of a constant heading offset drawn per rover at the start (a
+  /// magnetometer's calibration error)
+  double yawOffsetSigma = 0.0;
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
