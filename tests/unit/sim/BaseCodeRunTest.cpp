@@ -50,6 +50,13 @@ class LoggedBaseCode final : public Controller {
 
 WorldParams quietGazebo() { return testing::quietGazeboParams(); }
 
+RunOptions untracked() {
+  RunOptions o;
+  o.recordTrace = false;
+  o.recordTracks = false;
+  return o;
+}
+
 TEST(BaseCode, ThePickupFollowsTheBaseCodesTimeline) {
   const WorldParams p = quietGazebo();
   // Facing away from the cube: the first leg (straight back) turns the rover towards it.
@@ -111,7 +118,7 @@ TEST(BaseCode, NestTagsDriveZoneEntry) {
       s.world.camera.zoneTagSize = zoneTagSize;
       s.controller = "base-code";
       s.strategyParams = {{"strategy.site_fidelity", "false"}};
-      const RunResult r = runSimulation(s, registry, RunOptions{false, false});
+      const RunResult r = runSimulation(s, registry, untracked());
       for (const RoverStats& st : r.roverStats) {
         dropoffs += st.dropoffs;
         for (const StateTime& t : st.stateTime)
@@ -138,7 +145,7 @@ TEST(BaseCode, EveryStrategyRunsUnderItAndTheTimeUseAddsUp) {
     s.noise = "gazebo";
     applyNoiseProfile(s.world, "gazebo");
     s.controller = "base-code";
-    const RunResult r = runSimulation(s, registry, RunOptions{false, false});
+    const RunResult r = runSimulation(s, registry, untracked());
     int carried = 0, field = 0;
     for (const CubeTruth& c : r.finalCubes) {
       carried += c.state == CubeState::Carried ? 1 : 0;
