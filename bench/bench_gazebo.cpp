@@ -16,10 +16,11 @@
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/planners/RandomWalkStrategy.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/sim/World.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
 
 namespace swarmplan {
@@ -28,8 +29,7 @@ namespace {
 void BM_GazeboPreliminaryRound(benchmark::State& state) {
   const StrategyRegistry registry = builtinStrategies();
   Scenario scenario;  // swarmathon-prelim: 15 m, 3 rovers, 30 min, power-law cubes
-  scenario.noise = "gazebo";
-  applyNoiseProfile(scenario.world, "gazebo");
+  applyWorldProfile(scenario, "gazebo");
   if (state.range(0) != 0) {
     scenario.controller = "base-code";
     scenario.strategyParams = {{"strategy.site_fidelity", "false"}};
@@ -66,7 +66,7 @@ void BM_GazeboThousand100m(benchmark::State& state) {
     cubes.push_back(p);
   }
   WorldParams params;
-  applyNoiseProfile(params, "gazebo");
+  applyWorldProfile(params, "gazebo");
   World world(field, params, starts, cubes, 11);
   std::vector<std::unique_ptr<Controller>> controllers;
   for (int i = 0; i < n; ++i) {

@@ -1,9 +1,6 @@
 add_library(swarmplan_sim
-  src/WorldParams.cpp
-  src/WorldProfiles.cpp
   src/PinholeCamera.cpp
   src/CubeLayout.cpp
-  src/Scenario.cpp
   src/World.cpp
   src/world/CameraModel.cpp
   src/world/ContactSolver.cpp
@@ -24,6 +21,6 @@ add_library(swarmplan_sim
 )
 add_library(swarmplan::sim ALIAS swarmplan_sim)
 target_include_directories(swarmplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarmplan_sim PUBLIC swarmplan::swarm swarmplan::planners swarmplan::maps
-                      PRIVATE yaml-cpp)
+target_link_libraries(swarmplan_sim PUBLIC swarmplan::scenario swarmplan::swarm swarmplan::planners swarmplan::maps
+)
 swarmplan_target_options(swarmplan_sim)

@@ -1,5 +1,6 @@
 // `swarmplan scenarios`: the scenario presets; with --parameters, every scenario parameter that
-// scenario files and `swarmplan sim --param` may set.
+// scenario files and `swarmplan sim --param` may set; with --profiles, the world profiles, their
+// sources and the values they set.
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
@@ -11,8 +12,8 @@
 #include "Commands.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Parameters.hpp"
-#include "swarmplan/sim/Scenario.hpp"
-#include "swarmplan/sim/WorldProfiles.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan::cli {
 
@@ -50,21 +51,20 @@ void printParameters(const std::string& presetOrPath) {
 }
 
 void printProfiles() {
-  std::cout << "ideal\n  every noise and drift zero, grabs always succeed\n\n"
-               "swarmathon\n  the default: the rules' rovers (../shared/spec/SWARMATHON.md)\n\n";
-  for (const std::string& name : worldProfileNames()) {
-    const std::vector<ProfileValue> values = worldProfileValues(name);
+  // Name, description, source, then every value with its status and source (C read in the
+  // source, D derived, U unconfirmed, F fitted: ../shared/spec/COMPETITION_SIM.md).
+  for (const WorldProfile& p : worldProfiles()) {
     std::size_t width = 0;
-    for (const ProfileValue& v : values) width = std::max(width, v.name.size() + v.value.size() + 3);
-    std::cout << name << "\n  the swarmathon noise, then (name = value, status, source;"
-                         " C read in the source, D derived, U unconfirmed, F fitted):\n";
-    for (const ProfileValue& v : values)
-      std::cout << "  " << std::left << std::setw(static_cast<int>(width))
+    for (const ProfileValue& v : p.values) width = std::max(width, v.name.size() + v.value.size() + 3);
+    std::cout << p.name << "\n  " << p.description << "\n  source: " << p.source << "\n";
+    for (const ProfileValue& v : p.values)
+      std::cout << "    " << std::left << std::setw(static_cast<int>(width))
                 << (v.name + " = " + v.value) << "  " << v.status << "  " << v.source << "\n";
     std::cout << "\n";
   }
-  std::cout << "Use one with `swarmplan sim --profile NAME` or `noise: NAME` in a scenario file;\n"
-               "--param still overrides any value.\n";
+  std::cout << "Status: C read in the source, D derived, U unconfirmed, F fitted (scripts/calibrate).\n"
+               "Choose one with `swarmplan sim --profile NAME` or `profile: NAME` in a scenario\n"
+               "file; parameters set afterwards (the file's params:, --param) override it.\n";
 }
 
 }  // namespace
@@ -76,7 +76,7 @@ void addScenariosCommand(CLI::App& app) {
   cmd->add_flag("--parameters", options->parameters,
                 "list every scenario parameter (name, value, unit, help) instead");
   cmd->add_flag("--profiles", options->profiles,
-                "list the world profiles with every value and its source instead");
+                "list the world profiles with every value, its status and its source instead");
   cmd->add_option("--scenario", options->scenario,
                   "with --parameters: the preset or scenario file whose values to show")
       ->capture_default_str();

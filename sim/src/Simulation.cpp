@@ -1,6 +1,7 @@
 #include "swarmplan/sim/Simulation.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <memory>
 
 #include "swarmplan/maps/CoverageGrid.hpp"
@@ -12,8 +13,9 @@
 #include "swarmplan/sim/SimBus.hpp"
 #include "swarmplan/sim/TraceRecorder.hpp"
 #include "swarmplan/sim/WorldCubeOracle.hpp"
-#include "swarmplan/swarm/BaseCodeController.hpp"
+#include "swarmplan/scenario/RoverAssembly.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
+#include "swarmplan/swarm/SharedMapFeed.hpp"
 
 namespace swarmplan {
 
@@ -71,51 +73,51 @@ class RunSampler final : public WorldObserver {
 };
 
 /// Once per tick, before the sampler: counts the tick's camera footprints into the coverage
-/// grid, and applies what the map's bus listener heard (visited points and obstacles, with the
-/// bus's latency and loss) to the shared map in rover-id order.
+/// grid, and hands what the map's bus listener heard (poses, visited points and sonar echoes,
+/// with the bus's latency and loss) to the map's writer, which keeps other rovers out of the
+/// obstacle layer and applies the tick's updates in rover-id order.
 class MapFeeder final : public WorldObserver {
  public:
-  MapFeeder(SimBus& bus, SharedMap& map, CoverageGrid& coverage, std::vector<MapUpdate>* log)
-      : bus_(bus), listener_(bus.addListener()), map_(map), coverage_(coverage), log_(log) {}
+  MapFeeder(SimBus& bus, SharedMap& map, const MapWriterParams& params, const Field& knownField,
+            CoverageGrid& coverage, std::vector<MapUpdate>* log)
+      : feed_(bus, bus.addListener(), map, params, &knownField),
+        map_(map),
+        coverage_(coverage),
+        log_(log) {}
 
   void afterTick(const World& world) override {
     for (const CameraCapture& c : world.captures())
       coverage_.markSeen(c.footprint[0], c.footprint[1], c.footprint[2], c.footprint[3]);
-    inbox_.clear();
-    bus_.collect(listener_, world.now(), inbox_);
-    for (const Envelope& e : inbox_) {
-      if (const auto* v = std::get_if<VisitedMessage>(&e.message)) map_.queueVisited(e.from, v->point);
-      else if (const auto* o = std::get_if<ObstacleMessage>(&e.message))
-        map_.queueObstacle(e.from, o->point);
-    }
-    map_.apply();
+    feed_.update(world.now());
     if (log_ != nullptr)
       log_->insert(log_->end(), map_.lastApplied().begin(), map_.lastApplied().end());
   }
 
+  [[nodiscard]] const MapWriterCounts& counts() const { return feed_.counts(); }
+
  private:
-  SimBus& bus_;
-  RoverId listener_;
+  SharedMapFeed feed_;
   SharedMap& map_;
   CoverageGrid& coverage_;
   std::vector<MapUpdate>* log_;
-  std::vector<Envelope> inbox_;
 };
 
 /// Adds up, per rover, the simulated time spent in each controller state and how often each
 /// state was entered (RoverStats::stateTime). A tick counts for the state the rover was in
-/// after it.
+/// after it; time is counted in ticks, so that a state's seconds are a whole number of ticks.
 class StateTimer final : public WorldObserver {
  public:
-  explicit StateTimer(int rovers) : states_(static_cast<std::size_t>(rovers)),
-                                    last_(static_cast<std::size_t>(rovers), -1) {}
+  explicit StateTimer(int rovers)
+      : states_(static_cast<std::size_t>(rovers)),
+        ticks_(static_cast<std::size_t>(rovers)),
+        last_(static_cast<std::size_t>(rovers), -1) {}
 
   void afterTick(const World& world) override {
-    const double dt = world.params().tick;
+    tick_ = world.params().tick;
     for (std::size_t i = 0; i < states_.size(); ++i) {
-      const std::string_view name = world.rovers()[i].stopped
-                                        ? std::string_view("stopped")
-                                        : world.controller(RoverId{static_cast<int>(i)}).stateName();
+      const std::string_view name =
+          world.rovers()[i].stopped ? std::string_view("stopped")
+                                    : world.controller(RoverId{static_cast<int>(i)}).stateName();
       std::vector<StateTime>& list = states_[i];
       int k = last_[i];
       if (k < 0 || list[static_cast<std::size_t>(k)].state != name) {
@@ -124,51 +126,27 @@ class StateTimer final : public WorldObserver {
           if (list[j].state == name) k = static_cast<int>(j);
         if (k < 0) {
           list.push_back(StateTime{std::string(name), 0.0, 0});
+          ticks_[i].push_back(0);
           k = static_cast<int>(list.size()) - 1;
         }
         ++list[static_cast<std::size_t>(k)].episodes;
         last_[i] = k;
       }
-      list[static_cast<std::size_t>(k)].seconds += dt;
+      ++ticks_[i][static_cast<std::size_t>(k)];
     }
   }
-  std::vector<StateTime> take(std::size_t i) { return std::move(states_[i]); }
+  std::vector<StateTime> take(std::size_t i) {
+    std::vector<StateTime> list = std::move(states_[i]);
+    for (std::size_t j = 0; j < list.size(); ++j)
+      list[j].seconds = static_cast<double>(ticks_[i][j]) * tick_;
+    return list;
+  }
 
  private:
   std::vector<std::vector<StateTime>> states_;
+  std::vector<std::vector<std::int64_t>> ticks_;  ///< per rover, per state of states_
   std::vector<int> last_;
-};
-
-/// Sets the scenario's strategy parameters on the registry entry and restores the previous
-/// values when it goes out of scope, so that a run never leaks its parameters into the next.
-class StrategyParameterScope {
- public:
-  StrategyParameterScope(StrategyEntry& entry,
-                         const std::vector<std::pair<std::string, std::string>>& assignments) {
-    entry.describe(table_, "strategy.");
-    for (const auto& [name, value] : assignments) {
-      const std::string full = name.rfind("strategy.", 0) == 0 ? name : "strategy." + name;
-      if (!table_.has(full))
-        throw UnknownNameError("strategy parameter '" + name + "' is not a parameter of '" +
-                               entry.name() + "'");
-      saved_.emplace_back(full, table_.get(full));
-      table_.set(full, value);
-    }
-  }
-  ~StrategyParameterScope() {
-    for (auto it = saved_.rbegin(); it != saved_.rend(); ++it) {
-      try {
-        table_.set(it->first, it->second);
-      } catch (...) {  // a value that was accepted before is accepted again; never throw here
-      }
-    }
-  }
-  StrategyParameterScope(const StrategyParameterScope&) = delete;
-  StrategyParameterScope& operator=(const StrategyParameterScope&) = delete;
-
- private:
-  ParameterTable table_;
-  std::vector<std::pair<std::string, std::string>> saved_;
+  double tick_ = 0.0;
 };
 
 }  // namespace
@@ -177,9 +155,6 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
                         const RunOptions& options) {
   if (!(scenario.minutes > 0.0) || !std::isfinite(scenario.minutes))
     throw InputError("scenario '" + scenario.name + "': minutes must be > 0");
-  if (scenario.controller != "swarmplan" && scenario.controller != "base-code")
-    throw UnknownNameError("scenario '" + scenario.name + "': behaviour '" + scenario.controller +
-                           "' is not a behaviour (known: swarmplan, base-code)");
   Field field = scenario.buildField();
   const std::vector<Pose2> starts = scenario.resolvedStartPoses();
   const CubeLayout layout = placeCubes(field, parseDistribution(scenario.distribution),
@@ -189,7 +164,7 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   result.scenario = scenario.name;
   result.strategy = scenario.strategy;
   result.distribution = scenario.distribution;
-  result.noise = scenario.noise;
+  result.noise = scenario.profile;
   result.rovers = static_cast<int>(starts.size());
   result.seed = scenario.seed;
   result.cubesTotal = static_cast<int>(layout.cubes.size());
@@ -199,64 +174,32 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   // What the strategies may know of the field: the walls and the zone, and the rocks only when
   // the scenario says they are known. Declared before the world so that it outlives the
   // controllers, which keep a pointer to it.
-  const Field knownField =
-      scenario.world.obstaclesKnown
-          ? field
-          : Field::create(field.name(), PolygonWithHoles{field.outer(), {}}, field.zone(),
-                          field.name());
+  const Field knownField = knownFieldOf(field, scenario.world.obstaclesKnown);
 
   // The shared map and the coverage grid outlive the controllers, which keep a pointer to the
   // map; the result keeps both.
   auto map = std::make_shared<SharedMap>(scenario.world.map.resolution);
   CoverageGrid coverage(field, scenario.world.coverage.resolution);
 
-  // The scenario loader has already applied the noise profile to scenario.world.
+  // resolveScenario has already applied the world profile to scenario.world.
   World world(std::move(field), scenario.world, starts, layout.cubes, scenario.seed);
   // The map's listener joins the bus before any rover speaks.
-  MapFeeder feeder(world.bus(), *map, coverage,
+  MapFeeder feeder(world.bus(), *map, scenario.world.map.writer, knownField, coverage,
                    options.recordMapUpdates ? &result.mapUpdates : nullptr);
-  // Ground truth for the `oracle` upper bound; every strategy gets the pointer, only that one
-  // reads it (SearchStrategy.hpp). No controller calls it after the run, so it may go first.
+  // Ground truth for the `oracle` upper bound, handed only to a strategy that needs it. No
+  // controller calls it after the run, so it may go first.
   const WorldCubeOracle oracle(world);
-
-  StrategyEntry& entry = strategies.get(scenario.strategy);
-  {
-    StrategyParameterScope scope(entry, scenario.strategyParams);
-    std::vector<std::unique_ptr<Controller>> controllers;
-    controllers.reserve(starts.size());
-    for (std::size_t i = 0; i < starts.size(); ++i) {
-      StrategySetup setup;
-      setup.id = RoverId{static_cast<int>(i)};
-      setup.swarmSize = static_cast<int>(starts.size());
-      setup.seed = scenario.seed;
-      setup.field = &knownField;
-      setup.start = starts[i];
-      setup.map = map.get();
-      setup.oracle = &oracle;
-      BehaviourEnvironment environment;
-      environment.knownField = &knownField;
-      environment.map = map.get();
-      environment.plannerSeed = Rng(scenario.seed, RngCategory::Planner, i).next();
-      if (scenario.controller == "base-code") {
-        setup.map = nullptr;  // the base code has no shared map
-        controllers.push_back(
-            std::make_unique<BaseCodeController>(entry.make(setup), scenario.basecode, starts[i]));
-      } else {
-        controllers.push_back(std::make_unique<BehaviourController>(
-            entry.make(setup), scenario.behaviour, starts[i], environment));
-      }
-    }
-    world.setControllers(std::move(controllers));
-  }
+  world.setControllers(buildControllers(scenario, strategies, starts,
+                                        SwarmEnvironment{&knownField, map.get(), &oracle}));
   world.setFailures(scenario.failures);
 
   result.tracks.assign(starts.size(), {});
   RunSampler sampler(result, options, coverage);
   StateTimer stateTimer(static_cast<int>(starts.size()));
-  world.addObserver(&stateTimer);
   TraceRecorder trace(scenario.world.traceInterval);
   world.addObserver(&feeder);  // first: the sampler reads this tick's coverage
   world.addObserver(&sampler);
+  world.addObserver(&stateTimer);
   if (options.recordTrace) world.addObserver(&trace);
   sampler.sample(world, true);
   if (options.recordTrace) trace.record(world);
@@ -275,6 +218,7 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   result.coverage = coverage.fraction();
   result.coverageGrid = std::move(coverage);
   result.map = map;
+  result.mapWriter = feeder.counts();
   const auto& rovers = world.rovers();
   for (std::size_t i = 0; i < rovers.size(); ++i) {
     RoverStats s;

@@ -15,8 +15,8 @@
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/maps/SimTime.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/sim/PinholeCamera.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
 #include "swarmplan/sim/WorldState.hpp"
 #include "swarmplan/swarm/RoverIO.hpp"
 

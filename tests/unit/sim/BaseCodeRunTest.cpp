@@ -11,8 +11,9 @@
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/sim/SimRoverIO.hpp"
 #include "swarmplan/sim/Simulation.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/sim/World.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/swarm/BaseCodeController.hpp"
 
 namespace swarmplan {
@@ -113,8 +114,8 @@ TEST(BaseCode, NestTagsDriveZoneEntry) {
       Scenario s;
       s.seed = seed;
       s.minutes = 12.0;
-      s.noise = "gazebo";
-      applyNoiseProfile(s.world, "gazebo");
+      s.profile = "gazebo";
+      applyWorldProfile(s.world, "gazebo");
       s.world.camera.zoneTagSize = zoneTagSize;
       s.controller = "base-code";
       s.strategyParams = {{"strategy.site_fidelity", "false"}};
@@ -142,8 +143,8 @@ TEST(BaseCode, EveryStrategyRunsUnderItAndTheTimeUseAddsUp) {
     s.seed = 2;
     s.minutes = 2.0;
     s.strategy = name;
-    s.noise = "gazebo";
-    applyNoiseProfile(s.world, "gazebo");
+    s.profile = "gazebo";
+    applyWorldProfile(s.world, "gazebo");
     s.controller = "base-code";
     const RunResult r = runSimulation(s, registry, untracked());
     int carried = 0, field = 0;

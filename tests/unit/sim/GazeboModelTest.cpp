@@ -16,8 +16,8 @@
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/sim/PinholeCamera.hpp"
 #include "swarmplan/sim/World.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
-#include "swarmplan/sim/WorldProfiles.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan {
 namespace {
@@ -276,7 +276,7 @@ TEST(RaySonar, InACrowdEachSonarReadsTheNearestBodyOnAnyOfItsRays) {
 
 TEST(GazeboGps, WhiteNoiseWithTheConfiguredSigmasAndNoDrift) {
   WorldParams p;
-  applyNoiseProfile(p, "gazebo");
+  applyWorldProfile(p, "gazebo");
   std::vector<double> ex, ey;
   World world(squareField(12.0), p, {{Vec2(2.0, 2.0), 0.0}}, {}, 5);
   std::vector<std::unique_ptr<Controller>> cs;
@@ -466,12 +466,13 @@ TEST(GazeboHazards, NoRoverMovesBeforeTheStartDelay) {
 // ------------------------------------------------------------------------------ profiles
 
 TEST(WorldProfiles, EveryValueIsAParameterWithASourceAndIsApplied) {
-  for (const std::string& name : worldProfileNames()) {
+  for (const WorldProfile& profile : worldProfiles()) {
+    const std::string& name = profile.name;
     WorldParams p;
-    applyNoiseProfile(p, name);
+    applyWorldProfile(p, name);
     ParameterTable table;
     p.describe(table);
-    for (const ProfileValue& v : worldProfileValues(name)) {
+    for (const ProfileValue& v : profile.values) {
       ASSERT_TRUE(table.has(v.name)) << name << ": " << v.name;
       EXPECT_FALSE(v.source.empty()) << v.name;
       EXPECT_TRUE(v.status == "C" || v.status == "D" || v.status == "U" || v.status == "F")
@@ -484,9 +485,9 @@ TEST(WorldProfiles, EveryValueIsAParameterWithASourceAndIsApplied) {
       EXPECT_EQ(table.get(v.name), expected.get(v.name)) << name << ": " << v.name;
     }
   }
-  EXPECT_THROW(worldProfileValues("gazebos"), UnknownNameError);
+  EXPECT_THROW((void)worldProfile("gazebos"), UnknownNameError);
   WorldParams p;
-  EXPECT_THROW(applyNoiseProfile(p, "gazebos"), UnknownNameError);
+  EXPECT_THROW(applyWorldProfile(p, "gazebos"), UnknownNameError);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <algorithm>
 
 #include "StrategyRunSupport.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/RelayStrategy.hpp"
 
 namespace swarmplan {
@@ -31,8 +32,7 @@ void checkConserved(const std::string& noise, std::uint64_t seed, bool exact) {
   s.seed = seed;
   s.distribution = "uniform";
   s.world.cubes.count = 96;
-  s.noise = noise;
-  applyNoiseProfile(s.world, noise);
+  applyWorldProfile(s, noise);
   const StrategyRegistry registry = builtinStrategies();
   StrategyRun run(s, registry);
   run.world().runUntil(SimTime{s.minutes * 60.0});
@@ -82,8 +82,10 @@ void checkConserved(const std::string& noise, std::uint64_t seed, bool exact) {
               s.world.cubes.count);
     return;
   }
+  // Since issue 18 the search rovers' sweeps run along their parts' edges (end, gap and
+  // headland passes) and may nudge a cube left at the band by up to about a rover's width.
   for (const Vec2& p : queue)
-    EXPECT_TRUE(cubeNear(p, 0.3)) << p.x() << ", " << p.y() << " nearest " << nearest(p) << " left "
+    EXPECT_TRUE(cubeNear(p, 0.5)) << p.x() << ", " << p.y() << " nearest " << nearest(p) << " left "
                                   << countIn(left, p);
   // A left cube dropped as "not found" is not lying there unnoticed.
   for (const Vec2& p : dropoff.notFound()) EXPECT_FALSE(cubeNear(p, 0.3)) << p.x() << ", " << p.y();
@@ -116,7 +118,7 @@ TEST(RelayRun, ADropoffRoverBetweenTwoCubesPicksOneUp) {
   s.minutes = 3.0;
   s.seed = 2;
   s.distribution = "uniform";
-  applyNoiseProfile(s.world, s.noise);
+  applyWorldProfile(s, s.profile);
   const StrategyRegistry registry = builtinStrategies();
   StrategyRun run(s, registry);
   run.world().runUntil(SimTime{s.minutes * 60.0});

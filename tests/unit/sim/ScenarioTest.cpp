@@ -1,4 +1,5 @@
-#include "swarmplan/sim/Scenario.hpp"
+#include "swarmplan/sim/CubeLayout.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -138,7 +139,7 @@ TEST(Scenario, ValidateRejectsImpossibleValues) {
   s.distribution = "gaussian";
   EXPECT_NE(messageOf(s).find("gaussian"), std::string::npos);
   s = ok;
-  s.noise = "loud";
+  s.profile = "loud";
   EXPECT_NE(messageOf(s).find("loud"), std::string::npos);
   // The field frame's origin is the zone's centre: controllers start with home at (0, 0).
   s = ok;
@@ -151,7 +152,7 @@ TEST(Scenario, ValidateRejectsImpossibleValues) {
 }
 
 TEST_F(ScenarioFiles, FullFileOverridesEverything) {
-  write("field.geojson", R"({"type":"Polygon","coordinates":[[[-6,-6],[6,-6],[6,6],[-6,6],[-6,-6]],
+  write("field.geojson", R"({"type":"Polygon","frame":"local-metres","coordinates":[[[-6,-6],[6,-6],[6,6],[-6,6],[-6,-6]],
       [[3,3],[3,4],[4,4],[4,3],[3,3]]]})");
   const std::string path = write("round.yaml", R"(
 preset: swarmathon-final
@@ -179,7 +180,7 @@ params:
   EXPECT_EQ(s.seed, 18446744073709551615ULL);
   EXPECT_EQ(s.strategy, "anthill");
   EXPECT_EQ(s.distribution, "clustered");
-  EXPECT_EQ(s.noise, "ideal");
+  EXPECT_EQ(s.profile, "ideal");
   EXPECT_DOUBLE_EQ(s.arena.side, 16.0);
   EXPECT_EQ(s.arena.rocks, 2);
   EXPECT_DOUBLE_EQ(s.arena.start.axisRadius, 1.4);
@@ -210,14 +211,14 @@ TEST_F(ScenarioFiles, DefaultsComeFromThePrelimPreset) {
   EXPECT_EQ(s.rovers, 3);
   EXPECT_DOUBLE_EQ(s.arena.side, 15.0);
   EXPECT_EQ(s.distribution, "power-law");
-  EXPECT_EQ(s.noise, "swarmathon");
+  EXPECT_EQ(s.profile, "swarmathon");
   const WorldParams defaults;
   EXPECT_EQ(s.world.gps.noiseSigma, defaults.gps.noiseSigma);
 }
 
 TEST_F(ScenarioFiles, CustomFieldIsRelativeToTheScenario) {
   fs::create_directories(dir_ / "fields");
-  write("fields/yard.geojson", R"({"type":"Feature","properties":{"name":"yard"},
+  write("fields/yard.geojson", R"({"type":"Feature","properties":{"name":"yard","frame":"local-metres"},
     "geometry":{"type":"Polygon","coordinates":[[[-5,-5],[5,-5],[5,5],[-5,5],[-5,-5]]]}})");
   const Scenario s = loadScenario(write("r.yaml", "field: {geojson: fields/yard.geojson}\n"));
   ASSERT_TRUE(s.customField.has_value());

@@ -1,4 +1,5 @@
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 #include <gtest/gtest.h>
 
@@ -92,8 +93,9 @@ TEST(WorldParams, EveryNumericFieldIsBoundAndItsDefaultIsInRange) {
   ParameterTable t;
   w.describe(t, "");
   // 5 world + 13 body + 10 sonar + 18 camera + 5 gripper + 7 gps + 6 imu + 2 odometry
-  // + 9 cubes + 2 bus + 1 map + 1 coverage: a new field must be bound too.
-  EXPECT_EQ(t.entries().size(), 79u);
+  // + 9 cubes + 2 bus + 8 map (resolution and the writer's 7) + 1 coverage: a new field must
+  // be bound too.
+  EXPECT_EQ(t.entries().size(), 86u);
   for (const auto& e : t.entries()) {
     if (!isNumeric(e)) continue;
     EXPECT_LT(e.min, e.max) << e.name;
@@ -170,7 +172,9 @@ TEST(WorldParams, IdealProfileZeroesEveryNoiseAndKeepsTheRest) {
   WorldParams w;
   w.sonar.maxRange = 2.5;  // not a noise field: must survive
   w.tick = 0.05;
-  applyNoiseProfile(w, "ideal");
+  ParameterTable table;
+  w.describe(table);
+  applyWorldProfile(table, "ideal");
   EXPECT_EQ(w.sonar.noiseSigma, 0.0);
   EXPECT_EQ(w.gps.noiseSigma, 0.0);
   EXPECT_EQ(w.gps.driftSigma, 0.0);
@@ -182,7 +186,7 @@ TEST(WorldParams, IdealProfileZeroesEveryNoiseAndKeepsTheRest) {
   EXPECT_EQ(w.sonar.maxRange, 2.5);
   EXPECT_EQ(w.tick, 0.05);
 
-  applyNoiseProfile(w, "swarmathon");
+  applyWorldProfile(table, "swarmathon");
   const WorldParams defaults;
   EXPECT_EQ(w.sonar.noiseSigma, defaults.sonar.noiseSigma);
   EXPECT_EQ(w.gps.noiseSigma, defaults.gps.noiseSigma);
@@ -198,8 +202,10 @@ TEST(WorldParams, IdealProfileZeroesEveryNoiseAndKeepsTheRest) {
 
 TEST(WorldParams, UnknownProfileListsTheKnownOnes) {
   WorldParams w;
+  ParameterTable table;
+  w.describe(table);
   try {
-    applyNoiseProfile(w, "noisy");
+    applyWorldProfile(table, "noisy");
     FAIL() << "no exception";
   } catch (const UnknownNameError& e) {
     const std::string msg = e.what();

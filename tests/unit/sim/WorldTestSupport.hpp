@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swarmplan/maps/Field.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/sim/World.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 
@@ -45,7 +46,7 @@ inline WorldParams idealParams() {
 /// The `gazebo` world profile with every noise off and no start delay: its geometry alone.
 inline WorldParams quietGazeboParams() {
   WorldParams p;
-  applyNoiseProfile(p, "gazebo");
+  applyWorldProfile(p, "gazebo");
   p.sonar.noiseSigma = p.gps.noiseSigma = p.imu.yawNoiseSigma = 0.0;
   p.gps.noiseSigmaY = p.imu.yawRateNoiseSigma = p.imu.yawRateBiasRate = 0.0;
   p.startDelay = 0.0;

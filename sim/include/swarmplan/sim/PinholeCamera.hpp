@@ -11,7 +11,7 @@
 #include <optional>
 
 #include "swarmplan/maps/Geometry.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 namespace swarmplan {
 

@@ -1,12 +1,13 @@
 #pragma once
 // Every number of the simulated competition world, with the spec's values as defaults
-// (../shared/spec/SWARMATHON.md). Units: m, s, rad, Hz. `applyNoiseProfile` switches the
-// sensor noise between `swarmathon` (default) and `ideal` (noise-free, drift-free).
+// (../shared/spec/SWARMATHON.md). Units: m, s, rad, Hz. Named sets of values (the `ideal` and
+// `swarmathon` noise, ...) are world profiles (WorldProfiles.hpp).
 
 #include <string>
 
 #include "swarmplan/maps/Geometry.hpp"
 #include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/swarm/MapWriter.hpp"
 
 namespace swarmplan {
 
@@ -148,6 +149,7 @@ struct BusParams {
 /// The swarm's shared visited/obstacle map (maps/SharedMap.hpp, docs/MAPS.md).
 struct MapParams {
   double resolution = 0.1;  ///< m, side of a map cell
+  MapWriterParams writer;   ///< what the map records of what it hears (swarm/MapWriter.hpp)
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
@@ -186,10 +188,5 @@ struct WorldParams {
   /// ranges live only in describe().
   void validate() const;
 };
-
-/// "swarmathon" (the defaults) or "ideal" (every noise and drift set to zero, grabs always
-/// succeed), or a world profile of WorldProfiles.hpp ("gazebo", "physical": the swarmathon
-/// noise fields first, then the profile's values). Throws UnknownNameError for other names.
-void applyNoiseProfile(WorldParams& params, const std::string& profile);
 
 }  // namespace swarmplan

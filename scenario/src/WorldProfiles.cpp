@@ -1,12 +1,53 @@
-#include "swarmplan/sim/WorldProfiles.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
+
+#include <algorithm>
 
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/maps/Parameters.hpp"
-#include "swarmplan/sim/WorldParams.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
 
 namespace swarmplan {
 
 namespace {
+
+// The figures the noise profiles switch: every sensor noise and drift, and the grab success.
+// (`gazebo` and `physical` start from the swarmathon values of these, then set their own.)
+const char* const kNoiseParameters[] = {
+    "sonar.noise_sigma",      "gps.noise_sigma",      "gps.drift_sigma",
+    "imu.yaw_noise_sigma",    "imu.yaw_drift_rate",   "odometry.linear_noise",
+    "odometry.angular_noise", "gripper.success_probability"};
+
+/// The spec's values of the noise figures: WorldParams' defaults, as round-trip text.
+std::vector<ProfileValue> swarmathonNoise() {
+  WorldParams defaults;
+  ParameterTable table;
+  defaults.describe(table);
+  std::vector<ProfileValue> values;
+  for (const char* name : kNoiseParameters)
+    values.push_back({name, table.get(name), "C", "../shared/spec/SWARMATHON.md"});
+  return values;
+}
+
+std::vector<ProfileValue> idealNoise() {
+  std::vector<ProfileValue> values;
+  for (const std::string name : kNoiseParameters)
+    values.push_back({name, name == "gripper.success_probability" ? "1" : "0", "D",
+                      "noise-free by definition"});
+  return values;
+}
+
+/// `base` with `extra` laid over it: a value of `extra` replaces the one of the same name in
+/// place, the others are appended in order.
+std::vector<ProfileValue> overlay(std::vector<ProfileValue> base,
+                                  const std::vector<ProfileValue>& extra) {
+  for (const ProfileValue& v : extra) {
+    auto it = std::find_if(base.begin(), base.end(),
+                           [&](const ProfileValue& b) { return b.name == v.name; });
+    if (it != base.end()) *it = v;
+    else base.push_back(v);
+  }
+  return base;
+}
 
 // SBC = BCLab-UNM/SwarmBaseCode-ROS master 013bc3d; spec = ../shared/spec/COMPETITION_SIM.md.
 // F values are the fit of scripts/calibrate (docs/FIDELITY.md): change them only by running it.
@@ -80,37 +121,54 @@ const std::vector<ProfileValue>& physicalValues() {
   return values;
 }
 
+
 }  // namespace
 
-const std::vector<std::string>& worldProfileNames() {
-  static const std::vector<std::string> names = {"gazebo", "physical"};
-  return names;
+std::vector<WorldProfile> worldProfiles() {
+  return {
+      {"swarmathon",
+       "the competition rovers' sensor noise and drift, 85 % grab success (the defaults)",
+       "../shared/spec/SWARMATHON.md", swarmathonNoise()},
+      {"ideal", "no sensor noise or drift, every grab succeeds", "noise-free by definition",
+       idealNoise()},
+      {"gazebo",
+       "the competition's Gazebo simulator: pinhole camera and nest tags, ray sonars, its GPS, "
+       "IMU and drive, pile and slip hazards",
+       "BCLab-UNM/SwarmBaseCode-ROS, ../shared/spec/COMPETITION_SIM.md",
+       overlay(swarmathonNoise(), gazeboValues())},
+      {"physical",
+       "the real rovers: gazebo's world with slower motors, slipping wheels, magnetometer "
+       "heading, biased GPS with outages, a narrower camera, gripper faults, the rules' "
+       "relocation",
+       "the rules and the base code's rover firmware; most sizes unpublished (status U)",
+       overlay(overlay(swarmathonNoise(), gazeboValues()), physicalValues())},
+  };
 }
 
-bool isWorldProfile(const std::string& name) { return name == "gazebo" || name == "physical"; }
-
-std::vector<ProfileValue> worldProfileValues(const std::string& name) {
-  if (name == "gazebo") return gazeboValues();
-  if (name == "physical") {
-    std::vector<ProfileValue> all = gazeboValues();
-    for (const ProfileValue& v : physicalValues()) {
-      bool replaced = false;
-      for (ProfileValue& g : all)
-        if (g.name == v.name) {
-          g = v;
-          replaced = true;
-        }
-      if (!replaced) all.push_back(v);
-    }
-    return all;
+WorldProfile worldProfile(const std::string& name) {
+  std::string known;
+  for (WorldProfile& p : worldProfiles()) {
+    if (p.name == name) return p;
+    known += (known.empty() ? "" : ", ") + p.name;
   }
-  throw UnknownNameError("unknown world profile '" + name + "' (known: gazebo, physical)");
+  throw UnknownNameError("unknown profile '" + name + "' (known: " + known + ")");
 }
 
-void applyWorldProfile(WorldParams& params, const std::string& name) {
+void applyWorldProfile(ParameterTable& table, const std::string& name) {
+  for (const ProfileValue& v : worldProfile(name).values) table.set(v.name, v.value);
+}
+
+void applyWorldProfile(WorldParams& world, const std::string& name) {
   ParameterTable table;
-  params.describe(table);
-  for (const ProfileValue& v : worldProfileValues(name)) table.set(v.name, v.value);
+  world.describe(table);
+  applyWorldProfile(table, name);
+}
+
+void applyWorldProfile(Scenario& scenario, const std::string& name) {
+  ParameterTable table;
+  scenario.describe(table);
+  applyWorldProfile(table, name);
+  scenario.profile = name;
 }
 
 }  // namespace swarmplan
