@@ -128,19 +128,10 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
   nlohmann::ordered_json stats = nlohmann::ordered_json::array();
   // Where the round's time went: per rover and summed over the swarm, seconds per state and
   // visits (seconds / visits is a visit's mean length: a pickup, a drop-off).
-  std::vector<StateTime> swarm;
   for (const RoverStats& s : run.roverStats) {
     nlohmann::ordered_json time = nlohmann::ordered_json::object();
-    for (const StateTime& st : s.stateTime) {
+    for (const StateTime& st : s.stateTime)
       time[st.state] = {{"seconds", st.seconds}, {"visits", st.episodes}};
-      auto it = std::find_if(swarm.begin(), swarm.end(),
-                             [&](const StateTime& x) { return x.state == st.state; });
-      if (it == swarm.end()) swarm.push_back(st);
-      else {
-        it->seconds += st.seconds;
-        it->episodes += st.episodes;
-      }
-    }
     stats.push_back({{"id", s.id},
                      {"distance_m", s.distance},
                      {"pickups", s.pickups},
@@ -155,6 +146,7 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
                      {"final_state", s.finalState}});
   }
   j["rovers_stats"] = stats;
+  const std::vector<StateTime> swarm = swarmTimeUse(run.roverStats);
   double roverSeconds = 0.0;
   for (const StateTime& st : swarm) roverSeconds += st.seconds;
   nlohmann::ordered_json timeUse = nlohmann::ordered_json::object();

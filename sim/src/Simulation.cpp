@@ -1,5 +1,6 @@
 #include "swarmplan/sim/Simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -150,6 +151,22 @@ class StateTimer final : public WorldObserver {
 };
 
 }  // namespace
+
+std::vector<StateTime> swarmTimeUse(const std::vector<RoverStats>& rovers) {
+  std::vector<StateTime> swarm;
+  for (const RoverStats& s : rovers)
+    for (const StateTime& st : s.stateTime) {
+      auto it = std::find_if(swarm.begin(), swarm.end(),
+                             [&](const StateTime& x) { return x.state == st.state; });
+      if (it == swarm.end()) {
+        swarm.push_back(st);
+      } else {
+        it->seconds += st.seconds;
+        it->episodes += st.episodes;
+      }
+    }
+  return swarm;
+}
 
 RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strategies,
                         const RunOptions& options) {

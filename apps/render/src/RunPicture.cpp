@@ -85,14 +85,28 @@ Box2 RunPicture::worldBox(const RunResult& run) const {
 
 std::vector<std::string> RunPicture::captionLines(const RunResult& run) const {
   std::string line0 = run.scenario + " | strategy " + run.strategy + " | " + run.distribution +
-                      " cubes | noise " + run.noise + " | seed " + std::to_string(run.seed) +
+                      " cubes | profile " + run.noise + " | seed " + std::to_string(run.seed) +
                       " | " + std::to_string(run.rovers) + " rovers | " +
                       fixedText(run.simSeconds / 60.0, 1) + " min";
   std::string line1 =
       "collected " + std::to_string(run.collected) + "/" + std::to_string(run.cubesTotal) +
       " | contacts: wall " + std::to_string(run.contacts.wall) + ", rover " +
       std::to_string(run.contacts.rover) + ", rock " + std::to_string(run.contacts.rock);
-  return {line0, line1};
+  std::vector<std::string> lines = {line0, line1};
+  // Where the swarm's time went (summary.json's time_use), largest share first.
+  std::vector<StateTime> use = swarmTimeUse(run.roverStats);
+  double total = 0.0;
+  for (const StateTime& st : use) total += st.seconds;
+  if (total > 0.0) {
+    std::stable_sort(use.begin(), use.end(),
+                     [](const StateTime& a, const StateTime& b) { return a.seconds > b.seconds; });
+    std::string line2 = "time use:";
+    for (std::size_t k = 0; k < use.size(); ++k)
+      line2 += (k == 0 ? " " : ", ") + use[k].state + " " +
+               fixedText(100.0 * use[k].seconds / total, 0) + " %";
+    lines.push_back(line2);
+  }
+  return lines;
 }
 
 void RunPicture::save(const RunResult& run, const std::string& path) const {

@@ -260,6 +260,18 @@ TEST_F(RunPictureTest, CaptionNamesTheRunAndItsScore) {
     EXPECT_NE(all.find(word), std::string::npos) << word << " missing from: " << all;
 }
 
+TEST_F(RunPictureTest, CaptionShowsWhereTheSwarmsTimeWentLargestShareFirst) {
+  RunResult run = syntheticRun(2);
+  EXPECT_EQ(RunPicture().captionLines(run).size(), 2u);  // no time use recorded: no line
+  run.roverStats.resize(2);
+  run.roverStats[0].stateTime = {{"search", 30.0, 2}, {"return", 10.0, 1}};
+  run.roverStats[1].stateTime = {{"return", 50.0, 1}, {"avoid", 10.0, 4}};
+  const std::vector<std::string> lines = RunPicture().captionLines(run);
+  ASSERT_EQ(lines.size(), 3u);
+  // The swarm's 100 s: return 60, search 30, avoid 10.
+  EXPECT_EQ(lines[2], "time use: return 60 %, search 30 %, avoid 10 %");
+}
+
 TEST_F(RunPictureTest, ManyRoversAreSummarisedInTheLegendAndStillDrawn) {
   RunPictureOptions options;
   options.maxLegendRovers = 4;

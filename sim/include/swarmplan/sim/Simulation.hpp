@@ -26,6 +26,9 @@ struct StateTime {
   int episodes = 0;
 };
 
+/// The swarm's time use: every rover's StateTime summed per state, in order of first entry.
+[[nodiscard]] std::vector<StateTime> swarmTimeUse(const std::vector<struct RoverStats>& rovers);
+
 struct RoverStats {
   int id = 0;
   double distance = 0.0;
