@@ -1,6 +1,5 @@
 #include "swarmplan/scenario/RoverAssembly.hpp"
 
-#include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/swarm/BaseCodeController.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
@@ -16,10 +15,8 @@ Field knownFieldOf(const Field& field, bool obstaclesKnown) {
 std::vector<std::unique_ptr<Controller>> buildControllers(
     const Scenario& scenario, const StrategyRegistry& strategies,
     const std::vector<Pose2>& starts, const SwarmEnvironment& environment) {
+  requireBehaviour(scenario.controller, "behaviour");
   const bool baseCode = scenario.controller == "base-code";
-  if (!baseCode && scenario.controller != "swarmplan")
-    throw UnknownNameError("behaviour '" + scenario.controller +
-                           "' is not a behaviour (known: swarmplan, base-code)");
   const StrategyEntry& entry = strategies.get(scenario.strategy);
   const std::unique_ptr<StrategyParameters> parameters = entry.parameters(scenario.strategyParams);
   std::vector<std::unique_ptr<Controller>> controllers;

@@ -1,5 +1,6 @@
 #include "swarmplan/scenario/Scenario.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,19 @@
 #include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan {
+
+const std::vector<std::string>& behaviourNames() {
+  static const std::vector<std::string> names = {"swarmplan", "base-code"};
+  return names;
+}
+
+void requireBehaviour(const std::string& name, const std::string& who) {
+  const std::vector<std::string>& names = behaviourNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw UnknownNameError(who + " '" + name + "': not a behaviour (known: " + known + ")");
+}
 
 void Scenario::describe(ParameterTable& table) {
   world.describe(table, "");
@@ -56,9 +70,7 @@ void Scenario::validate() const {
                        std::to_string(f.at) + " s: the time must be a finite number >= 0");
   }
   (void)parseDistribution(distribution);
-  if (controller != "swarmplan" && controller != "base-code")
-    throw UnknownNameError(who + ": behaviour '" + controller +
-                           "' is not a behaviour (known: swarmplan, base-code)");
+  requireBehaviour(controller, who + ": behaviour");
   (void)worldProfile(profile);
 
   const Field field = buildField();

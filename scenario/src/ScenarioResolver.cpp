@@ -76,9 +76,7 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
   if (o.strategy) s.strategy = *o.strategy;
   if (o.distribution) s.distribution = *o.distribution;
   if (o.behaviour) {
-    if (*o.behaviour != "swarmplan" && *o.behaviour != "base-code")
-      throw UnknownNameError("--behaviour '" + *o.behaviour +
-                             "': not a behaviour (known: swarmplan, base-code)");
+    requireBehaviour(*o.behaviour, "--behaviour");
     s.controller = *o.behaviour;
   }
   if (o.rovers) {

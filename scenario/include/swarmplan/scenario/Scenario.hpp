@@ -54,6 +54,13 @@ struct Scenario {
   void validate() const;
 };
 
+/// The rovers' controllers a scenario may name (Scenario::controller), in the order help lists
+/// them: swarmplan, base-code.
+[[nodiscard]] const std::vector<std::string>& behaviourNames();
+/// Throws UnknownNameError "<who> '<name>': not a behaviour (known: ...)" unless `name` is one
+/// of behaviourNames().
+void requireBehaviour(const std::string& name, const std::string& who);
+
 /// What a preset or a scenario file says, before the levels are applied (resolveScenario).
 struct ScenarioSource {
   /// One parameter assignment of the file, with the key that names it in errors.
