@@ -1,7 +1,7 @@
-// `swarmplan sweep`: every combination of scenarios, strategies, distributions, swarm sizes and
-// seeds, on worker threads and (under mpirun or srun) over MPI ranks; DIR/runs.csv grows one
-// row per finished run and a rerun resumes; then DIR/summary.md, DIR/summary.json and two
-// plots. The work is in swarmplan::experiment; this file parses and wires.
+// `swarmplan sweep`: every combination of scenarios, world profiles, behaviours, strategies,
+// distributions, swarm sizes and seeds, on worker threads and (under mpirun or srun) over MPI
+// ranks; DIR/runs.csv grows one row per finished run and a rerun resumes; then DIR/summary.md,
+// DIR/summary.json and two plots. The work is in swarmplan::experiment; this file parses and wires.
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -21,6 +21,8 @@
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/render/SweepPlots.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan::cli {
 
@@ -32,6 +34,8 @@ struct SweepCliOptions {
   std::string strategies = "all";
   std::string distributions = "uniform,clustered,power-law";
   std::string scenarios = "swarmathon-prelim";
+  std::string profiles;
+  std::string behaviours;
   std::string rovers;
   std::string seeds = "1-30";
   double minutes = 0.0;
@@ -42,12 +46,26 @@ struct SweepCliOptions {
   CLI::Option* minutesOpt = nullptr;
 };
 
+std::vector<std::string> worldProfileNames() {
+  std::vector<std::string> names;
+  for (const WorldProfile& p : worldProfiles()) names.push_back(p.name);
+  return names;
+}
+
+std::string joinedNames(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
 SweepSpec specFrom(const SweepCliOptions& o) {
   SweepSpec spec;
   spec.strategies = o.strategies == "all" ? builtinStrategies().names()
                                           : parseNameList(o.strategies, "--strategies");
   spec.distributions = parseNameList(o.distributions, "--distributions");
   spec.scenarios = parseNameList(o.scenarios, "--scenarios");
+  if (!o.profiles.empty()) spec.profiles = parseNameList(o.profiles, "--profiles");
+  if (!o.behaviours.empty()) spec.behaviours = parseNameList(o.behaviours, "--behaviours");
   if (!o.rovers.empty()) spec.rovers = parseRoversList(o.rovers);
   spec.seeds = parseSeedList(o.seeds);
   if (o.minutesOpt != nullptr && o.minutesOpt->count() > 0) spec.minutes = o.minutes;
@@ -115,8 +133,8 @@ void addSweepCommand(CLI::App& app) {
   SweepCliOptions& o = *options;
   CLI::App* sweep = app.add_subcommand(
       "sweep",
-      "Run every combination of scenarios, strategies, distributions, swarm sizes and seeds in "
-      "parallel, with statistics and plots.");
+      "Run every combination of scenarios, world profiles, behaviours, strategies, "
+      "distributions, swarm sizes and seeds in parallel, with statistics and plots.");
   sweep->footer(
       "DIR/runs.csv gets one row per finished run, flushed at once; running the same command\n"
       "again skips the runs already there (an interrupted sweep resumes). At the end runs.csv is\n"
@@ -139,6 +157,16 @@ void addSweepCommand(CLI::App& app) {
                    "comma-separated presets (see `swarmplan scenarios`) or YAML scenario files")
       ->type_name("S,...")
       ->capture_default_str();
+  sweep
+      ->add_option("--profiles", o.profiles,
+                   "comma-separated world profiles: " + joinedNames(worldProfileNames()) +
+                       " (see `swarmplan scenarios --profiles`; default: each scenario's own)")
+      ->type_name("P,...");
+  sweep
+      ->add_option("--behaviours", o.behaviours,
+                   "comma-separated rover behaviours: " + joinedNames(behaviourNames()) +
+                       " (default: each scenario's own)")
+      ->type_name("B,...");
   sweep
       ->add_option("--rovers", o.rovers,
                    "comma-separated swarm sizes (default: each scenario's own)")

@@ -21,7 +21,6 @@ RunRecord executeRun(const SweepPlan& plan, const RunKey& key, const StrategyReg
 
   RunRecord r;
   r.key = key;
-  r.noise = scenario.profile;
   r.simSeconds = run.simSeconds;
   r.cubesTotal = run.cubesTotal;
   r.collected = run.collected;

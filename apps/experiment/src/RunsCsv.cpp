@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
@@ -13,30 +14,16 @@ namespace swarmplan::experiment {
 
 namespace {
 
-const std::vector<std::string> kColumns = {"scenario",
-                                           "strategy",
-                                           "distribution",
-                                           "rovers",
-                                           "minutes",
-                                           "params",
-                                           "seed",
-                                           "noise",
-                                           "sim_seconds",
-                                           "cubes_total",
-                                           "collected",
-                                           "coverage",
-                                           "pickups",
-                                           "failed_grabs",
-                                           "dropoffs",
-                                           "distance_m",
-                                           "contacts_wall",
-                                           "contacts_rover",
-                                           "contacts_rock",
-                                           "collected_10min",
-                                           "collected_20min",
-                                           "collected_30min",
-                                           "collected_by_minute",
-                                           "wall_seconds"};
+const std::vector<std::string> kColumns = {
+    "scenario",        "profile",         "behaviour",
+    "strategy",        "distribution",    "rovers",
+    "minutes",         "params",          "seed",
+    "sim_seconds",     "cubes_total",     "collected",
+    "coverage",        "pickups",         "failed_grabs",
+    "dropoffs",        "distance_m",      "contacts_wall",
+    "contacts_rover",  "contacts_rock",   "collected_10min",
+    "collected_20min", "collected_30min", "collected_by_minute",
+    "wall_seconds"};
 
 std::string number(double v) {
   char buf[64];
@@ -126,13 +113,14 @@ std::string formatRow(const RunRecord& r) {
   char wall[32];
   std::snprintf(wall, sizeof wall, "%.3f", r.wallSeconds);
   const std::vector<std::string> fields = {quoted(r.key.scenario),
+                                           quoted(r.key.profile),
+                                           quoted(r.key.behaviour),
                                            quoted(r.key.strategy),
                                            quoted(r.key.distribution),
                                            std::to_string(r.key.rovers),
                                            number(r.key.minutes),
                                            quoted(r.key.params),
                                            std::to_string(r.key.seed),
-                                           quoted(r.noise),
                                            number(r.simSeconds),
                                            std::to_string(r.cubesTotal),
                                            std::to_string(r.collected),
@@ -162,34 +150,43 @@ RunRecord parseRow(const std::string& line, const std::string& where) {
   if (f.size() != kColumns.size())
     throw InputError(where + ": " + std::to_string(f.size()) + " fields, expected " +
                      std::to_string(kColumns.size()));
-  auto integer = [&](std::size_t i) { return parseNumber<int>(f[i], where, kColumns[i]); };
-  auto real = [&](std::size_t i) { return parseNumber<double>(f[i], where, kColumns[i]); };
+  // Fields in column order: the next text, or the next number into its member's type.
   RunRecord r;
-  r.key.scenario = f[0];
-  r.key.strategy = f[1];
-  r.key.distribution = f[2];
-  r.key.rovers = integer(3);
-  r.key.minutes = real(4);
-  r.key.params = f[5];
-  r.key.seed = parseNumber<std::uint64_t>(f[6], where, kColumns[6]);
-  r.noise = f[7];
-  r.simSeconds = real(8);
-  r.cubesTotal = integer(9);
-  r.collected = integer(10);
-  r.coverage = real(11);
-  r.pickups = integer(12);
-  r.failedGrabs = integer(13);
-  r.dropoffs = integer(14);
-  r.distance = real(15);
-  r.contactsWall = integer(16);
-  r.contactsRover = integer(17);
-  r.contactsRock = integer(18);
-  // 19..21 repeat collected_by_minute for readers of the CSV; they are derived, not stored.
-  std::istringstream byMinute(f[22]);
+  std::size_t i = 0;
+  auto text = [&] { return f[i++]; };
+  auto read = [&](auto& out) {
+    const std::size_t c = i++;
+    out = parseNumber<std::decay_t<decltype(out)>>(f[c], where, kColumns[c]);
+  };
+  r.key.scenario = text();
+  r.key.profile = text();
+  r.key.behaviour = text();
+  r.key.strategy = text();
+  r.key.distribution = text();
+  read(r.key.rovers);
+  read(r.key.minutes);
+  r.key.params = text();
+  read(r.key.seed);
+  read(r.simSeconds);
+  read(r.cubesTotal);
+  read(r.collected);
+  read(r.coverage);
+  read(r.pickups);
+  read(r.failedGrabs);
+  read(r.dropoffs);
+  read(r.distance);
+  read(r.contactsWall);
+  read(r.contactsRover);
+  read(r.contactsRock);
+  // collected_10min, _20min and _30min repeat collected_by_minute for readers of the CSV; they
+  // are derived, not stored (the read-back check below compares them).
+  i += 3;
+  std::istringstream byMinute(f[i]);
   std::string item;
   while (byMinute >> item)
-    r.collectedByMinute.push_back(parseNumber<int>(item, where, kColumns[22]));
-  r.wallSeconds = real(23);
+    r.collectedByMinute.push_back(parseNumber<int>(item, where, kColumns[i]));
+  ++i;
+  read(r.wallSeconds);
   if (formatRow(r) != line)
     throw InputError(where + ": the row does not read back as written (a hand-edited file?)");
   return r;

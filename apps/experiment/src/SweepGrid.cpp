@@ -10,6 +10,7 @@
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/scenario/CubeDistribution.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan::experiment {
 
@@ -117,6 +118,14 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
   const StrategyRegistry& registry = *plan.registry_;
   for (const std::string& name : spec.strategies) (void)registry.get(name);
   for (const std::string& name : spec.distributions) (void)parseDistribution(name);
+  for (const std::string& name : spec.profiles) {
+    try {
+      (void)worldProfile(name);
+    } catch (const UnknownNameError& e) {
+      throw UnknownNameError(std::string("--profiles: ") + e.what());
+    }
+  }
+  for (const std::string& name : spec.behaviours) requireBehaviour(name, "--behaviours");
 
   // Strategy parameters (--param's and the scenario files') must belong to at least one of the
   // swept strategies; each run then takes those of its own strategy (resolveScenario).
@@ -133,6 +142,8 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
     }
     if (split.first == "rovers" || split.first == "minutes")
       throw InputError("--param '" + assignment + "': use --" + split.first + " in a sweep");
+    if (split.first == "behaviour")
+      throw InputError("--param '" + assignment + "': use --behaviours in a sweep");
     if (assignment.find(' ') != std::string::npos)
       throw InputError("--param '" + assignment + "': spaces are not allowed in a sweep");
     if (isStrategyParameter(split.first) && sweptNames.count(split.first) == 0)
@@ -160,28 +171,41 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
     const Scenario base = resolveScenario(plan.scenarios_.at(scenarioName), ScenarioOverrides{});
     const std::vector<int> sizes =
         spec.rovers.empty() ? std::vector<int>{base.rovers} : spec.rovers;
+    const std::vector<std::string> profiles =
+        spec.profiles.empty() ? std::vector<std::string>{base.profile} : spec.profiles;
+    const std::vector<std::string> behaviours =
+        spec.behaviours.empty() ? std::vector<std::string>{base.controller} : spec.behaviours;
     const double minutes = spec.minutes.value_or(base.minutes);
-    for (const std::string& strategy : spec.strategies)
-      for (const std::string& distribution : spec.distributions)
-        for (int rovers : sizes) {
-          RunKey key{
-              scenarioName,      strategy, distribution, rovers, minutes, joinParams(spec.params),
-              spec.seeds.front()};
-          // Checks the parameters and the combination once per cell of the grid; a seed
-          // changes nothing that validate() looks at.
-          try {
-            (void)plan.scenarioFor(key);
-          } catch (const UnknownNameError&) {
-            throw;
-          } catch (const InputError& e) {
-            throw InputError("scenario '" + scenarioName + "' with " + std::to_string(rovers) +
-                             " rovers: " + e.what());
-          }
-          for (std::uint64_t seed : spec.seeds) {
-            key.seed = seed;
-            keys.insert(key);
-          }
-        }
+    const std::string params = joinParams(spec.params);
+    for (const std::string& profile : profiles)
+      for (const std::string& behaviour : behaviours)
+        for (const std::string& strategy : spec.strategies)
+          for (const std::string& distribution : spec.distributions)
+            for (int rovers : sizes) {
+              RunKey key{.scenario = scenarioName,
+                         .profile = profile,
+                         .behaviour = behaviour,
+                         .strategy = strategy,
+                         .distribution = distribution,
+                         .rovers = rovers,
+                         .minutes = minutes,
+                         .params = params,
+                         .seed = spec.seeds.front()};
+              // Checks the parameters and the combination once per cell of the grid; a seed
+              // changes nothing that validate() looks at.
+              try {
+                (void)plan.scenarioFor(key);
+              } catch (const UnknownNameError&) {
+                throw;
+              } catch (const InputError& e) {
+                throw InputError("scenario '" + scenarioName + "' (" + profile + ", " + behaviour +
+                                 ") with " + std::to_string(rovers) + " rovers: " + e.what());
+              }
+              for (std::uint64_t seed : spec.seeds) {
+                key.seed = seed;
+                keys.insert(key);
+              }
+            }
   }
   plan.runs_.assign(keys.begin(), keys.end());
   return plan;
@@ -192,6 +216,8 @@ Scenario SweepPlan::scenarioFor(const RunKey& key) const {
   if (found == scenarios_.end())
     throw UnknownNameError("scenario '" + key.scenario + "' is not in this sweep");
   ScenarioOverrides overrides;
+  overrides.profile = key.profile;
+  overrides.behaviour = key.behaviour;
   overrides.strategy = key.strategy;
   overrides.distribution = key.distribution;
   overrides.rovers = key.rovers;

@@ -13,7 +13,7 @@ namespace swarmplan::experiment {
 namespace {
 
 CellGroup groupOf(const RunKey& k) {
-  return {k.scenario, k.distribution, k.rovers, k.minutes, k.params};
+  return {k.scenario, k.profile, k.behaviour, k.distribution, k.rovers, k.minutes, k.params};
 }
 
 std::string num(double v, int decimals) {
@@ -43,17 +43,23 @@ nlohmann::ordered_json sampleJson(const SampleSummary& s) {
 }
 
 nlohmann::ordered_json groupJson(const CellGroup& g) {
-  return {{"scenario", g.scenario},
-          {"distribution", g.distribution},
-          {"rovers", g.rovers},
-          {"minutes", g.minutes},
+  return {{"scenario", g.scenario},   {"profile", g.profile},
+          {"behaviour", g.behaviour}, {"distribution", g.distribution},
+          {"rovers", g.rovers},       {"minutes", g.minutes},
           {"params", g.params}};
+}
+
+// The first columns of a row of summary.md: what a group's cells share.
+std::string groupColumns(const CellGroup& g) {
+  return "| " + g.scenario + " | " + g.profile + " | " + g.behaviour + " | " + g.distribution +
+         " | " + std::to_string(g.rovers) + " | " + minutesText(g.minutes) + " | " +
+         (g.params.empty() ? "" : "`" + g.params + "`") + " | ";
 }
 
 // The setting of a panel: a group without its distribution (bars) or with it (curves).
 std::string settingTitle(const CellGroup& g, bool withDistribution) {
-  std::string t =
-      g.scenario + ", " + std::to_string(g.rovers) + " rovers, " + minutesText(g.minutes) + " min";
+  std::string t = g.scenario + " (" + g.profile + ", " + g.behaviour + "), " +
+                  std::to_string(g.rovers) + " rovers, " + minutesText(g.minutes) + " min";
   if (withDistribution) t += ", " + g.distribution;
   if (!g.params.empty()) t += ", " + g.params;
   return t;
@@ -116,17 +122,15 @@ std::string summaryMarkdown(const SweepSummary& s) {
       "interval of the mean, minimum and maximum over the seeds of each cell; coverage is the "
       "mean share of the free field the cameras saw.\n\n";
   md +=
-      "| scenario | distribution | rovers | minutes | params | strategy | runs | mean | sd | "
-      "95% CI | min | max | coverage |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| scenario | profile | behaviour | distribution | rovers | minutes | params | strategy | "
+      "runs | mean | sd | 95% CI | min | max | coverage |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CellSummary& c : s.cells) {
     const SampleSummary& x = c.collected;
-    md += "| " + c.group.scenario + " | " + c.group.distribution + " | " +
-          std::to_string(c.group.rovers) + " | " + minutesText(c.group.minutes) + " | " +
-          (c.group.params.empty() ? "" : "`" + c.group.params + "`") + " | " + c.strategy + " | " +
-          std::to_string(x.n) + " | " + num(x.mean, 1) + " | " + num(x.sd, 1) + " | [" +
-          num(x.ciLow, 1) + ", " + num(x.ciHigh, 1) + "] | " + num(x.min, 0) + " | " +
-          num(x.max, 0) + " | " + num(c.coverage.mean, 3) + " |\n";
+    md += groupColumns(c.group) + c.strategy + " | " + std::to_string(x.n) + " | " +
+          num(x.mean, 1) + " | " + num(x.sd, 1) + " | [" + num(x.ciLow, 1) + ", " +
+          num(x.ciHigh, 1) + "] | " + num(x.min, 0) + " | " + num(x.max, 0) + " | " +
+          num(c.coverage.mean, 3) + " |\n";
   }
   md += "\n## Strategies compared\n\n";
   if (s.comparisons.empty()) {
@@ -137,16 +141,13 @@ std::string summaryMarkdown(const SweepSummary& s) {
       "Difference of the mean cubes collected, a - b, with Welch's 95 % interval (unequal "
       "variances); \"yes\" where the interval excludes 0.\n\n";
   md +=
-      "| scenario | distribution | rovers | minutes | params | a | b | a - b | 95% CI | dof | "
-      "differ |\n";
-  md += "|---|---|---|---|---|---|---|---|---|---|---|\n";
+      "| scenario | profile | behaviour | distribution | rovers | minutes | params | a | b | "
+      "a - b | 95% CI | dof | differ |\n";
+  md += "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const StrategyComparison& c : s.comparisons) {
     const WelchInterval& w = c.collected;
-    md += "| " + c.group.scenario + " | " + c.group.distribution + " | " +
-          std::to_string(c.group.rovers) + " | " + minutesText(c.group.minutes) + " | " +
-          (c.group.params.empty() ? "" : "`" + c.group.params + "`") + " | " + c.a + " | " + c.b +
-          " | " + num(w.difference, 1) + " | [" + num(w.ciLow, 1) + ", " + num(w.ciHigh, 1) +
-          "] | " + num(w.dof, 1) + " | " +
+    md += groupColumns(c.group) + c.a + " | " + c.b + " | " + num(w.difference, 1) + " | [" +
+          num(w.ciLow, 1) + ", " + num(w.ciHigh, 1) + "] | " + num(w.dof, 1) + " | " +
           (std::isfinite(w.ciLow) ? (w.separates() ? "yes" : "no") : "n/a") + " |\n";
   }
   return md;

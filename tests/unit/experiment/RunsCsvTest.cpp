@@ -15,8 +15,8 @@ namespace {
 
 RunRecord record(std::uint64_t seed, const std::string& strategy = "ddsa") {
   RunRecord r;
-  r.key = {"swarmathon-prelim", strategy, "power-law", 3, 30.0, "", seed};
-  r.noise = "swarmathon";
+  r.key = {
+      "swarmathon-prelim", "swarmathon", "swarmplan", strategy, "power-law", 3, 30.0, "", seed};
   r.simSeconds = 1800.0;
   r.cubesTotal = 256;
   r.collected = static_cast<int>(100 + seed);
@@ -48,6 +48,24 @@ TEST(RunsCsvRow, ReadsBackAsWritten) {
   EXPECT_EQ(back.collectedAtMinute(20), 60);
   EXPECT_EQ(back.collectedAtMinute(31), -1);
   EXPECT_EQ(formatRow(back), line);
+}
+
+TEST(RunsCsvRow, ProfileAndBehaviourAreKeyColumnsAfterTheScenario) {
+  EXPECT_EQ(runsCsvHeader().rfind("scenario,profile,behaviour,strategy,", 0), 0u)
+      << runsCsvHeader();
+  EXPECT_EQ(runsCsvHeader().find("noise"), std::string::npos);  // the profile column replaced it
+  RunRecord r = record(4);
+  r.key.profile = "gazebo";
+  r.key.behaviour = "base-code";
+  const std::string line = formatRow(r);
+  EXPECT_EQ(line.rfind("swarmathon-prelim,gazebo,base-code,ddsa,", 0), 0u) << line;
+  const RunRecord back = parseRow(line, "test");
+  EXPECT_EQ(back.key.profile, "gazebo");
+  EXPECT_EQ(back.key.behaviour, "base-code");
+  EXPECT_EQ(back.key, r.key);
+  RunRecord other = back;
+  other.key.profile = "ideal";
+  EXPECT_NE(other.key, back.key);  // a resumed sweep tells them apart
 }
 
 TEST(RunsCsvRow, ShortRoundsLeaveTheLaterMinuteColumnsEmpty) {
@@ -113,6 +131,23 @@ TEST_F(RunsCsvTest, AppenderWritesTheHeaderOnceAndRewriteSorts) {
   EXPECT_EQ(c.records[0].key.seed, 2u);  // ddsa 2, ddsa 3, smss 1
   EXPECT_EQ(c.records[1].key.seed, 3u);
   EXPECT_EQ(c.records[2].key.strategy, "smss");
+}
+
+TEST_F(RunsCsvTest, RewriteSortsByProfileAndBehaviourBeforeTheStrategy) {
+  const auto path = dir_ / "runs.csv";
+  RunRecord a = record(1, "smss");  // swarmathon, swarmplan
+  RunRecord b = record(1, "smss");
+  b.key.behaviour = "base-code";
+  RunRecord c = record(2, "ddsa");
+  c.key.profile = "ideal";
+  RunRecord d = record(1, "ddsa");
+  writeRunsCsv(path, {a, b, c, d});
+  const RunsCsvContents read = readRunsCsv(path);
+  ASSERT_EQ(read.records.size(), 4u);
+  EXPECT_EQ(read.records[0].key, c.key);  // ideal < swarmathon, whatever the strategy
+  EXPECT_EQ(read.records[1].key, b.key);  // base-code < swarmplan
+  EXPECT_EQ(read.records[2].key, d.key);
+  EXPECT_EQ(read.records[3].key, a.key);
 }
 
 }  // namespace

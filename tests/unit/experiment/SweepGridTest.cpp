@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <set>
 
+#include "TempFolderTest.hpp"
 #include "swarmplan/experiment/SweepGrid.hpp"
 #include "swarmplan/maps/Errors.hpp"
 
@@ -64,6 +65,105 @@ TEST(SweepPlan, RoversAndDefaultMinutesComeFromTheScenario) {
   for (const RunKey& k : plan.runs()) EXPECT_EQ(k.minutes, 30.0);
 }
 
+TEST(SweepPlan, WithoutProfilesOrBehavioursEachScenarioKeepsItsOwn) {
+  const SweepPlan plan = SweepPlan::create(smallSpec());
+  for (const RunKey& k : plan.runs()) {
+    EXPECT_EQ(k.profile, "swarmathon");  // the preset's default
+    EXPECT_EQ(k.behaviour, "swarmplan");
+  }
+}
+
+using SweepFileTest = swarmplan::testing::TempFolderTest;
+
+TEST_F(SweepFileTest, AScenarioFilesProfileAndBehaviourAreItsKeysUnlessSwept) {
+  const std::string file = write("gz.yaml",
+                                 "preset: swarmathon-prelim\nprofile: gazebo\n"
+                                 "params:\n  behaviour: base-code\n");
+  SweepSpec spec = smallSpec();
+  spec.scenarios = {file, "swarmathon-prelim"};
+  const SweepPlan own = SweepPlan::create(spec);
+  ASSERT_EQ(own.runs().size(), 2u * smallSpec().strategies.size() * 2u * 3u);
+  for (const RunKey& k : own.runs()) {
+    const bool isFile = k.scenario == file;
+    EXPECT_EQ(k.profile, isFile ? "gazebo" : "swarmathon");
+    EXPECT_EQ(k.behaviour, isFile ? "base-code" : "swarmplan");
+    const Scenario s = own.scenarioFor(k);
+    EXPECT_EQ(s.profile, k.profile);
+    EXPECT_EQ(s.controller, k.behaviour);
+  }
+  // Swept, the axes replace the file's own for every scenario.
+  spec.profiles = {"ideal"};
+  spec.behaviours = {"swarmplan"};
+  const SweepPlan swept = SweepPlan::create(spec);
+  for (const RunKey& k : swept.runs()) {
+    EXPECT_EQ(k.profile, "ideal");
+    EXPECT_EQ(k.behaviour, "swarmplan");
+  }
+}
+
+TEST(SweepPlan, ExpandsProfilesAndBehavioursAsAxesOfTheGrid) {
+  SweepSpec spec = smallSpec();
+  spec.profiles = {"swarmathon", "ideal"};
+  spec.behaviours = {"base-code", "swarmplan"};
+  const SweepPlan plan = SweepPlan::create(spec);
+  const auto& runs = plan.runs();
+  ASSERT_EQ(runs.size(), 2u * 2u * 2u * 2u * 3u);
+  EXPECT_TRUE(std::is_sorted(runs.begin(), runs.end()));
+  EXPECT_EQ(std::set<RunKey>(runs.begin(), runs.end()).size(), runs.size());
+  std::set<std::pair<std::string, std::string>> pairs;
+  for (const RunKey& k : runs) {
+    pairs.insert({k.profile, k.behaviour});
+    const Scenario s = plan.scenarioFor(k);
+    EXPECT_EQ(s.profile, k.profile);
+    EXPECT_EQ(s.controller, k.behaviour);
+    Scenario copy = s;
+    ParameterTable table;
+    copy.describe(table);
+    // The profile's values reach the run: ideal has no GPS noise, swarmathon has.
+    EXPECT_EQ(table.get("gps.noise_sigma") == "0", k.profile == "ideal") << k.profile;
+  }
+  EXPECT_EQ(pairs.size(), 4u);
+  // Canonical order: profile, then behaviour, before the strategy.
+  EXPECT_EQ(runs.front().profile, "ideal");
+  EXPECT_EQ(runs.front().behaviour, "base-code");
+  EXPECT_EQ(runs.front().strategy, "ddsa");
+  EXPECT_EQ(runs.back().profile, "swarmathon");
+  EXPECT_EQ(runs.back().behaviour, "swarmplan");
+  EXPECT_EQ(runs.back().strategy, "random-walk");
+}
+
+TEST(RunKeyOrder, ScenarioThenProfileThenBehaviourThenStrategy) {
+  const RunKey a{"s", "ideal", "swarmplan", "zz", "uniform", 3, 1.0, "", 9};
+  const RunKey b{"s", "swarmathon", "base-code", "aa", "uniform", 3, 1.0, "", 1};
+  const RunKey c{"s", "swarmathon", "swarmplan", "aa", "uniform", 3, 1.0, "", 1};
+  const RunKey d{"t", "ideal", "base-code", "aa", "uniform", 3, 1.0, "", 1};
+  EXPECT_LT(a, b);
+  EXPECT_LT(b, c);
+  EXPECT_LT(c, d);
+  RunKey e = c;
+  e.profile = "ideal";
+  EXPECT_NE(e, c);
+}
+
+TEST(SweepPlan, UnknownProfilesAndBehavioursAreRefusedNamingTheOption) {
+  auto message = [](auto change) {
+    SweepSpec spec = smallSpec();
+    change(spec);
+    try {
+      (void)SweepPlan::create(spec);
+    } catch (const UnknownNameError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string profile = message([](SweepSpec& s) { s.profiles = {"ideal", "gazeb"}; });
+  EXPECT_NE(profile.find("--profiles"), std::string::npos) << profile;
+  EXPECT_NE(profile.find("gazeb"), std::string::npos) << profile;
+  const std::string behaviour = message([](SweepSpec& s) { s.behaviours = {"basecode"}; });
+  EXPECT_NE(behaviour.find("--behaviours 'basecode'"), std::string::npos) << behaviour;
+  EXPECT_NE(behaviour.find("base-code"), std::string::npos) << behaviour;  // the known ones
+}
+
 TEST(SweepPlan, RejectsBadNamesAndParametersBeforeRunning) {
   auto fails = [](auto change) {
     SweepSpec spec = smallSpec();
@@ -77,6 +177,7 @@ TEST(SweepPlan, RejectsBadNamesAndParametersBeforeRunning) {
   fails([](SweepSpec& s) { s.params = {"no.such=1"}; });
   fails([](SweepSpec& s) { s.params = {"strategy.no_such=1"}; });
   fails([](SweepSpec& s) { s.params = {"rovers=4"}; });
+  fails([](SweepSpec& s) { s.params = {"behaviour=base-code"}; });  // the key's: --behaviours
   fails([](SweepSpec& s) { s.params = {"novalue"}; });
   fails([](SweepSpec& s) { s.minutes = 0.0; });
   fails([](SweepSpec& s) { s.seeds.clear(); });

@@ -13,7 +13,8 @@ namespace {
 RunRecord row(const std::string& strategy, const std::string& distribution, std::uint64_t seed,
               int collected, std::vector<int> byMinute) {
   RunRecord r;
-  r.key = {"swarmathon-prelim", strategy, distribution, 3, 2.0, "", seed};
+  r.key = {
+      "swarmathon-prelim", "swarmathon", "swarmplan", strategy, distribution, 3, 2.0, "", seed};
   r.collected = collected;
   r.cubesTotal = 256;
   r.coverage = 0.5;
@@ -63,7 +64,8 @@ TEST(SweepSummary, JsonAndMarkdownCarryTheNumbers) {
   const std::string md = summaryMarkdown(s);
   EXPECT_NE(
       md.find(
-          "| swarmathon-prelim | uniform | 3 | 2 |  | a | 3 | 2.0 | 1.0 | [-0.5, 4.5] | 1 | 3 |"),
+          "| swarmathon-prelim | swarmathon | swarmplan | uniform | 3 | 2 |  | a | 3 | 2.0 | 1.0 | "
+          "[-0.5, 4.5] | 1 | 3 |"),
       std::string::npos)
       << md;
   EXPECT_NE(md.find("| a | b | -3.0 |"), std::string::npos) << md;
@@ -85,6 +87,46 @@ TEST(SweepSummary, PlotDataFollowsTheCells) {
   EXPECT_EQ(bars[0].groups[0].label, "uniform");  // the report's order, not the alphabet's
   EXPECT_EQ(bars[0].groups[1].label, "clustered");
   EXPECT_DOUBLE_EQ(bars[0].groups[0].bars[1].value, 5.0);
+}
+
+TEST(SweepSummary, ProfilesAndBehavioursAreCellsApartAndNamed) {
+  // The uniform rows again under ideal, and under base-code: three settings of a and b.
+  std::vector<RunRecord> r = rows();
+  r.pop_back();  // the clustered row
+  const std::size_t n = r.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    RunRecord ideal = r[i];
+    ideal.key.profile = "ideal";
+    ideal.collected += 10;
+    RunRecord base = r[i];
+    base.key.behaviour = "base-code";
+    r.push_back(ideal);
+    r.push_back(base);
+  }
+  const SweepSummary s = summarizeSweep(r);
+  ASSERT_EQ(s.cells.size(), 6u);
+  EXPECT_EQ(s.comparisons.size(), 3u);  // a vs b within each profile and behaviour
+  for (const StrategyComparison& c : s.comparisons)
+    EXPECT_DOUBLE_EQ(c.collected.difference, -3.0);  // never a of one profile vs b of another
+  for (const CellSummary& c : s.cells) EXPECT_EQ(c.collected.n, 3u);
+  EXPECT_EQ(s.cells[0].group.profile, "ideal");  // canonical order: ideal < swarmathon
+  EXPECT_DOUBLE_EQ(s.cells[0].collected.mean, 12.0);
+  EXPECT_EQ(s.cells[2].group.behaviour, "base-code");  // then base-code < swarmplan
+
+  const nlohmann::json j = nlohmann::json::parse(summaryJson(s));
+  EXPECT_EQ(j["cells"][0]["profile"], "ideal");
+  EXPECT_EQ(j["cells"][0]["behaviour"], "swarmplan");
+  EXPECT_EQ(j["comparisons"][1]["behaviour"], "base-code");
+  EXPECT_NE(summaryMarkdown(s).find("| swarmathon-prelim | ideal | swarmplan | uniform |"),
+            std::string::npos);
+
+  const std::vector<CurvePanel> curves = curvePanels(s);
+  ASSERT_EQ(curves.size(), 3u);
+  const std::vector<BarPanel> bars = barPanels(s);
+  ASSERT_EQ(bars.size(), 3u);
+  for (const CurvePanel& p : curves) EXPECT_EQ(p.curves.size(), 2u) << p.title;
+  EXPECT_NE(curves[0].title.find("ideal"), std::string::npos) << curves[0].title;
+  EXPECT_NE(bars[1].title.find("base-code"), std::string::npos) << bars[1].title;
 }
 
 TEST(SweepSummary, CurvesEndAtTheEndOfTheRound) {

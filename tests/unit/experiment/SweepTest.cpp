@@ -18,14 +18,18 @@ namespace {
 
 using SweepTest = swarmplan::testing::TempFolderTest;
 
-SweepPlan smallPlan() {
+SweepSpec smallSpec() {
   SweepSpec spec;
   spec.scenarios = {"swarmathon-prelim"};
   spec.strategies = {"random-walk", "ddsa"};
   spec.distributions = {"uniform", "clustered"};
   spec.seeds = {1, 2, 3};
   spec.minutes = 1.5;
-  return SweepPlan::create(spec);
+  return spec;
+}
+
+SweepPlan smallPlan() {
+  return SweepPlan::create(smallSpec());
 }
 
 // Every column but wall_seconds.
@@ -106,6 +110,46 @@ TEST_F(SweepTest, AnInterruptedSweepResumesWithoutLossesOrDuplicates) {
   const SweepReport again = sweep(plan, out, 2);
   EXPECT_EQ(again.ran, 0u);
   EXPECT_EQ(again.records.size(), plan.runs().size());
+}
+
+TEST_F(SweepTest, TheScenariosOwnProfileAndBehaviourGiveTodaysRows) {
+  // Naming the scenario's own profile and behaviour changes nothing: same keys, same rows.
+  SweepSpec spec = smallSpec();
+  spec.seeds = {1};
+  const SweepReport own = sweep(SweepPlan::create(spec), dir_ / "own", 2);
+  spec.profiles = {"swarmathon"};
+  spec.behaviours = {"swarmplan"};
+  const SweepReport named = sweep(SweepPlan::create(spec), dir_ / "named", 2);
+  EXPECT_EQ(outcomes(own.records), outcomes(named.records));
+}
+
+TEST_F(SweepTest, AResumedSweepKeepsProfilesApart) {
+  SweepSpec spec = smallSpec();
+  spec.seeds = {1, 2};
+  spec.profiles = {"swarmathon"};
+  const std::filesystem::path out = dir_ / "grow";
+  const SweepReport first = sweep(SweepPlan::create(spec), out, 2);
+
+  // Adding a profile runs only its runs; the swarmathon rows are kept, not taken for ideal's.
+  spec.profiles = {"ideal", "swarmathon"};
+  const SweepPlan both = SweepPlan::create(spec);
+  const SweepReport grown = sweep(both, out, 2);
+  EXPECT_EQ(grown.skipped, first.records.size());
+  EXPECT_EQ(grown.ran, first.records.size());
+  ASSERT_EQ(grown.records.size(), both.runs().size());
+
+  spec.profiles = {"ideal"};
+  const SweepReport ideal = sweep(SweepPlan::create(spec), dir_ / "ideal", 2);
+  std::vector<RunRecord> idealRows, swarmathonRows;
+  for (const RunRecord& r : grown.records)
+    (r.key.profile == "ideal" ? idealRows : swarmathonRows).push_back(r);
+  EXPECT_EQ(outcomes(idealRows), outcomes(ideal.records));
+  EXPECT_EQ(outcomes(swarmathonRows), outcomes(first.records));
+  // The two profiles really give other outcomes (else this test could not tell them apart).
+  bool differ = false;
+  for (std::size_t i = 0; i < idealRows.size(); ++i)
+    differ = differ || idealRows[i].distance != swarmathonRows[i].distance;
+  EXPECT_TRUE(differ);
 }
 
 TEST_F(SweepTest, AnOutputThatIsAFileIsRefused) {

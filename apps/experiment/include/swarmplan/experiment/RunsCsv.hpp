@@ -19,7 +19,6 @@ namespace swarmplan::experiment {
 
 struct RunRecord {
   RunKey key;
-  std::string noise;
   double simSeconds = 0.0;
   int cubesTotal = 0;
   int collected = 0;

@@ -1,6 +1,7 @@
 #pragma once
-// The grid of a sweep: what the user asks for (SweepSpec: lists of scenarios, strategies,
-// distributions, swarm sizes and seeds, an optional round length and --param assignments), the
+// The grid of a sweep: what the user asks for (SweepSpec: lists of scenarios, world profiles,
+// behaviours, strategies, distributions, swarm sizes and seeds, an optional round length and
+// --param assignments), the
 // key of one run (RunKey: a run is a pure function of it), and SweepPlan, the validated grid
 // with the loaded scenarios, which builds the Scenario of any of its runs. Every name and
 // parameter is checked when the plan is made, before anything runs or is written.
@@ -19,10 +20,13 @@
 
 namespace swarmplan::experiment {
 
-/// One run: everything its outcome is a function of. `params` is the --param list as given,
-/// joined by spaces ("" for none); `minutes` is the round length actually run.
+/// One run: everything its outcome is a function of. `profile` and `behaviour` are the ones
+/// run (the --profiles / --behaviours item, else the scenario's own); `params` is the --param
+/// list as given, joined by spaces ("" for none); `minutes` is the round length actually run.
 struct RunKey {
   std::string scenario;
+  std::string profile;    ///< world profile (WorldProfiles.hpp)
+  std::string behaviour;  ///< the rovers' controller (Scenario::controller)
   std::string strategy;
   std::string distribution;
   int rovers = 0;
@@ -30,14 +34,16 @@ struct RunKey {
   std::string params;
   std::uint64_t seed = 0;
 
-  /// The canonical order of runs.csv: by scenario, strategy, distribution, rovers, minutes,
-  /// params, then seed (names by byte, numbers by value).
+  /// The canonical order of runs.csv: by scenario, profile, behaviour, strategy, distribution,
+  /// rovers, minutes, params, then seed (names by byte, numbers by value).
   auto operator<=>(const RunKey&) const = default;
   bool operator==(const RunKey&) const = default;
 };
 
 struct SweepSpec {
   std::vector<std::string> scenarios;      ///< preset names or YAML files
+  std::vector<std::string> profiles;       ///< empty: each scenario's own world profile
+  std::vector<std::string> behaviours;     ///< empty: each scenario's own behaviour
   std::vector<std::string> strategies;     ///< registry names
   std::vector<std::string> distributions;  ///< uniform, clustered, power-law
   std::vector<int> rovers;                 ///< empty: each scenario's own swarm size

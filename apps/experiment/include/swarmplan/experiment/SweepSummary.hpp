@@ -1,10 +1,10 @@
 #pragma once
-// The statistics of a sweep's rows: per cell (scenario, distribution, rovers, minutes, params,
-// strategy) the summary of cubes collected and of coverage, and the mean curve of cubes over
-// time with its 95 % band; per group of cells that differ only in the strategy, Welch's
-// interval of the difference for every pair of strategies. Rendered as summary.md (tables),
-// summary.json (the same numbers) and the data of the two plots. Deterministic: cells in
-// canonical order, strategies by name. Pure functions, thread-safe.
+// The statistics of a sweep's rows: per cell (scenario, profile, behaviour, distribution,
+// rovers, minutes, params, strategy) the summary of cubes collected and of coverage, and the
+// mean curve of cubes over time with its 95 % band; per group of cells that differ only in the
+// strategy, Welch's interval of the difference for every pair of strategies. Rendered as
+// summary.md (tables), summary.json (the same numbers) and the data of the two plots.
+// Deterministic: cells in canonical order, strategies by name. Pure functions, thread-safe.
 
 #include <string>
 #include <vector>
@@ -18,6 +18,8 @@ namespace swarmplan::experiment {
 /// What a group of cells shares: everything but the strategy.
 struct CellGroup {
   std::string scenario;
+  std::string profile;
+  std::string behaviour;
   std::string distribution;
   int rovers = 0;
   double minutes = 0.0;
@@ -58,7 +60,8 @@ struct SweepSummary {
 /// One panel per group (by rovers, scenario, ..., then distribution: uniform, clustered,
 /// power-law), one curve per strategy.
 [[nodiscard]] std::vector<CurvePanel> curvePanels(const SweepSummary& summary);
-/// One panel per rovers, scenario, minutes and params; bars grouped by distribution.
+/// One panel per rovers, scenario, profile, behaviour, minutes and params; bars grouped by
+/// distribution.
 [[nodiscard]] std::vector<BarPanel> barPanels(const SweepSummary& summary);
 
 }  // namespace swarmplan::experiment
