@@ -31,7 +31,7 @@ run('sim', '--scenario', 'swarmathon-prelim-rocks', '--distribution', 'clustered
 run('partition', '--field', 'swarmathon-prelim-rocks', '--rovers', '5', '--out', 'plan.json');
 run('view', '--plan', 'plan.json', '--out', 'plan.html');
 run('sweep', '--strategies', 'random-walk,ddsa', '--rovers', '3', '--seeds', '1-2', '--minutes', '2',
-    '--no-plots', '--out', 'sweep');
+    '--profiles', 'swarmathon,ideal', '--no-plots', '--out', 'sweep');
 run('view', '--sweep', 'sweep');
 
 // trace.csv, read here on its own: frames of {t, rows: [{x, y, state, collected}]}.
@@ -171,7 +171,7 @@ try {
   await sweepView.waitFor("document.body && document.body.dataset.ready === '1'");
   const panels = await sweepView.evaluate("document.querySelectorAll('section.panel').length");
   const rows = await sweepView.evaluate("document.querySelectorAll('section.panel tr').length");
-  const settings = new Set(sweepSummary.cells.map((c) => [c.scenario, c.distribution, c.rovers, c.minutes, c.params].join('|')));
+  const settings = new Set(sweepSummary.cells.map((c) => [c.scenario, c.profile, c.behaviour, c.distribution, c.rovers, c.minutes, c.params].join('|')));
   check(settings.size > 0 && panels === settings.size && rows === sweepSummary.cells.length + panels,
         `sweep page: ${panels} panels for ${settings.size} settings, ${rows} table rows for ${sweepSummary.cells.length} cells`);
   const inked = await sweepView.evaluate(`[...document.querySelectorAll('canvas.curves')].every((c) => {

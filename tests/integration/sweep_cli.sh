@@ -4,7 +4,8 @@
 # Checks: the same grid gives the same rows (all columns but wall_seconds) with 1 job, 2 jobs
 # and under `mpirun -n 2` (skipped, and said so, when mpirun is missing); a sweep killed in the
 # middle, and a runs.csv with a torn last row, resume without duplicates or losses; the summary
-# files and plots are written; bad input exits 2 with one line on stderr and writes nothing.
+# files and plots are written; --profiles and --behaviours are axes of the grid (a cell per
+# profile and behaviour); bad input exits 2 with one line on stderr and writes nothing.
 set -uo pipefail
 
 # shellcheck source=cli_checks.bash
@@ -17,11 +18,12 @@ GRID=(--scenarios swarmathon-prelim --strategies random-walk,ddsa --distribution
 RUNS=24
 
 # runs.csv without its last column (wall_seconds), which alone depends on the machine.
-outcomes() { cut -d, -f1-23 "$1/runs.csv"; }
+outcomes() { cut -d, -f1-24 "$1/runs.csv"; }
 
 # --- help -------------------------------------------------------------------------------
-if out=$("$BIN" sweep --help 2>&1) && echo "$out" | grep -q "Usage" && echo "$out" | grep -q -- "--seeds"; then
-  pass "help: swarmplan sweep --help"
+if out=$("$BIN" sweep --help 2>&1) && echo "$out" | grep -q "Usage" && echo "$out" | grep -q -- "--seeds" &&
+  echo "$out" | grep -q -- "--profiles .*gazebo" && echo "$out" | grep -q -- "--behaviours .*base-code"; then
+  pass "help: swarmplan sweep --help, with --profiles and --behaviours"
 else
   fail "help: swarmplan sweep --help did not print a usage"
 fi
@@ -40,7 +42,7 @@ fi
 rows=$(($(wc -l <one/runs.csv) - 1))
 if [ "$rows" -eq "$RUNS" ]; then pass "runs.csv has $RUNS rows"; else fail "runs.csv has $rows rows, expected $RUNS"; fi
 if [ "$(head -1 one/runs.csv)" = "$(head -1 two/runs.csv)" ] &&
-  head -1 one/runs.csv | grep -q "^scenario,strategy,distribution,rovers,minutes,params,seed,.*collected,coverage,.*wall_seconds$"; then
+  head -1 one/runs.csv | grep -q "^scenario,profile,behaviour,strategy,distribution,rovers,minutes,params,seed,.*collected,coverage,.*wall_seconds$"; then
   pass "runs.csv header has the key, the outcome and wall_seconds"
 else
   fail "runs.csv header: $(head -1 one/runs.csv)"
@@ -50,7 +52,12 @@ if diff <(outcomes one) <(outcomes two) >/dev/null; then
 else
   fail "1 job and 2 jobs differ: $(diff <(outcomes one) <(outcomes two) | head -4)"
 fi
-if [ "$(cut -d, -f11 one/runs.csv | tail -n +2 | sort -u | wc -l)" -gt 1 ]; then
+if [ "$(cut -d, -f2,3 one/runs.csv | tail -n +2 | sort -u)" = "swarmathon,swarmplan" ]; then
+  pass "without --profiles/--behaviours every run has the scenario's own (swarmathon, swarmplan)"
+else
+  fail "profile and behaviour of a default sweep: $(cut -d, -f2,3 one/runs.csv | sort -u | head -4)"
+fi
+if [ "$(cut -d, -f12 one/runs.csv | tail -n +2 | sort -u | wc -l)" -gt 1 ]; then
   pass "the outcome varies over the grid (collected is not constant)"
 else
   fail "collected is the same in every row"
@@ -64,10 +71,10 @@ s = json.load(open(f"{d}/summary.json"))
 rows = [l.rstrip("\n").split(",") for l in open(f"{d}/runs.csv")][1:]
 cells = {}
 for r in rows:
-    cells.setdefault((r[0], r[2], r[3], r[1]), []).append(int(r[10]))
+    cells.setdefault((r[0], r[1], r[2], r[4], r[5], r[3]), []).append(int(r[11]))
 assert len(s["cells"]) == len(cells) == 8, len(s["cells"])
 for c in s["cells"]:
-    xs = cells[(c["scenario"], c["distribution"], str(c["rovers"]), c["strategy"])]
+    xs = cells[(c["scenario"], c["profile"], c["behaviour"], c["distribution"], str(c["rovers"]), c["strategy"])]
     mean = sum(xs) / len(xs)
     assert abs(c["collected"]["mean"] - mean) < 1e-9, (c, xs)
     assert c["collected"]["min"] == min(xs) and c["collected"]["max"] == max(xs)
@@ -80,7 +87,7 @@ PY
 else
   fail "summary.json does not match runs.csv"
 fi
-if grep -q "| swarmathon-prelim | power-law | 4 | 1.5 |" one/summary.md && grep -q "Strategies compared" one/summary.md; then
+if grep -q "| swarmathon-prelim | swarmathon | swarmplan | power-law | 4 | 1.5 |" one/summary.md && grep -q "Strategies compared" one/summary.md; then
   pass "summary.md has the cells and the comparisons"
 else
   fail "summary.md: $(head -12 one/summary.md)"
@@ -94,6 +101,42 @@ for png in collected_over_time collected_by_distribution; do
 done
 if ls one | grep -q tmp; then fail "a temporary was left in the output: $(ls one)"; else pass "no temporaries left"; fi
 
+# --- profiles and behaviours as axes ------------------------------------------------------
+AXES=(--scenarios swarmathon-prelim --strategies random-walk,ddsa --distributions uniform,power-law
+  --profiles ideal,swarmathon --behaviours swarmplan,base-code --seeds 1-2 --minutes 1)
+if "$BIN" sweep "${AXES[@]}" --jobs 2 --no-plots --out axes >axes.log 2>axes.err &&
+  python3 - axes <<'PY'; then
+import json, sys
+d = sys.argv[1]
+s = json.load(open(f"{d}/summary.json"))
+rows = [l.rstrip("\n").split(",") for l in open(f"{d}/runs.csv")][1:]
+assert len(rows) == 2 * 2 * 2 * 2 * 2, len(rows)
+want = {("ideal", "swarmplan"), ("ideal", "base-code"), ("swarmathon", "swarmplan"), ("swarmathon", "base-code")}
+assert {(r[1], r[2]) for r in rows} == want, {(r[1], r[2]) for r in rows}
+by = {}
+for c in s["cells"]:
+    by.setdefault((c["strategy"], c["distribution"]), set()).add((c["profile"], c["behaviour"]))
+    assert c["collected"]["n"] == 2, c
+assert len(by) == 4 and all(v == want for v in by.values()), by
+assert len(s["cells"]) == 16, len(s["cells"])
+# comparisons stay within a profile and behaviour: one pair per distribution x profile x behaviour
+assert len(s["comparisons"]) == 8, len(s["comparisons"])
+assert all("profile" in c and "behaviour" in c for c in s["comparisons"])
+PY
+  pass "--profiles ideal,swarmathon --behaviours swarmplan,base-code: 4 cells per strategy and distribution"
+else
+  fail "profile and behaviour axes: $(tail -2 axes.err)"
+fi
+# Resuming with one more profile runs only that profile's runs.
+cp -r two grow
+if "$BIN" sweep "${GRID[@]}" --profiles swarmathon,ideal --jobs 2 --no-plots --out grow >grow.log 2>grow.err &&
+  grep -q "$((2 * RUNS)) runs in the grid, $RUNS run now" grow.log &&
+  [ "$(grep -c '^swarmathon-prelim,ideal,swarmplan,' grow/runs.csv)" -eq "$RUNS" ] &&
+  diff <(outcomes two) <(outcomes grow | grep -v '^swarmathon-prelim,ideal,') >/dev/null; then
+  pass "adding --profiles ideal to a finished sweep runs only the ideal runs, and keeps the others"
+else
+  fail "growing a sweep by a profile: $(head -2 grow.log) $(tail -2 grow.err)"
+fi
 # --- interrupted sweeps resume -----------------------------------------------------------
 # (a) killed in the middle: kill -9 once a few rows are in, then run the same command again.
 "$BIN" sweep "${GRID[@]}" --jobs 2 --out killed >killed.log 2>killed.err &
@@ -174,6 +217,10 @@ bad "negative minutes" --minutes -1 --seeds 1
 bad "unknown parameter" --param no.such=1 --seeds 1 --minutes 1
 bad "out-of-range parameter" --param gps.noise_sigma=-1 --seeds 1 --minutes 1
 bad "grid axis as --param" --param rovers=5 --seeds 1 --minutes 1
+bad "behaviour as --param" --param behaviour=base-code --seeds 1 --minutes 1
+bad "unknown profile" --profiles ideal,gazeebo --seeds 1 --minutes 1
+bad "unknown behaviour" --behaviours swarmplan,basecode --seeds 1 --minutes 1
+bad "empty profile item" --profiles ideal, --seeds 1 --minutes 1
 bad "zero jobs is the default, negative is not" --jobs -2 --seeds 1 --minutes 1
 echo "not,our,header" >foreign.csv
 mkdir -p foreign && cp foreign.csv foreign/runs.csv

@@ -1,5 +1,5 @@
-// sweep.js: the sweep page. One chart per setting (scenario, distribution, rovers, minutes,
-// params): every strategy's mean cubes collected per minute with its 95 % interval, and a
+// sweep.js: the sweep page. One chart per setting (scenario, profile, behaviour, distribution,
+// rovers, minutes, params): every strategy's mean cubes collected per minute with its 95 % interval, and a
 // table of the final means.
 
 function sweepPage(meta) {
@@ -12,8 +12,8 @@ function sweepPage(meta) {
   for (const cell of summary.cells) {
     const key =
         [
-          cell.scenario, cell.distribution, `${cell.rovers} rovers`, `${cell.minutes} min`,
-          cell.params
+          cell.scenario, cell.profile, cell.behaviour, cell.distribution, `${cell.rovers} rovers`,
+          `${cell.minutes} min`, cell.params
         ].filter((s) => s !== '' && s !== undefined)
             .join(', ');
     if (!groups.has(key)) groups.set(key, []);
