@@ -1,4 +1,5 @@
 add_library(swarmplan_sim
+  src/PinholeCamera.cpp
   src/CubeLayout.cpp
   src/World.cpp
   src/world/CameraModel.cpp
@@ -7,6 +8,7 @@ add_library(swarmplan_sim
   src/world/CubeStore.cpp
   src/world/GripperModel.cpp
   src/world/SonarModel.cpp
+  src/world/RaySonarModel.cpp
   src/world/StaticObstacles.cpp
   src/StaticEdgeGrid.cpp
   src/SensorModels.cpp

@@ -51,12 +51,19 @@ void printParameters(const std::string& presetOrPath) {
 }
 
 void printProfiles() {
+  // Name, description, source, then every value with its status and source (C read in the
+  // source, D derived, U unconfirmed, F fitted: ../shared/spec/COMPETITION_SIM.md).
   for (const WorldProfile& p : worldProfiles()) {
+    std::size_t width = 0;
+    for (const ProfileValue& v : p.values) width = std::max(width, v.name.size() + v.value.size() + 3);
     std::cout << p.name << "\n  " << p.description << "\n  source: " << p.source << "\n";
-    for (const auto& [name, value] : p.values) std::cout << "    " << name << " = " << value << "\n";
+    for (const ProfileValue& v : p.values)
+      std::cout << "    " << std::left << std::setw(static_cast<int>(width))
+                << (v.name + " = " + v.value) << "  " << v.status << "  " << v.source << "\n";
     std::cout << "\n";
   }
-  std::cout << "Choose one with `swarmplan sim --profile NAME` or `profile: NAME` in a scenario\n"
+  std::cout << "Status: C read in the source, D derived, U unconfirmed, F fitted (scripts/calibrate).\n"
+               "Choose one with `swarmplan sim --profile NAME` or `profile: NAME` in a scenario\n"
                "file; parameters set afterwards (the file's params:, --param) override it.\n";
 }
 
@@ -69,7 +76,7 @@ void addScenariosCommand(CLI::App& app) {
   cmd->add_flag("--parameters", options->parameters,
                 "list every scenario parameter (name, value, unit, help) instead");
   cmd->add_flag("--profiles", options->profiles,
-                "list the world profiles (named sets of parameter values) and their sources");
+                "list the world profiles with every value, its status and its source instead");
   cmd->add_option("--scenario", options->scenario,
                   "with --parameters: the preset or scenario file whose values to show")
       ->capture_default_str();

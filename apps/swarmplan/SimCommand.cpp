@@ -2,6 +2,7 @@
 // summary.json, trace.csv and (with --picture) run.png into an output directory, all or nothing.
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <iostream>
@@ -42,6 +43,7 @@ struct SimOptions {
   std::string strategy;
   std::string distribution;
   std::string profile;
+  std::string behaviour;
   int rovers = 0;
   double minutes = 0.0;
   std::string seed;
@@ -54,6 +56,7 @@ struct SimOptions {
   CLI::Option* strategyOpt = nullptr;
   CLI::Option* distributionOpt = nullptr;
   CLI::Option* profileOpt = nullptr;
+  CLI::Option* behaviourOpt = nullptr;
   CLI::Option* roversOpt = nullptr;
   CLI::Option* minutesOpt = nullptr;
   CLI::Option* seedOpt = nullptr;
@@ -67,6 +70,7 @@ bool given(const CLI::Option* opt) {
 ScenarioOverrides overridesOf(const SimOptions& o) {
   ScenarioOverrides v;
   if (given(o.profileOpt)) v.profile = o.profile;
+  if (given(o.behaviourOpt)) v.behaviour = o.behaviour;
   if (given(o.strategyOpt)) v.strategy = o.strategy;
   if (given(o.distributionOpt)) v.distribution = o.distribution;
   if (given(o.roversOpt)) v.rovers = o.rovers;
@@ -98,6 +102,7 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
   j["strategy"] = scenario.strategy;
   j["distribution"] = scenario.distribution;
   j["noise"] = scenario.profile;
+  j["behaviour"] = scenario.controller;
   j["rovers"] = scenario.rovers;
   j["seed"] = scenario.seed;
   j["minutes"] = scenario.minutes;
@@ -121,15 +126,36 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
                 {"echoes_of_walls", run.mapWriter.wallEchoes},
                 {"echoes_recorded", run.mapWriter.recorded}};
   nlohmann::ordered_json stats = nlohmann::ordered_json::array();
+  // Where the round's time went: per rover and summed over the swarm, seconds per state and
+  // visits (seconds / visits is a visit's mean length: a pickup, a drop-off).
   for (const RoverStats& s : run.roverStats) {
+    nlohmann::ordered_json time = nlohmann::ordered_json::object();
+    for (const StateTime& st : s.stateTime)
+      time[st.state] = {{"seconds", st.seconds}, {"visits", st.episodes}};
     stats.push_back({{"id", s.id},
                      {"distance_m", s.distance},
                      {"pickups", s.pickups},
                      {"failed_grabs", s.failedGrabs},
+                     {"grab_attempts", s.pickups + s.failedGrabs},
                      {"dropoffs", s.dropoffs},
+                     {"slips", s.slips},
+                     {"pile_stucks", s.pileStucks},
+                     {"stuck_seconds", s.stuckSeconds},
+                     {"relocations", s.relocations},
+                     {"time_use", time},
                      {"final_state", s.finalState}});
   }
   j["rovers_stats"] = stats;
+  const std::vector<StateTime> swarm = swarmTimeUse(run.roverStats);
+  double roverSeconds = 0.0;
+  for (const StateTime& st : swarm) roverSeconds += st.seconds;
+  nlohmann::ordered_json timeUse = nlohmann::ordered_json::object();
+  for (const StateTime& st : swarm)
+    timeUse[st.state] = {{"seconds", st.seconds},
+                         {"share", roverSeconds > 0.0 ? st.seconds / roverSeconds : 0.0},
+                         {"visits", st.episodes},
+                         {"mean_visit_seconds", st.episodes > 0 ? st.seconds / st.episodes : 0.0}};
+  j["time_use"] = timeUse;
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
   for (const RoverFailure& f : scenario.failures) failures.push_back({{"rover", f.rover}, {"at", f.at}});
   j["failures"] = failures;
@@ -243,10 +269,14 @@ void addSimCommand(CLI::App& app) {
                               "run seed, an integer >= 0; the same seed gives the same trace")
                   ->type_name("S");
   o.profileOpt = sim->add_option("--profile,--noise", o.profile,
-                                 "world profile: swarmathon (the rovers' noise) or ideal; "
+                                 "world profile: swarmathon (the default), ideal, gazebo or physical; "
                                  "`swarmplan scenarios --profiles` lists them (--noise is its "
                                  "older name)")
                      ->type_name("NAME");
+  o.behaviourOpt = sim->add_option("--behaviour", o.behaviour,
+                                   "the rovers' controller: swarmplan (default) or base-code "
+                                   "(the competition's base code, basecode.* parameters)")
+                       ->type_name("NAME");
   sim->add_option("--out", o.out, "output directory (replaced only when the run succeeds)")
       ->type_name("DIR")
       ->required();
@@ -265,7 +295,8 @@ void addSimCommand(CLI::App& app) {
       ->type_name("ROVER@SECONDS");
   // A repeated option takes its last value, so that a script can append overrides.
   for (CLI::Option* opt :
-       {o.strategyOpt, o.distributionOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.profileOpt})
+       {o.strategyOpt, o.distributionOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.profileOpt,
+        o.behaviourOpt})
     opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sim->callback([options] { runSimCommand(*options); });
 }

@@ -1,6 +1,8 @@
 #include "swarmplan/scenario/RoverAssembly.hpp"
 
 #include "swarmplan/maps/Random.hpp"
+#include "swarmplan/swarm/BaseCodeController.hpp"
+#include "swarmplan/swarm/BehaviourController.hpp"
 
 namespace swarmplan {
 
@@ -10,12 +12,14 @@ Field knownFieldOf(const Field& field, bool obstaclesKnown) {
                        field.name());
 }
 
-std::vector<std::unique_ptr<BehaviourController>> buildControllers(
+std::vector<std::unique_ptr<Controller>> buildControllers(
     const Scenario& scenario, const StrategyRegistry& strategies,
     const std::vector<Pose2>& starts, const SwarmEnvironment& environment) {
+  requireBehaviour(scenario.controller, "behaviour");
+  const bool baseCode = scenario.controller == "base-code";
   const StrategyEntry& entry = strategies.get(scenario.strategy);
   const std::unique_ptr<StrategyParameters> parameters = entry.parameters(scenario.strategyParams);
-  std::vector<std::unique_ptr<BehaviourController>> controllers;
+  std::vector<std::unique_ptr<Controller>> controllers;
   controllers.reserve(starts.size());
   for (std::size_t i = 0; i < starts.size(); ++i) {
     StrategySetup setup;
@@ -24,7 +28,12 @@ std::vector<std::unique_ptr<BehaviourController>> buildControllers(
     setup.seed = scenario.seed;
     setup.field = environment.knownField;
     setup.start = starts[i];
-    setup.map = environment.map;
+    setup.map = baseCode ? nullptr : environment.map;  // the base code has no shared map
+    if (baseCode) {
+      controllers.push_back(std::make_unique<BaseCodeController>(
+          entry.make(setup, *parameters, environment.groundTruth), scenario.basecode, starts[i]));
+      continue;
+    }
     BehaviourEnvironment behaviour;
     behaviour.knownField = environment.knownField;
     behaviour.map = environment.map;

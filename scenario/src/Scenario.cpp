@@ -1,5 +1,6 @@
 #include "swarmplan/scenario/Scenario.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -15,9 +16,24 @@
 
 namespace swarmplan {
 
+const std::vector<std::string>& behaviourNames() {
+  static const std::vector<std::string> names = {"swarmplan", "base-code"};
+  return names;
+}
+
+void requireBehaviour(const std::string& name, const std::string& who) {
+  const std::vector<std::string>& names = behaviourNames();
+  if (std::find(names.begin(), names.end(), name) != names.end()) return;
+  std::string known;
+  for (const std::string& n : names) known += (known.empty() ? "" : ", ") + n;
+  throw UnknownNameError(who + " '" + name + "': not a behaviour (known: " + known + ")");
+}
+
 void Scenario::describe(ParameterTable& table) {
   world.describe(table, "");
   behaviour.describe(table, "");
+  table.add("behaviour", &controller, "the rovers' controller: swarmplan or base-code");
+  basecode.describe(table, "basecode.");
   arena.describe(table, "arena.");
   table.add("rovers", &rovers, "", "rovers in the swarm", 1, 100000);
   table.add("minutes", &minutes, "min", "length of the round", 1e-6, 1e6);
@@ -54,6 +70,7 @@ void Scenario::validate() const {
                        std::to_string(f.at) + " s: the time must be a finite number >= 0");
   }
   (void)parseDistribution(distribution);
+  requireBehaviour(controller, who + ": behaviour");
   (void)worldProfile(profile);
 
   const Field field = buildField();

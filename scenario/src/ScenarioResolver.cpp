@@ -75,6 +75,10 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
   // 4. The command line's named options.
   if (o.strategy) s.strategy = *o.strategy;
   if (o.distribution) s.distribution = *o.distribution;
+  if (o.behaviour) {
+    requireBehaviour(*o.behaviour, "--behaviour");
+    s.controller = *o.behaviour;
+  }
   if (o.rovers) {
     if (*o.rovers < 1)
       throw InputError("--rovers " + std::to_string(*o.rovers) + ": at least 1 rover is needed");

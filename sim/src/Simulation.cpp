@@ -1,6 +1,8 @@
 #include "swarmplan/sim/Simulation.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 
 #include "swarmplan/maps/CoverageGrid.hpp"
@@ -101,7 +103,70 @@ class MapFeeder final : public WorldObserver {
   std::vector<MapUpdate>* log_;
 };
 
+/// Adds up, per rover, the simulated time spent in each controller state and how often each
+/// state was entered (RoverStats::stateTime). A tick counts for the state the rover was in
+/// after it; time is counted in ticks, so that a state's seconds are a whole number of ticks.
+class StateTimer final : public WorldObserver {
+ public:
+  explicit StateTimer(int rovers)
+      : states_(static_cast<std::size_t>(rovers)),
+        ticks_(static_cast<std::size_t>(rovers)),
+        last_(static_cast<std::size_t>(rovers), -1) {}
+
+  void afterTick(const World& world) override {
+    tick_ = world.params().tick;
+    for (std::size_t i = 0; i < states_.size(); ++i) {
+      const std::string_view name =
+          world.rovers()[i].stopped ? std::string_view("stopped")
+                                    : world.controller(RoverId{static_cast<int>(i)}).stateName();
+      std::vector<StateTime>& list = states_[i];
+      int k = last_[i];
+      if (k < 0 || list[static_cast<std::size_t>(k)].state != name) {
+        k = -1;
+        for (std::size_t j = 0; j < list.size(); ++j)
+          if (list[j].state == name) k = static_cast<int>(j);
+        if (k < 0) {
+          list.push_back(StateTime{std::string(name), 0.0, 0});
+          ticks_[i].push_back(0);
+          k = static_cast<int>(list.size()) - 1;
+        }
+        ++list[static_cast<std::size_t>(k)].episodes;
+        last_[i] = k;
+      }
+      ++ticks_[i][static_cast<std::size_t>(k)];
+    }
+  }
+  std::vector<StateTime> take(std::size_t i) {
+    std::vector<StateTime> list = std::move(states_[i]);
+    for (std::size_t j = 0; j < list.size(); ++j)
+      list[j].seconds = static_cast<double>(ticks_[i][j]) * tick_;
+    return list;
+  }
+
+ private:
+  std::vector<std::vector<StateTime>> states_;
+  std::vector<std::vector<std::int64_t>> ticks_;  ///< per rover, per state of states_
+  std::vector<int> last_;
+  double tick_ = 0.0;
+};
+
 }  // namespace
+
+std::vector<StateTime> swarmTimeUse(const std::vector<RoverStats>& rovers) {
+  std::vector<StateTime> swarm;
+  for (const RoverStats& s : rovers)
+    for (const StateTime& st : s.stateTime) {
+      auto it = std::find_if(swarm.begin(), swarm.end(),
+                             [&](const StateTime& x) { return x.state == st.state; });
+      if (it == swarm.end()) {
+        swarm.push_back(st);
+      } else {
+        it->seconds += st.seconds;
+        it->episodes += st.episodes;
+      }
+    }
+  return swarm;
+}
 
 RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strategies,
                         const RunOptions& options) {
@@ -141,20 +206,17 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   // Ground truth for the `oracle` upper bound, handed only to a strategy that needs it. No
   // controller calls it after the run, so it may go first.
   const WorldCubeOracle oracle(world);
-  {
-    std::vector<std::unique_ptr<BehaviourController>> built = buildControllers(
-        scenario, strategies, starts, SwarmEnvironment{&knownField, map.get(), &oracle});
-    std::vector<std::unique_ptr<Controller>> controllers(std::make_move_iterator(built.begin()),
-                                                         std::make_move_iterator(built.end()));
-    world.setControllers(std::move(controllers));
-  }
+  world.setControllers(buildControllers(scenario, strategies, starts,
+                                        SwarmEnvironment{&knownField, map.get(), &oracle}));
   world.setFailures(scenario.failures);
 
   result.tracks.assign(starts.size(), {});
   RunSampler sampler(result, options, coverage);
+  StateTimer stateTimer(static_cast<int>(starts.size()));
   TraceRecorder trace(scenario.world.traceInterval);
   world.addObserver(&feeder);  // first: the sampler reads this tick's coverage
   world.addObserver(&sampler);
+  world.addObserver(&stateTimer);
   if (options.recordTrace) world.addObserver(&trace);
   sampler.sample(world, true);
   if (options.recordTrace) trace.record(world);
@@ -182,6 +244,11 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
     s.pickups = rovers[i].pickups;
     s.failedGrabs = rovers[i].failedGrabs;
     s.dropoffs = rovers[i].dropoffs;
+    s.slips = rovers[i].slips;
+    s.pileStucks = rovers[i].pileStucks;
+    s.stuckSeconds = rovers[i].stuckSeconds;
+    s.relocations = rovers[i].relocations;
+    s.stateTime = stateTimer.take(i);
     s.finalState = rovers[i].stopped ? std::string("stopped")
                                      : std::string(world.controller(RoverId{s.id}).stateName());
     result.roverStats.push_back(std::move(s));

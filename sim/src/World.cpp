@@ -17,6 +17,7 @@
 #include "world/CubePusher.hpp"
 #include "world/CubeStore.hpp"
 #include "world/GripperModel.hpp"
+#include "world/RaySonarModel.hpp"
 #include "world/RoverFrame.hpp"
 #include "world/SensorSchedule.hpp"
 #include "world/SonarModel.hpp"
@@ -41,13 +42,19 @@ const BusParams& validatedBus(const WorldParams& p) {
 /// The simulator-side state of one rover's odometry, GPS and IMU besides its truth and RoverIO.
 struct RoverSim {
   Rng sensorRng;
+  Rng hazardRng;  ///< piles, GPS outages, the heading offset (each only when its model is on)
   detail::SensorSchedule sonar, camera, gps, imu;
   detail::GpsDrift gpsDrift;
   detail::ImuBias imuBias;
   Pose2 odometryPose;
+  double yawRateBias = 0.0;      ///< imu.yaw_rate_bias_rate's walk
+  bool onPile = false;           ///< a pile was under the body at the last push
+  double gpsOutageUntil = -1.0;  ///< s, no fixes before this
+  double stuckSince = 0.0;       ///< s stuck on the current pile
 
   RoverSim(std::uint64_t seed, int index, const WorldParams& p)
       : sensorRng(seed, RngCategory::Sensors, static_cast<std::uint64_t>(index)),
+        hazardRng(seed, RngCategory::Hazards, static_cast<std::uint64_t>(index)),
         sonar(p.sonar.rate),
         camera(p.camera.rate),
         gps(p.gps.rate),
@@ -81,6 +88,7 @@ struct World::Impl {
   detail::PointBins roverBins;
   detail::CubeStore cubes;
   detail::SonarModel sonar;
+  detail::RaySonarModel raySonar;  ///< sonar.rays > 0
   detail::CameraModel camera;
   detail::ContactSolver contacts;
   detail::CubePusher pusher;
@@ -106,6 +114,7 @@ struct World::Impl {
   void act(double t, double tEnd);
   void integrate(double dt);
   void updateOdometryAndCarried();
+  void pileHazard();
 };
 
 World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
@@ -121,7 +130,8 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   // and the per-tick rebuild stays cheap at low density.
   const detail::UniformGrid staticGrid(box, 1.0);
   sonar = detail::SonarModel(params.sonar, params.body.contactRadius);
-  camera = detail::CameraModel(params.camera, field.zone(), n);
+  if (params.sonar.rays > 0) raySonar = detail::RaySonarModel(params.sonar, params.body.contactRadius);
+  camera = detail::CameraModel(params.camera, field.zone(), n, params.cubes.size);
   gpsStep = detail::GpsDrift::step(detail::SensorSchedule(params.gps.rate).period,
                                    params.gps.driftSigma, params.gps.driftTau);
   statics = detail::StaticObstacles(field, staticGrid);
@@ -151,6 +161,8 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
     fwd.push_back(detail::heading(truth[i].pose.yaw));
     prevFwd.push_back(fwd.back());
     r.gpsDrift.start(r.sensorRng, params.gps.driftSigma);
+    if (params.imu.yawOffsetSigma > 0.0)  // the calibration error: a constant part of the bias
+      r.imuBias.value = r.hazardRng.normal(0.0, params.imu.yawOffsetSigma);
     io.emplace_back(RoverId{i}, n, &bus);
   }
   cubes = detail::CubeStore(field, staticGrid, cubePositions);
@@ -170,7 +182,10 @@ void World::Impl::tick() {
   act(t, t + dt);
   integrate(dt);
   contacts.resolve(truth, previous, roverBins, statics);
-  if (params.pushCubes) pusher.push(truth, previous, fwd, cubes, statics);
+  if (params.pushCubes) {
+    pusher.push(truth, previous, fwd, cubes, statics);
+    if (params.body.pileStuckProbability > 0.0) pileHazard();
+  }
   updateOdometryAndCarried();
   ++ticks;
   applyFailures(now());  // so that the state at time `at` already shows the rover stopped
@@ -217,20 +232,47 @@ void World::Impl::sense(double t) {
                              ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma)
                              : 0.0));
       imu.yawRate = rt.angularVelocity;
+      if (params.imu.yawRateBiasRate > 0.0) {
+        if (t > 0.0)
+          r.yawRateBias +=
+              r.sensorRng.normal(0.0, params.imu.yawRateBiasRate * std::sqrt(r.imu.period));
+        imu.yawRate += r.yawRateBias;
+      }
+      if (params.imu.yawRateNoiseSigma > 0.0)
+        imu.yawRate += r.sensorRng.normal(0.0, params.imu.yawRateNoiseSigma);
       imu.stamp = SimTime{t};
     }
-    if (r.gps.due(t)) {
+    // An outage (gps.outage_rate) starts at a due fix and lasts outage_duration: no fixes.
+    const bool gpsDue = r.gps.due(t);
+    if (gpsDue && params.gps.outageRate > 0.0 && t >= r.gpsOutageUntil &&
+        r.hazardRng.bernoulli(1.0 - std::exp(-params.gps.outageRate * r.gps.period)))
+      r.gpsOutageUntil = t + params.gps.outageDuration;
+    if (gpsDue) {
       if (t > 0.0) r.gpsDrift.advance(r.sensorRng, gpsStep);
+    }
+    if (gpsDue && t >= r.gpsOutageUntil) {
       const double s = params.gps.noiseSigma;
-      const Vec2 noise = s > 0.0 ? Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s))
-                                 : Vec2(0.0, 0.0);
+      const double sy = params.gps.noiseSigmaY >= 0.0 ? params.gps.noiseSigmaY : s;
+      Vec2 noise(0.0, 0.0);
+      if (sy == s) {
+        if (s > 0.0) noise = Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s));
+      } else {
+        if (s > 0.0) noise.x() = r.sensorRng.normal(0.0, s);
+        if (sy > 0.0) noise.y() = r.sensorRng.normal(0.0, sy);
+      }
       rio.setGps(GpsFix{rt.pose.position + r.gpsDrift.value + noise, SimTime{t}});
     }
     const Vec2& heading = fwd[static_cast<std::size_t>(i)];
-    if (r.sonar.due(t))
-      sonar.read(i, rt.pose.position, heading, statics.edges(), roverBins, r.sensorRng,
-                 SimTime{t}, rio.sonarReadings());
-    if (r.camera.due(t)) captures.push_back(camera.capture(i, t, rt.pose.position, heading, cubes));
+    if (r.sonar.due(t)) {
+      if (params.sonar.rays > 0)
+        raySonar.read(i, rt.pose.position, heading, statics.edges(), roverBins, r.sensorRng,
+                      SimTime{t}, rio.sonarReadings());
+      else
+        sonar.read(i, rt.pose.position, heading, statics.edges(), roverBins, r.sensorRng,
+                   SimTime{t}, rio.sonarReadings());
+    }
+    if (r.camera.due(t))
+      captures.push_back(camera.capture(i, t, rt.pose.position, heading, cubes, &r.sensorRng));
     camera.deliver(i, t, rio.cameraFrame());  // the frames whose latency has passed
     rio.setGripper(grippers.state(i));
     rio.beginInbox(SimTime{t});
@@ -268,6 +310,25 @@ void World::Impl::integrate(double dt) {
     double v = std::clamp(std::isfinite(cmd.linear) ? cmd.linear : 0.0, -b.maxSpeed, b.maxSpeed);
     double w = std::clamp(std::isfinite(cmd.angular) ? cmd.angular : 0.0, -b.maxTurnRate,
                           b.maxTurnRate);
+    if (now() + detail::kTimeEps < params.startDelay) v = w = 0.0;
+    if (b.turnTimeConstant > 0.0)  // first-order lag behind the command, exact over the tick
+      w = rt.angularVelocity + (w - rt.angularVelocity) * (1.0 - std::exp(-dt / b.turnTimeConstant));
+    if (rt.stuck) {
+      if (v < 0.0) {
+        rt.stuck = false;  // backing off the pile frees the rover
+      } else {
+        rt.stuckSeconds += dt;
+        v = w = 0.0;
+        if (b.relocateAfter > 0.0 && (sim[i].stuckSince += dt) >= b.relocateAfter - detail::kTimeEps) {
+          // The rules' intervention: moved back off the pile (where the rover came from), freed.
+          const Vec2 back = rt.pose.position - b.relocateDistance * h0;
+          if (statics.contains(back) && statics.clearOf(back, b.contactRadius))
+            rt.pose.position = back;
+          rt.stuck = false;
+          ++rt.relocations;
+        }
+      }
+    }
     // Skid steer: each side's wheel speed is limited too, which caps combined motion.
     const double half = 0.5 * b.wheelbase;
     const double left = std::clamp(v - w * half, -b.maxSpeed, b.maxSpeed);
@@ -290,6 +351,23 @@ void World::Impl::integrate(double dt) {
       if (wrapped != yaw0) fwd[i] = detail::heading(wrapped);
     }
     rt.pose.yaw = wrapped;
+  }
+}
+
+// A moving rover's new contact with a pile (body.pile_min_cubes or more under its body at once,
+// after fewer) lifts it onto the pile with body.pile_stuck_probability (Rng(seed, Hazards, i)).
+void World::Impl::pileHazard() {
+  const std::vector<int>& under = pusher.underBody();
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    if (under[i] < 0) continue;  // did not move: the contact state stays as it was
+    const bool onPile = under[i] >= params.body.pileMinCubes;
+    if (onPile && !sim[i].onPile && !truth[i].stuck && truth[i].linearVelocity > 0.0 &&
+        sim[i].hazardRng.bernoulli(params.body.pileStuckProbability)) {
+      truth[i].stuck = true;
+      sim[i].stuckSince = 0.0;
+      ++truth[i].pileStucks;
+    }
+    sim[i].onPile = onPile;
   }
 }
 

@@ -38,7 +38,7 @@ int runRosStrategyMode(const RosStrategyOptions& o) {
   const std::vector<Pose2> starts = scenario.resolvedStartPoses();
   const Field knownField = knownFieldOf(scenario.buildField(), scenario.world.obstaclesKnown);
   SharedMap map(scenario.world.map.resolution);
-  std::vector<std::unique_ptr<BehaviourController>> controllers =
+  std::vector<std::unique_ptr<Controller>> controllers =
       buildControllers(scenario, strategies, starts, SwarmEnvironment{&knownField, &map, nullptr});
 
   RosNode node("swarmplan_rover_swarm");

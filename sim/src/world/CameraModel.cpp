@@ -1,5 +1,6 @@
 #include "CameraModel.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "../SensorModels.hpp"
@@ -8,17 +9,50 @@
 
 namespace swarmplan::detail {
 
-CameraModel::CameraModel(const CameraParams& params, const CollectionZone& zone, int rovers)
-    : params_(params), zoneCentre_(zone.centre) {
+CameraModel::CameraModel(const CameraParams& params, const CollectionZone& zone, int rovers,
+                         double cubeSize)
+    : params_(params), zoneCentre_(zone.centre), cubeSize_(cubeSize) {
   tanHalfFov_ = std::tan(0.5 * params_.horizontalFov);
   zoneReach_ = params_.farRange * std::sqrt(1.0 + tanHalfFov_ * tanHalfFov_) + 0.75 * zone.side;
   // Frames in flight at most: latency * rate, plus the one being captured and a spare.
   const std::size_t ring = static_cast<std::size_t>(std::ceil(params_.latency * params_.rate)) + 2;
   pending_.resize(static_cast<std::size_t>(rovers));
   for (Pending& p : pending_) p.frames.resize(ring);
-  // Zone tags every zoneTagSpacing along the zone's four edges, starting at each corner.
+  if (params_.pinhole) {
+    pinhole_.emplace(params_);
+    pinholeFootprint_ = pinhole_->footprint(0.5 * cubeSize_);
+    // Candidates: the footprints on the ground (nest tags) and at the cube tags' centres,
+    // padded by a tag.
+    const std::array<Vec2, 4> ground = pinhole_->footprint(0.0);
+    pinholeLo_ = pinholeHi_ = ground[0];
+    const std::array<const std::array<Vec2, 4>*, 2> rings = {&ground, &pinholeFootprint_};
+    for (const auto* ring : rings)
+      for (const Vec2& c : *ring) {
+        pinholeLo_ = pinholeLo_.cwiseMin(c);
+        pinholeHi_ = pinholeHi_.cwiseMax(c);
+      }
+    const double pad = std::max(params_.cubeTagSize, params_.zoneTagSize);
+    pinholeLo_ -= Vec2(pad, pad);
+    pinholeHi_ += Vec2(pad, pad);
+    zoneReach_ = std::max(pinholeHi_.norm(), pinholeLo_.norm()) + 0.75 * zone.side;
+  }
+  // Zone tags every zoneTagSpacing along the zone's four edges, starting at each corner; or
+  // (zoneTagRows > 0) the cells of a zoneTagSpacing grid within zoneTagRows cells of the edge
+  // (the competition's nest mat).
+  if (params_.zoneTagRows > 0) {
+    const double pitch = params_.zoneTagSpacing;
+    const int cells = std::max(1, static_cast<int>(std::floor(zone.side / pitch + 1e-9)));
+    const int rows = params_.zoneTagRows;
+    const double first = -0.5 * (cells - 1) * pitch;
+    for (int a = 0; a < cells; ++a)
+      for (int b = 0; b < cells; ++b) {
+        const int edgeDistance = std::min({a, b, cells - 1 - a, cells - 1 - b});
+        if (edgeDistance < rows)
+          zoneTags_.push_back(zone.centre + Vec2(first + a * pitch, first + b * pitch));
+      }
+  }
   const Ring zoneRing = zone.ring();
-  for (std::size_t k = 0; k < zoneRing.size(); ++k) {
+  for (std::size_t k = 0; k < zoneRing.size() && params_.zoneTagRows == 0; ++k) {
     const Vec2& a = zoneRing[k];
     const Vec2& b = zoneRing[(k + 1) % zoneRing.size()];
     const double len = (b - a).norm();
@@ -28,7 +62,7 @@ CameraModel::CameraModel(const CameraParams& params, const CollectionZone& zone,
 }
 
 CameraCapture CameraModel::capture(int rover, double t, const Vec2& position, const Vec2& fwd,
-                                   const CubeStore& cubes) {
+                                   const CubeStore& cubes, Rng* detection) {
   Pending& r = pending_[static_cast<std::size_t>(rover)];
   if (r.count == r.frames.size()) {  // cannot happen with the ring's size; stay safe
     if (++r.head == r.frames.size()) r.head = 0;
@@ -41,6 +75,16 @@ CameraCapture CameraModel::capture(int rover, double t, const Vec2& position, co
   ++r.count;
   f.captured = SimTime{t};
   f.tags.clear();
+  if (pinhole_) {
+    capturePinhole(f, position, fwd, cubes, detection);
+    const Vec2 left(-fwd.y(), fwd.x());
+    CameraCapture capture{rover, {}};
+    for (std::size_t k = 0; k < 4; ++k)
+      capture.footprint[k] = position + pinholeFootprint_[k].x() * fwd + pinholeFootprint_[k].y() * left;
+    return capture;
+  }
+  const bool thin = detection != nullptr && params_.detectionProbability < 1.0;
+  auto detected = [&] { return !thin || detection->bernoulli(params_.detectionProbability); };
 
   const CameraParams& cp = params_;
   const double tanHalf = tanHalfFov_;
@@ -58,18 +102,55 @@ CameraCapture CameraModel::capture(int rover, double t, const Vec2& position, co
   const RoverFrame frame(position, fwd);
   cubes.forEachOnGround(lo, hi, [&](int c) {
     const Vec2 rel = frame.toLocal(cubes.position(c));
-    if (inFootprint(rel, cp.nearRange, cp.farRange, tanHalf))
+    if (inFootprint(rel, cp.nearRange, cp.farRange, tanHalf) && detected())
       f.tags.push_back(TagDetection{TagKind::Cube, rel});
   });
   // Zone tags: skip the loop unless the footprint can reach the zone.
   if ((position - zoneCentre_).squaredNorm() <= zoneReach_ * zoneReach_) {
     for (const Vec2& tag : zoneTags_) {
       const Vec2 rel = frame.toLocal(tag);
-      if (inFootprint(rel, cp.nearRange, cp.farRange, tanHalf))
+      if (inFootprint(rel, cp.nearRange, cp.farRange, tanHalf) && detected())
         f.tags.push_back(TagDetection{TagKind::Zone, rel});
     }
   }
   return CameraCapture{rover, {corners[0], corners[1], corners[3], corners[2]}};
+}
+
+void CameraModel::capturePinhole(CameraFrame& f, const Vec2& position, const Vec2& fwd,
+                                 const CubeStore& cubes, Rng* detection) const {
+  const CameraParams& cp = params_;
+  const bool thin = detection != nullptr && cp.detectionProbability < 1.0;
+  auto detected = [&] { return !thin || detection->bernoulli(cp.detectionProbability); };
+  const Vec2 left(-fwd.y(), fwd.x());
+  auto toField = [&](const Vec2& rel) { return position + rel.x() * fwd + rel.y() * left; };
+  // The field box of the rover-frame candidate box.
+  const Vec2 corners[4] = {toField(pinholeLo_), toField(Vec2(pinholeLo_.x(), pinholeHi_.y())),
+                           toField(pinholeHi_), toField(Vec2(pinholeHi_.x(), pinholeLo_.y()))};
+  Vec2 lo = corners[0], hi = corners[0];
+  for (const Vec2& c : corners) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  const RoverFrame frame(position, fwd);
+  auto candidate = [&](const Vec2& rel) {
+    return rel.x() >= pinholeLo_.x() && rel.x() <= pinholeHi_.x() && rel.y() >= pinholeLo_.y() &&
+           rel.y() <= pinholeHi_.y();
+  };
+  cubes.forEachOnGround(lo, hi, [&](int c) {
+    const Vec2 rel = frame.toLocal(cubes.position(c));
+    if (!candidate(rel)) return;
+    if (pinhole_->seesUprightTag(rel, 0.5 * cubeSize_, cp.cubeTagSize) && detected())
+      f.tags.push_back(TagDetection{TagKind::Cube, rel});
+  });
+  if ((position - zoneCentre_).squaredNorm() <= zoneReach_ * zoneReach_) {
+    for (const Vec2& tag : zoneTags_) {
+      if (tag.x() < lo.x() || tag.x() > hi.x() || tag.y() < lo.y() || tag.y() > hi.y()) continue;
+      const Vec2 rel = frame.toLocal(tag);
+      if (!candidate(rel)) continue;
+      if (pinhole_->seesFlatTag(rel, 0.0, cp.zoneTagSize) && detected())
+        f.tags.push_back(TagDetection{TagKind::Zone, rel});
+    }
+  }
 }
 
 void CameraModel::deliver(int rover, double t, CameraFrame& out) {

@@ -25,6 +25,7 @@ void CubePusher::push(const std::vector<RoverTruth>& truth, const std::vector<Po
   const double half = 0.5 * cubeSize_;
   constexpr double kMargin = 1e-4;  // pushed just clear of the body edge
   const int n = static_cast<int>(truth.size());
+  underBody_.assign(static_cast<std::size_t>(n), -1);
   for (int i = 0; i < n; ++i) {
     const Pose2& pose = truth[i].pose;
     const Pose2& before = previous[i];
@@ -38,6 +39,7 @@ void CubePusher::push(const std::vector<RoverTruth>& truth, const std::vector<Po
                        const Vec2 rel = frame.toLocal(cubes.position(c));
                        if (std::abs(rel.x()) < hl && std::abs(rel.y()) < hw) scratch_.push_back(c);
                      });
+    underBody_[static_cast<std::size_t>(i)] = static_cast<int>(scratch_.size());
     if (scratch_.empty()) continue;
     const Vec2 fwd(frame.c, frame.s);
     const Vec2 left(-fwd.y(), fwd.x());

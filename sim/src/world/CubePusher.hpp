@@ -24,11 +24,15 @@ class CubePusher {
   /// at its start; `headings` the unit headings of the current poses) out from under it.
   void push(const std::vector<RoverTruth>& truth, const std::vector<Pose2>& previous,
             const std::vector<Vec2>& headings, CubeStore& cubes, StaticObstacles& statics);
+  /// How many cubes lay under each rover's body at the last push (before pushing them out);
+  /// -1 for a rover that did not move (it pushed nothing).
+  [[nodiscard]] const std::vector<int>& underBody() const { return underBody_; }
 
  private:
   RoverBodyParams body_;
   double cubeSize_ = 0.0;
   std::vector<int> scratch_;  ///< the cubes under one rover
+  std::vector<int> underBody_;
 };
 
 }  // namespace swarmplan::detail

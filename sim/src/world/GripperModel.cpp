@@ -1,5 +1,7 @@
 #include "GripperModel.hpp"
 
+#include <cmath>
+
 #include "Tolerances.hpp"
 
 namespace swarmplan::detail {
@@ -44,6 +46,13 @@ void GripperModel::step(int i, std::optional<GripperCommand> command, double t, 
       release(truth, gripperPoint, cubes, statics);
       r.state = GripperState::Open;
     }
+  } else if (r.state == GripperState::Holding && gp.slipHazard > 0.0 && truth.carriedCube >= 0 &&
+             r.rng.bernoulli(1.0 - std::exp(-gp.slipHazard * (tEnd - t)))) {
+    // The held cube slips out (gripper.slip_hazard): on the ground at the gripper point, the
+    // fingers closed on nothing.
+    release(truth, gripperPoint, cubes, statics);
+    ++truth.slips;
+    r.state = GripperState::Empty;
   }
 }
 

@@ -10,6 +10,8 @@
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/maps/SharedMap.hpp"
 #include "swarmplan/scenario/RoverAssembly.hpp"
+#include "swarmplan/swarm/BaseCodeController.hpp"
+#include "swarmplan/swarm/BehaviourController.hpp"
 
 namespace swarmplan {
 namespace {
@@ -26,14 +28,37 @@ TEST(RoverAssembly, EveryRoverPlansWithItsOwnSeedFromTheRunAndSeesTheSharedMap) 
   ASSERT_EQ(controllers.size(), 4u);
   std::set<std::uint64_t> seeds;
   for (std::size_t i = 0; i < controllers.size(); ++i) {
-    const BehaviourEnvironment& env = controllers[i]->environment();
+    const auto* behaviour = dynamic_cast<const BehaviourController*>(controllers[i].get());
+    ASSERT_NE(behaviour, nullptr);
+    const BehaviourEnvironment& env = behaviour->environment();
     EXPECT_EQ(env.map, &map);
     EXPECT_EQ(env.knownField, &known);
     EXPECT_EQ(env.plannerSeed, Rng(77, RngCategory::Planner, i).next());
     seeds.insert(env.plannerSeed);
-    EXPECT_EQ(controllers[i]->strategy().name(), "random-walk");
+    EXPECT_EQ(behaviour->strategy().name(), "random-walk");
   }
   EXPECT_EQ(seeds.size(), 4u);
+}
+
+TEST(RoverAssembly, TheBaseCodeBehaviourBuildsTheBaseCodesControllersWithTheRunsStrategy) {
+  Scenario s;
+  s.rovers = 3;
+  s.controller = "base-code";
+  s.strategy = "smss";
+  const Field known = knownFieldOf(s.buildField(), false);
+  const SharedMap map(0.1);
+  const auto controllers = buildControllers(s, builtinStrategies(), s.resolvedStartPoses(),
+                                            SwarmEnvironment{&known, &map, nullptr});
+  ASSERT_EQ(controllers.size(), 3u);
+  for (const auto& c : controllers) {
+    const auto* base = dynamic_cast<const BaseCodeController*>(c.get());
+    ASSERT_NE(base, nullptr);
+    EXPECT_EQ(base->strategy().name(), "smss");
+  }
+  s.controller = "neither";
+  EXPECT_THROW((void)buildControllers(s, builtinStrategies(), s.resolvedStartPoses(),
+                                      SwarmEnvironment{&known, &map, nullptr}),
+               UnknownNameError);
 }
 
 TEST(RoverAssembly, TheKnownFieldHasRocksOnlyWhenTheyAreKnown) {

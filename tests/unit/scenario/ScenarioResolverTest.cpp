@@ -98,7 +98,7 @@ TEST(WorldProfiles, AreNamedSetsOfParameterValuesWithTheirSources) {
     Scenario s;
     ParameterTable table;
     s.describe(table);
-    for (const auto& [name, value] : p.values) EXPECT_NO_THROW(table.set(name, value)) << name;
+    for (const ProfileValue& v : p.values) EXPECT_NO_THROW(table.set(v.name, v.value)) << v.name;
   }
   Scenario ideal;
   applyWorldProfile(ideal, "ideal");

@@ -27,10 +27,8 @@ class StrategyRun final : public WorldObserver {
     const CubeLayout layout =
         placeCubes(field_, parseDistribution(s.distribution), s.world.cubes, starts, s.seed);
     world_ = std::make_unique<World>(field_, s.world, starts, layout.cubes, s.seed);
-    std::vector<std::unique_ptr<BehaviourController>> built =
-        buildControllers(s, registry, starts, SwarmEnvironment{&known_, nullptr, nullptr});
-    world_->setControllers(std::vector<std::unique_ptr<Controller>>(
-        std::make_move_iterator(built.begin()), std::make_move_iterator(built.end())));
+    world_->setControllers(
+        buildControllers(s, registry, starts, SwarmEnvironment{&known_, nullptr, nullptr}));
     world_->setFailures(s.failures);
     world_->addObserver(this);
     tracks_.assign(starts.size(), {});

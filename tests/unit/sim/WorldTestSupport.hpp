@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swarmplan/maps/Field.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/sim/World.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 
@@ -39,6 +40,16 @@ inline WorldParams idealParams() {
   p.odometry.linearNoise = 0.0;
   p.odometry.angularNoise = 0.0;
   p.gripper.successProbability = 1.0;
+  return p;
+}
+
+/// The `gazebo` world profile with every noise off and no start delay: its geometry alone.
+inline WorldParams quietGazeboParams() {
+  WorldParams p;
+  applyWorldProfile(p, "gazebo");
+  p.sonar.noiseSigma = p.gps.noiseSigma = p.imu.yawNoiseSigma = 0.0;
+  p.gps.noiseSigmaY = p.imu.yawRateNoiseSigma = p.imu.yawRateBiasRate = 0.0;
+  p.startDelay = 0.0;
   return p;
 }
 

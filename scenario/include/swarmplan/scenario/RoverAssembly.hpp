@@ -4,6 +4,8 @@
 // value, shared by every rover's factory call), the behaviour parameters, its start pose, the
 // field as the rovers know it, the swarm's shared map and its own path planner seed
 // Rng(run seed, Planner, i). Ground truth reaches only a strategy that needs it (`oracle`).
+// The controller is the scenario's `behaviour`: BehaviourController ("swarmplan") or the
+// competition's base code (BaseCodeController, "base-code": no shared map, no planner).
 
 #include <memory>
 #include <vector>
@@ -13,7 +15,7 @@
 #include "swarmplan/planners/SearchStrategy.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
-#include "swarmplan/swarm/BehaviourController.hpp"
+#include "swarmplan/swarm/Controller.hpp"
 
 namespace swarmplan {
 
@@ -29,8 +31,8 @@ struct SwarmEnvironment {
 };
 
 /// One controller per start pose, in rover-id order. Throws UnknownNameError / InputError for
-/// an unknown strategy or parameter.
-[[nodiscard]] std::vector<std::unique_ptr<BehaviourController>> buildControllers(
+/// an unknown strategy, parameter or behaviour.
+[[nodiscard]] std::vector<std::unique_ptr<Controller>> buildControllers(
     const Scenario& scenario, const StrategyRegistry& strategies,
     const std::vector<Pose2>& starts, const SwarmEnvironment& environment);
 

@@ -15,6 +15,7 @@
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/scenario/RoverFailure.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/swarm/BaseCodeParams.hpp"
 #include "swarmplan/swarm/BehaviourParams.hpp"
 
 namespace swarmplan {
@@ -32,6 +33,10 @@ struct Scenario {
   std::string profile = "swarmathon";  ///< the world profile (WorldProfiles.hpp) applied
   WorldParams world;
   BehaviourParams behaviour;
+  /// The rovers' controller (parameter `behaviour`): "swarmplan" (BehaviourController, the
+  /// default) or "base-code" (BaseCodeController with `basecode`).
+  std::string controller = "swarmplan";
+  BaseCodeParams basecode;
   /// "name=value" assignments for the strategy's parameters ("strategy.step_length=0.6"),
   /// handed as values to the strategy's factory (StrategyEntry::parameters).
   std::vector<std::pair<std::string, std::string>> strategyParams;
@@ -48,6 +53,13 @@ struct Scenario {
   /// that does not exist, ...).
   void validate() const;
 };
+
+/// The rovers' controllers a scenario may name (Scenario::controller), in the order help lists
+/// them: swarmplan, base-code.
+[[nodiscard]] const std::vector<std::string>& behaviourNames();
+/// Throws UnknownNameError "<who> '<name>': not a behaviour (known: ...)" unless `name` is one
+/// of behaviourNames().
+void requireBehaviour(const std::string& name, const std::string& who);
 
 /// What a preset or a scenario file says, before the levels are applied (resolveScenario).
 struct ScenarioSource {

@@ -5,8 +5,8 @@
 //   2. the world profile (WorldProfiles.hpp): the command line's, else the file's, else
 //      `swarmathon`
 //   3. the scenario file: its rovers, minutes, arena.* and params: (in file order)
-//   4. the command line's named options (--strategy, --distribution, --rovers, --minutes,
-//      --seed, --fail)
+//   4. the command line's named options (--strategy, --distribution, --behaviour, --rovers,
+//      --minutes, --seed, --fail)
 //   5. --param NAME=VALUE, routed by prefix: strategy.* to the strategy's parameters, a
 //      caller's own prefixes (the rover driver's driver.* and swarmie.*) to its tables, the rest
 //      to the scenario's ParameterTable
@@ -38,6 +38,7 @@ struct ScenarioOverrides {
   std::optional<std::string> profile;  ///< --profile (or --noise)
   std::optional<std::string> strategy;
   std::optional<std::string> distribution;
+  std::optional<std::string> behaviour;  ///< --behaviour: Scenario::controller
   std::optional<int> rovers;
   std::optional<double> minutes;
   std::optional<std::uint64_t> seed;
