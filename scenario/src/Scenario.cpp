@@ -21,15 +21,23 @@ void Scenario::describe(ParameterTable& table) {
   table.add("behaviour", &controller, "the rovers' controller: swarmplan or base-code");
   basecode.describe(table, "basecode.");
   arena.describe(table, "arena.");
+  layoutParams.describe(table, "layout.");
   table.add("rovers", &rovers, "", "rovers in the swarm", 1, 100000);
   table.add("minutes", &minutes, "min", "length of the round", 1e-6, 1e6);
 }
 
 Field Scenario::buildField() const {
-  if (customField) return *customField;
+  if (customField) return layout ? withLayoutRocks(*customField, *layout, layoutParams) : *customField;
   ArenaParams a = arena;
   a.startPoseCount = rovers;  // keep rocks clear of every rover that will start here
-  return buildArena(a, seed, name);
+  if (!layout) return buildArena(a, seed, name);
+  a.rocks = 0;  // the layout's rocks replace the seeded ones
+  return withLayoutRocks(buildArena(a, seed, name), *layout, layoutParams);
+}
+
+std::vector<Vec2> Scenario::layoutCubeCentres(const Field& field) const {
+  if (!layout) return {};
+  return layoutCubes(*layout, field, layoutParams, world.cubes.size);
 }
 
 std::vector<Pose2> Scenario::resolvedStartPoses() const {
@@ -55,7 +63,11 @@ void Scenario::validate() const {
       throw InputError(who + ": failures: rover " + std::to_string(f.rover) + " at " +
                        std::to_string(f.at) + " s: the time must be a finite number >= 0");
   }
-  (void)parseDistribution(distribution);
+  if (layout.has_value() != (distribution == "layout"))
+    throw InputError(who + ": distribution '" + distribution + "' and " +
+                     (layout ? "a layout" : "no layout") +
+                     ": a layout's scenario has the distribution 'layout'");
+  if (!layout) (void)parseDistribution(distribution);
   if (controller != "swarmplan" && controller != "base-code")
     throw UnknownNameError(who + ": behaviour '" + controller +
                            "' is not a behaviour (known: swarmplan, base-code)");
@@ -82,6 +94,7 @@ void Scenario::validate() const {
                        std::to_string(p.x()) + ", " + std::to_string(p.y()) +
                        ") is outside the field " + field.name());
   }
+  (void)layoutCubeCentres(field);
 }
 
 namespace {
@@ -120,7 +133,8 @@ class ScenarioReader {
 
     static const std::set<std::string> known = {
         "preset", "name",  "rovers", "minutes", "seed",        "strategy", "distribution",
-        "noise",  "profile", "arena", "field",   "params",      "start_poses", "failures"};
+        "noise",  "profile", "arena", "field",   "params",      "start_poses", "failures",
+        "layout"};
     for (const auto& kv : root) {
       const std::string key = kv.first.as<std::string>();
       if (!known.count(key)) fail("unknown key '" + key + "'");
@@ -148,6 +162,15 @@ class ScenarioReader {
     if (root["distribution"].IsDefined()) {
       s.distribution = scalar(root["distribution"], "distribution");
       rethrow("distribution", [&] { (void)parseDistribution(s.distribution); });
+    }
+    if (root["layout"].IsDefined()) {
+      if (root["distribution"].IsDefined())
+        fail("give either 'layout' (cubes and rocks from a file) or 'distribution', not both");
+      // A relative path is relative to the scenario file's folder.
+      fs::path path = scalar(root["layout"], "layout");
+      if (path.is_relative()) path = fs::path(file_).parent_path() / path;
+      rethrow("layout", [&] { s.layout = readLayout(path.lexically_normal().string()); });
+      s.distribution = "layout";
     }
     if (root["noise"].IsDefined() && root["profile"].IsDefined())
       fail("give the world profile once: 'profile' (or its older name 'noise')");

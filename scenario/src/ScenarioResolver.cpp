@@ -74,7 +74,22 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
 
   // 4. The command line's named options.
   if (o.strategy) s.strategy = *o.strategy;
-  if (o.distribution) s.distribution = *o.distribution;
+  if (o.distribution && o.layout)
+    throw InputError("give --layout FILE or --distribution NAME, not both");
+  if (o.distribution) {
+    if (*o.distribution == "layout")
+      throw UnknownNameError("--distribution 'layout': give the layout's file with --layout FILE");
+    s.distribution = *o.distribution;
+    s.layout.reset();
+  }
+  if (o.layout) {
+    try {
+      s.layout = readLayout(*o.layout);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--layout: ") + e.what());
+    }
+    s.distribution = "layout";
+  }
   if (o.behaviour) {
     if (*o.behaviour != "swarmplan" && *o.behaviour != "base-code")
       throw UnknownNameError("--behaviour '" + *o.behaviour +
@@ -97,7 +112,7 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
   s.failures.insert(s.failures.end(), o.failures.begin(), o.failures.end());
   // Names are checked here, before anything runs, so that errors name what was given.
   const StrategyEntry* entry = strategies != nullptr ? &strategies->get(s.strategy) : nullptr;
-  (void)parseDistribution(s.distribution);
+  if (!s.layout) (void)parseDistribution(s.distribution);
 
   // 5. --param, routed by prefix.
   std::vector<std::string> entryNames;

@@ -174,8 +174,14 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
     throw InputError("scenario '" + scenario.name + "': minutes must be > 0");
   Field field = scenario.buildField();
   const std::vector<Pose2> starts = scenario.resolvedStartPoses();
-  const CubeLayout layout = placeCubes(field, parseDistribution(scenario.distribution),
-                                       scenario.world.cubes, starts, scenario.seed);
+  // A layout file's cubes as they stand (checked against the field), else the distribution's.
+  CubeLayout layout;
+  if (scenario.layout) {
+    layout.cubes = scenario.layoutCubeCentres(field);
+  } else {
+    layout = placeCubes(field, parseDistribution(scenario.distribution), scenario.world.cubes,
+                        starts, scenario.seed);
+  }
 
   RunResult result;
   result.scenario = scenario.name;

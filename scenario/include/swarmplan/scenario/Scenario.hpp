@@ -13,6 +13,7 @@
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/scenario/Layout.hpp"
 #include "swarmplan/scenario/RoverFailure.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/swarm/BaseCodeParams.hpp"
@@ -29,7 +30,12 @@ struct Scenario {
   double minutes = 30.0;
   std::uint64_t seed = 1;
   std::string strategy = "random-walk";
+  /// A cube distribution (CubeDistribution.hpp), or "layout" when `layout` places the cubes.
   std::string distribution = "power-law";
+  /// Cubes and rocks read from a file (`layout:`, --layout) instead of the distribution and the
+  /// arena's seeded rocks; set exactly when `distribution` is "layout".
+  std::optional<Layout> layout;
+  LayoutParams layoutParams;  ///< parameters layout.*
   std::string profile = "swarmathon";  ///< the world profile (WorldProfiles.hpp) applied
   WorldParams world;
   BehaviourParams behaviour;
@@ -45,12 +51,15 @@ struct Scenario {
 
   /// Binds every numeric parameter (world, behaviour, arena) into `table`.
   void describe(ParameterTable& table);
-  /// The field of this scenario (the arena built from `seed`, or the custom field).
+  /// The field of this scenario (the arena built from `seed`, or the custom field); with a
+  /// layout, its rocks are the holes (the arena places none of its own).
   [[nodiscard]] Field buildField() const;
   /// The start poses (explicit, or the rules' for `rovers`).
   [[nodiscard]] std::vector<Pose2> resolvedStartPoses() const;
+  /// The cube centres of the layout on buildField() (Layout.hpp's checks); empty without one.
+  [[nodiscard]] std::vector<Vec2> layoutCubeCentres(const Field& field) const;
   /// Throws InputError for impossible values (rovers < 1, minutes <= 0, a failure of a rover
-  /// that does not exist, ...).
+  /// that does not exist, a layout cube outside the field, ...).
   void validate() const;
 };
 
@@ -62,7 +71,7 @@ struct ScenarioSource {
   };
   std::string origin;   ///< the preset's name or the file's path
   bool isFile = false;
-  /// The preset with the file's own keys: name, seed, strategy, distribution, field,
+  /// The preset with the file's own keys: name, seed, strategy, distribution or layout, field,
   /// start_poses, failures (not its parameters, which come after the profile).
   Scenario base;
   std::string profile;  ///< the file's `profile:` (or `noise:`); empty: the default

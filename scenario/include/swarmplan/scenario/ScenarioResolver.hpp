@@ -5,8 +5,8 @@
 //   2. the world profile (WorldProfiles.hpp): the command line's, else the file's, else
 //      `swarmathon`
 //   3. the scenario file: its rovers, minutes, arena.* and params: (in file order)
-//   4. the command line's named options (--strategy, --distribution, --behaviour, --rovers,
-//      --minutes, --seed, --fail)
+//   4. the command line's named options (--strategy, --distribution or --layout, --behaviour,
+//      --rovers, --minutes, --seed, --fail)
 //   5. --param NAME=VALUE, routed by prefix: strategy.* to the strategy's parameters, a
 //      caller's own prefixes (the rover driver's driver.* and swarmie.*) to its tables, the rest
 //      to the scenario's ParameterTable
@@ -37,7 +37,8 @@ struct ParameterRoute {
 struct ScenarioOverrides {
   std::optional<std::string> profile;  ///< --profile (or --noise)
   std::optional<std::string> strategy;
-  std::optional<std::string> distribution;
+  std::optional<std::string> distribution;  ///< replaces the file's layout, if any
+  std::optional<std::string> layout;        ///< --layout FILE: replaces the distribution
   std::optional<std::string> behaviour;  ///< --behaviour: Scenario::controller
   std::optional<int> rovers;
   std::optional<double> minutes;
