@@ -5,6 +5,7 @@ add_library(swarmplan_render
   render/src/PlanPicture.cpp
   render/src/SweepPlots.cpp
   render/src/CoveragePicture.cpp
+  render/src/LayoutPicture.cpp
 )
 add_library(swarmplan::render ALIAS swarmplan_render)
 target_include_directories(swarmplan_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/render/include)
@@ -84,6 +85,7 @@ add_library(swarmplan_cli STATIC
   swarmplan/MapCommand.cpp
   swarmplan/PathCommand.cpp
   swarmplan/ViewCommand.cpp
+  swarmplan/LayoutCommand.cpp
   swarmplan/OutputDir.cpp
   swarmplan/StagedFiles.cpp
   swarmplan/FieldOptions.cpp

@@ -19,6 +19,7 @@ void addSweepCommand(CLI::App& app);
 void addMapCommand(CLI::App& app);
 void addPathCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
+void addLayoutCommand(CLI::App& app);
 
 /// Exit code of `swarmplan path` when no path was found (docs/PATHS.md).
 inline constexpr int kExitNoPath = 3;

@@ -42,6 +42,7 @@ struct SimOptions {
   std::string scenario = "swarmathon-prelim";
   std::string strategy;
   std::string distribution;
+  std::string layout;
   std::string profile;
   std::string behaviour;
   int rovers = 0;
@@ -55,6 +56,7 @@ struct SimOptions {
 
   CLI::Option* strategyOpt = nullptr;
   CLI::Option* distributionOpt = nullptr;
+  CLI::Option* layoutOpt = nullptr;
   CLI::Option* profileOpt = nullptr;
   CLI::Option* behaviourOpt = nullptr;
   CLI::Option* roversOpt = nullptr;
@@ -73,6 +75,7 @@ ScenarioOverrides overridesOf(const SimOptions& o) {
   if (given(o.behaviourOpt)) v.behaviour = o.behaviour;
   if (given(o.strategyOpt)) v.strategy = o.strategy;
   if (given(o.distributionOpt)) v.distribution = o.distribution;
+  if (given(o.layoutOpt)) v.layout = o.layout;
   if (given(o.roversOpt)) v.rovers = o.rovers;
   if (given(o.minutesOpt)) v.minutes = o.minutes;
   if (given(o.seedOpt)) v.seed = parseSeedOption(o.seed);
@@ -101,6 +104,14 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
   j["scenario"] = run.scenario.empty() ? scenario.name : run.scenario;
   j["strategy"] = scenario.strategy;
   j["distribution"] = scenario.distribution;
+  // The layout file the cubes and rocks came from (null: drawn from the distribution).
+  if (scenario.layout)
+    j["layout"] = {{"file", scenario.layout->source},
+                   {"cubes", scenario.layout->cubes.size()},
+                   {"rocks", scenario.layout->rocks.size()},
+                   {"unrecognised", scenario.layout->unrecognised}};
+  else
+    j["layout"] = nullptr;
   j["noise"] = scenario.profile;
   j["behaviour"] = scenario.controller;
   j["rovers"] = scenario.rovers;
@@ -184,6 +195,10 @@ void runSimCommand(const SimOptions& o) {
   const Scenario scenario =
       resolveScenario(readScenarioSource(o.scenario), overridesOf(o), &strategies);
   const StrategyEntry& entry = strategies.get(scenario.strategy);
+  if (scenario.layout) {
+    const std::string warning = unrecognisedWarning(*scenario.layout);
+    if (!warning.empty()) std::cerr << "swarmplan: warning: " << oneLine(warning) << "\n";
+  }
 
   // Created before the run so that an unusable --out fails fast; removed again on any error.
   OutputDir out(o.out);
@@ -261,6 +276,11 @@ void addSimCommand(CLI::App& app) {
   o.distributionOpt = sim->add_option("--distribution", o.distribution,
                                       "cube layout: uniform, clustered or power-law")
                           ->type_name("NAME");
+  o.layoutOpt = sim->add_option("--layout", o.layout,
+                                "cubes and rocks from a file instead of a distribution: a Gazebo "
+                                "world (.world, .sdf) or a kind,x,y[,yaw,size] CSV "
+                                "(`swarmplan layout FILE` shows what it holds)")
+                    ->type_name("FILE");
   o.roversOpt =
       sim->add_option("--rovers", o.rovers, "number of rovers (at least 1)")->type_name("N");
   o.minutesOpt = sim->add_option("--minutes", o.minutes, "length of the round in minutes (> 0)")
@@ -295,7 +315,7 @@ void addSimCommand(CLI::App& app) {
       ->type_name("ROVER@SECONDS");
   // A repeated option takes its last value, so that a script can append overrides.
   for (CLI::Option* opt :
-       {o.strategyOpt, o.distributionOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.profileOpt,
+       {o.strategyOpt, o.distributionOpt, o.layoutOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.profileOpt,
         o.behaviourOpt})
     opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sim->callback([options] { runSimCommand(*options); });

@@ -77,6 +77,8 @@ void writeOutputs(const SweepReport& report, const std::filesystem::path& out, b
 void runSweepCommand(const SweepCliOptions& o) {
   // Every name and parameter is checked before anything is started or written.
   const SweepPlan plan = SweepPlan::create(specFrom(o));
+  for (const std::string& warning : plan.warnings())
+    std::cerr << "swarmplan: warning: " << oneLine(warning) << "\n";
   std::unique_ptr<Cluster> cluster = Cluster::join();
   SweepOptions options;
   options.out = o.out;

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   swarmplan::cli::addMapCommand(app);
   swarmplan::cli::addPathCommand(app);
   swarmplan::cli::addViewCommand(app);
+  swarmplan::cli::addLayoutCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -161,8 +161,16 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
     const std::vector<int> sizes =
         spec.rovers.empty() ? std::vector<int>{base.rovers} : spec.rovers;
     const double minutes = spec.minutes.value_or(base.minutes);
+    // A scenario with a layout file places its own cubes: one cell, distribution "layout",
+    // instead of one per swept distribution.
+    const std::vector<std::string> distributions =
+        base.layout ? std::vector<std::string>{base.distribution} : spec.distributions;
+    if (base.layout) {
+      const std::string warning = unrecognisedWarning(*base.layout);
+      if (!warning.empty()) plan.warnings_.push_back(warning);
+    }
     for (const std::string& strategy : spec.strategies)
-      for (const std::string& distribution : spec.distributions)
+      for (const std::string& distribution : distributions)
         for (int rovers : sizes) {
           RunKey key{
               scenarioName,      strategy, distribution, rovers, minutes, joinParams(spec.params),
@@ -193,7 +201,8 @@ Scenario SweepPlan::scenarioFor(const RunKey& key) const {
     throw UnknownNameError("scenario '" + key.scenario + "' is not in this sweep");
   ScenarioOverrides overrides;
   overrides.strategy = key.strategy;
-  overrides.distribution = key.distribution;
+  // A layout's runs keep the scenario's cubes (their key's distribution is "layout").
+  if (!found->second.base.layout) overrides.distribution = key.distribution;
   overrides.rovers = key.rovers;
   overrides.minutes = key.minutes;
   overrides.seed = key.seed;

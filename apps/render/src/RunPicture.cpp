@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "FieldPalette.hpp"
 #include "swarmplan/render/Canvas.hpp"
 #include "swarmplan/render/NumberText.hpp"
 
@@ -13,14 +14,7 @@ namespace swarmplan {
 
 namespace {
 
-const Colour kBackground{1.0, 1.0, 1.0, 1};
-const Colour kGround{0.95, 0.92, 0.84, 1};
-const Colour kWall{0.25, 0.25, 0.25, 1};
-const Colour kRock{0.45, 0.42, 0.40, 1};
-const Colour kZone{0.70, 0.85, 0.95, 1};
-// Darker than rover 0's blue, so that the zone's edge is not taken for a track.
-const Colour kZoneEdge{0.05, 0.15, 0.35, 1};
-const Colour kCubeLeft{0.55, 0.30, 0.05, 1};
+using namespace palette;
 const Colour kCubeCollected{0.10, 0.60, 0.20, 1};
 
 // Slots in the legend strip per row (Canvas::legendItem lays out six per row).

@@ -39,7 +39,9 @@ struct RunKey {
 struct SweepSpec {
   std::vector<std::string> scenarios;      ///< preset names or YAML files
   std::vector<std::string> strategies;     ///< registry names
-  std::vector<std::string> distributions;  ///< uniform, clustered, power-law
+  /// uniform, clustered, power-law; a scenario with a layout file runs once with its own
+  /// cubes instead (distribution "layout" in its keys)
+  std::vector<std::string> distributions;
   std::vector<int> rovers;                 ///< empty: each scenario's own swarm size
   std::vector<std::uint64_t> seeds;
   std::optional<double> minutes;    ///< empty: each scenario's own round length
@@ -66,12 +68,15 @@ class SweepPlan {
   [[nodiscard]] Scenario scenarioFor(const RunKey& key) const;
   /// The strategies of the plan's runs (immutable, shared by the sweep's threads).
   [[nodiscard]] const StrategyRegistry& strategies() const { return *registry_; }
+  /// One line per layout file with models the reader did not recognise (Layout.hpp).
+  [[nodiscard]] const std::vector<std::string>& warnings() const { return warnings_; }
 
  private:
   std::map<std::string, ScenarioSource> scenarios_;  ///< read once, by the name given
   std::vector<std::string> params_;
   std::shared_ptr<const StrategyRegistry> registry_;  ///< immutable: shared by the threads
   std::vector<RunKey> runs_;
+  std::vector<std::string> warnings_;
 };
 
 }  // namespace swarmplan::experiment
