@@ -72,8 +72,8 @@ void LayoutPicture::save(const LayoutScene& s, const std::string& path) const {
   const std::vector<std::string> lines = captionLines(s);
   const std::vector<std::pair<std::string, Colour>> legend = {
       {"single cube", kSingle},
-      {"cube in a pile < " + std::to_string(kBigPileSize), kSmallPile},
-      {"cube in a pile >= " + std::to_string(kBigPileSize), kBigPile},
+      {"pile of 2-" + std::to_string(kBigPileSize - 1), kSmallPile},
+      {"pile of " + std::to_string(kBigPileSize) + "+", kBigPile},
       {"rock", kRock},
       {"collection zone", kZone}};
   const int legendRows = (static_cast<int>(legend.size()) + kLegendColumns - 1) / kLegendColumns;
