@@ -176,11 +176,19 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
     const std::vector<std::string> behaviours =
         spec.behaviours.empty() ? std::vector<std::string>{base.controller} : spec.behaviours;
     const double minutes = spec.minutes.value_or(base.minutes);
+    // A scenario with a layout file places its own cubes: one cell, distribution "layout",
+    // instead of one per swept distribution.
+    const std::vector<std::string> distributions =
+        base.layout ? std::vector<std::string>{base.distribution} : spec.distributions;
+    if (base.layout) {
+      const std::string warning = unrecognisedWarning(*base.layout);
+      if (!warning.empty()) plan.warnings_.push_back(warning);
+    }
     const std::string params = joinParams(spec.params);
     for (const std::string& profile : profiles)
       for (const std::string& behaviour : behaviours)
         for (const std::string& strategy : spec.strategies)
-          for (const std::string& distribution : spec.distributions)
+          for (const std::string& distribution : distributions)
             for (int rovers : sizes) {
               RunKey key{.scenario = scenarioName,
                          .profile = profile,
@@ -219,7 +227,8 @@ Scenario SweepPlan::scenarioFor(const RunKey& key) const {
   overrides.profile = key.profile;
   overrides.behaviour = key.behaviour;
   overrides.strategy = key.strategy;
-  overrides.distribution = key.distribution;
+  // A layout's runs keep the scenario's cubes (their key's distribution is "layout").
+  if (!found->second.base.layout) overrides.distribution = key.distribution;
   overrides.rovers = key.rovers;
   overrides.minutes = key.minutes;
   overrides.seed = key.seed;
