@@ -25,9 +25,12 @@ add_library(swarmplan_planners
   src/PartitionedSweep.cpp
   src/RelayStrategy.cpp
   src/StrategyRegistry.cpp
+  src/BuiltinStrategies.cpp
   src/partition/Hungarian.cpp
   src/partition/PartitionCuts.cpp
   src/plan/Plan.cpp
+  src/plan/PlanJson.cpp
+  src/plan/PlanNames.cpp
   src/plan/Export.cpp
   src/plan/ExportJson.cpp
   src/plan/ExportText.cpp

@@ -22,6 +22,7 @@
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/maps/SharedMap.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 #include "swarmplan/render/CoveragePicture.hpp"
 
 namespace swarmplan::cli {
@@ -98,8 +99,10 @@ void runMapCommand(const MapOptions& o) {
     throw InputError("--field: only with --map (a run directory holds its own field)");
   if (o.out.empty() && o.cells.empty())
     throw InputError("map: give --out FILE (a picture), --cells FILE.csv, or both");
-  if (o.width < 200 || o.width > 10000)
-    throw InputError("--width " + std::to_string(o.width) + ": must be in [200, 10000]");
+  if (o.width < limits::kMinPictureWidth || o.width > limits::kMaxPictureWidth)
+    throw InputError("--width " + std::to_string(o.width) + ": must be in [" +
+                     std::to_string(limits::kMinPictureWidth) + ", " +
+                     std::to_string(limits::kMaxPictureWidth) + "]");
   if (!o.out.empty()) requirePictureName(o.out);
   if (!o.cells.empty() && fs::path(o.cells).extension() != ".csv")
     throw InputError("--cells '" + o.cells + "': the name must end in .csv");
@@ -165,7 +168,9 @@ void addMapCommand(CLI::App& app) {
   cmd->add_option("--seed", o.seed, "seed for field presets with rocks, an integer >= 0")
       ->type_name("S")
       ->capture_default_str();
-  cmd->add_option("--width", o.width, "picture width in pixels, in [200, 10000]")
+  cmd->add_option("--width", o.width,
+                  "picture width in pixels, in [" + std::to_string(limits::kMinPictureWidth) +
+                      ", " + std::to_string(limits::kMaxPictureWidth) + "]")
       ->type_name("PX")
       ->capture_default_str();
   cmd->add_option("--out", o.out, "the picture to write: FILE.png or FILE.svg")

@@ -156,6 +156,8 @@ void runPartition(const PartitionArgs& a) {
   partition.method = method;
   partition.heading = coverage.heading;
   partition.swathWidth = coverage.swathWidth;
+  // The size of the work is checked before anything is built per rover.
+  checkPlanRequest(field, rovers, partition, coverage);
   // The rules' start poses, around wherever this field's zone is (its home without a zone).
   partition.starts = swarmathonStartPoses(rovers);
   for (Pose2& s : partition.starts) s.position += field.home();

@@ -4,6 +4,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Random.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 
 namespace swarmplan {
 
@@ -19,7 +20,8 @@ void StartPoseParams::describe(ParameterTable& t, const std::string& p) {
 void ArenaParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "side", &side, "m", "wall-to-wall side of the square arena", 1e-3, 1e6);
   t.add(p + "zone_side", &zoneSide, "m", "side of the square collection zone", 1e-3, 1e6);
-  t.add(p + "rocks", &rocks, "", "number of rocks placed by seed", 0, 1e6);
+  t.add(p + "rocks", &rocks, "", "number of rocks placed by seed", 0,
+        limits::kMaxRocks);
   t.add(p + "rock_min_diameter", &rockMinDiameter, "m", "smallest rock diameter", 1e-3, 1e6);
   t.add(p + "rock_max_diameter", &rockMaxDiameter, "m", "largest rock diameter", 1e-3, 1e6);
   t.add(p + "rock_sides", &rockSides, "", "vertices of a rock polygon", 3, 256);
@@ -94,6 +96,12 @@ Field buildArena(const ArenaParams& params, std::uint64_t seed, const std::strin
   if (!(params.side > 0.0)) throw InputError(name + ": arena side must be positive");
   if (!(params.rockMinDiameter > 0.0) || params.rockMaxDiameter < params.rockMinDiameter)
     throw InputError(name + ": rock diameters must satisfy 0 < min <= max");
+  // Before placing: every rock is a ring of the field (WorkLimits.hpp).
+  const long vertices = 4 + static_cast<long>(params.rocks) * params.rockSides;
+  if (vertices > limits::kMaxFieldVertices)
+    throw InputError(name + ": " + std::to_string(params.rocks) + " rocks of " +
+                     std::to_string(params.rockSides) + " sides make " + std::to_string(vertices) +
+                     " vertices; a field has at most " + std::to_string(limits::kMaxFieldVertices));
   PolygonWithHoles region;
   region.outer = squareRing(Vec2::Zero(), params.side);
   const std::vector<Pose2> starts = swarmathonStartPoses(params.startPoseCount, params.start);

@@ -8,6 +8,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 
 namespace swarmplan {
 
@@ -15,15 +16,8 @@ namespace {
 
 using Json = nlohmann::json;
 
-constexpr double kMaxCells = 5e7;
 constexpr const char* kFormat = "swarmplan-coverage";
 constexpr int kVersion = 1;
-
-std::string text(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
 
 /// Appends the x of every crossing of the ring's edges with the line y (half-open in y, so a
 /// vertex on the line is counted once and the even-odd rule holds).
@@ -41,15 +35,16 @@ void rowCrossings(const Vec2* p, std::size_t n, double y, std::vector<double>& o
 CoverageGrid::CoverageGrid(const Field& field, double resolution)
     : field_(field), resolution_(resolution) {
   if (!(resolution >= 0.001 && resolution <= 100.0))
-    throw InputError("coverage.resolution: must be in [0.001, 100] m, got " + text(resolution));
+    throw InputError("coverage.resolution: must be in [0.001, 100] m, got " + formatNumber(resolution));
   const Box2& b = field_.bounds();
   origin_ = b.min;
   const Vec2 size = b.size();
   const double cols = std::max(1.0, std::ceil(size.x() / resolution - 1e-9));
   const double rows = std::max(1.0, std::ceil(size.y() / resolution - 1e-9));
-  if (cols * rows > kMaxCells)
-    throw InputError("coverage.resolution: " + text(resolution) + " m gives " +
-                     text(cols * rows) + " cells over the field (at most 5e7)");
+  if (cols * rows > limits::kMaxCoverageCells)
+    throw InputError("coverage.resolution: " + formatNumber(resolution) + " m gives " +
+                     formatNumber(cols * rows) + " cells over the field (at most " +
+                     formatNumber(limits::kMaxCoverageCells) + ")");
   cols_ = static_cast<int>(cols);
   rows_ = static_cast<int>(rows);
   const std::size_t cells = static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_);
@@ -205,7 +200,7 @@ CoverageGrid CoverageGrid::load(const std::string& path, std::string* label) {
       throw InputError(path + ": key 'version' " + need("version").dump() + " is not supported");
     const double resolution = need("resolution").get<double>();
     if (!(resolution >= 0.001 && resolution <= 100.0))
-      throw InputError(path + ": key 'resolution' " + text(resolution) + " is outside [0.001, 100]");
+      throw InputError(path + ": key 'resolution' " + formatNumber(resolution) + " is outside [0.001, 100]");
     const Field field = parseGeoJsonField(need("field").dump(), path + " (key 'field')");
     CoverageGrid grid(field, resolution);
     if (need("cols").get<long long>() != grid.cols_ || need("rows").get<long long>() != grid.rows_)

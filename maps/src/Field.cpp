@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 
 namespace swarmplan {
 
@@ -111,6 +112,13 @@ const CollectionZone& Field::zone() const {
 Field Field::createWithOptionalZone(std::string name, PolygonWithHoles region,
                                     std::optional<CollectionZone> optionalZone,
                                     const std::string& source) {
+  // Before any check: the simplicity and containment checks are quadratic in the vertices.
+  std::size_t vertices = region.outer.size();
+  for (const Ring& hole : region.holes) vertices += hole.size();
+  if (vertices > static_cast<std::size_t>(limits::kMaxFieldVertices))
+    throw InputError(where(source) + ": " + std::to_string(vertices) + " vertices in " +
+                     std::to_string(1 + region.holes.size()) + " rings; a field has at most " +
+                     std::to_string(limits::kMaxFieldVertices));
   checkRing(region.outer, "outer ring", source);
   if (signedArea(region.outer) < 0.0) std::reverse(region.outer.begin(), region.outer.end());
   for (std::size_t i = 0; i < region.holes.size(); ++i) {

@@ -21,6 +21,7 @@
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldGeometry.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 
 namespace swarmplan {
 
@@ -512,10 +513,21 @@ std::string readTextFile(const std::string& path) {
   if (fs::is_directory(path, ec)) throw InputError(path + ": is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open for reading: " + std::strerror(errno));
-  std::ostringstream os;
-  os << in.rdbuf();
+  const auto tooLarge = [&] {
+    return InputError(path + ": larger than " + std::to_string(limits::kMaxInputFileBytes >> 20) +
+                      " MiB, the most an input file may hold");
+  };
+  const std::uintmax_t size = fs::file_size(path, ec);
+  if (!ec && fs::is_regular_file(path, ec) && size > limits::kMaxInputFileBytes) throw tooLarge();
+  // Read in blocks so that a pipe or a growing file is held to the same limit.
+  std::string text;
+  char block[1 << 16];
+  while (in.read(block, sizeof block) || in.gcount() > 0) {
+    text.append(block, static_cast<std::size_t>(in.gcount()));
+    if (text.size() > limits::kMaxInputFileBytes) throw tooLarge();
+  }
   if (in.bad()) throw InputError(path + ": read failed");
-  return os.str();
+  return text;
 }
 
 void writeFileAtomic(const std::string& path, const std::string& content) {

@@ -9,6 +9,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 #include "swarmplan/scenario/CubeDistribution.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"
@@ -19,8 +20,8 @@ void Scenario::describe(ParameterTable& table) {
   world.describe(table, "");
   behaviour.describe(table, "");
   arena.describe(table, "arena.");
-  table.add("rovers", &rovers, "", "rovers in the swarm", 1, 100000);
-  table.add("minutes", &minutes, "min", "length of the round", 1e-6, 1e6);
+  table.add("rovers", &rovers, "", "rovers in the swarm", 1, limits::kMaxRovers);
+  table.add("minutes", &minutes, "min", "length of the round", 1e-6, limits::kMaxMinutes);
 }
 
 Field Scenario::buildField() const {
@@ -40,6 +41,19 @@ void Scenario::validate() const {
   if (rovers < 1) throw InputError(who + ": rovers = " + std::to_string(rovers) + ", needs >= 1");
   if (!(minutes > 0.0) || !std::isfinite(minutes))
     throw InputError(who + ": minutes = " + std::to_string(minutes) + ", needs > 0");
+  // The work of the round, before anything is built for it (WorkLimits.hpp).
+  const double roverSeconds = static_cast<double>(rovers) * minutes * 60.0;
+  const double steps = roverSeconds / world.tick;
+  if (steps > limits::kMaxRoverSteps)
+    throw InputError(who + ": " + std::to_string(rovers) + " rovers for " + formatNumber(minutes) +
+                     " min at a " + formatNumber(world.tick) + " s tick are " +
+                     formatNumber(steps) + " rover-steps; a round has at most " +
+                     formatNumber(limits::kMaxRoverSteps));
+  const double rows = roverSeconds / std::max(world.traceInterval, world.tick);
+  if (rows > limits::kMaxTraceRows)
+    throw InputError(who + ": a trace row every " + formatNumber(world.traceInterval) +
+                     " s gives " + formatNumber(rows) + " rows; a round's trace has at most " +
+                     formatNumber(limits::kMaxTraceRows) + " (raise world.trace_interval)");
   if (!startPoses.empty() && static_cast<int>(startPoses.size()) != rovers)
     throw InputError(who + ": start_poses has " + std::to_string(startPoses.size()) +
                      " poses for " + std::to_string(rovers) + " rovers");
@@ -319,12 +333,15 @@ ScenarioSource readScenarioSource(const std::string& presetOrPath) {
     throw UnknownNameError("'" + presetOrPath + "' is neither a scenario preset (" + names +
                            ") nor a scenario file");
   }
-  const std::string text = readTextFile(presetOrPath);
+  return parseScenarioSource(readTextFile(presetOrPath), presetOrPath);
+}
+
+ScenarioSource parseScenarioSource(const std::string& text, const std::string& file) {
   try {
-    return ScenarioReader(presetOrPath).read(text);
+    return ScenarioReader(file).read(text);
   } catch (const YAML::Exception& e) {
     // Anything yaml-cpp throws past the checks above (a mapping used as a key, ...).
-    throw InputError(presetOrPath + ": " + e.what());
+    throw InputError(file + ": " + e.what());
   }
 }
 

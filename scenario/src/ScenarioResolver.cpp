@@ -13,12 +13,6 @@ namespace {
 
 constexpr const char* kStrategyPrefix = "strategy.";
 
-std::string formatNumber(double v) {
-  std::ostringstream os;
-  os << v;
-  return os.str();
-}
-
 bool startsWith(const std::string& text, const std::string& prefix) {
   return text.rfind(prefix, 0) == 0;
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 
 namespace swarmplan {
 
@@ -82,7 +83,8 @@ void OdometryParams::describe(ParameterTable& t, const std::string& p) {
 }
 
 void CubeLayoutParams::describe(ParameterTable& t, const std::string& p) {
-  t.add(p + "count", &count, "", "cubes placed (power-law always places 256)", 0, 100000);
+  t.add(p + "count", &count, "", "cubes placed (power-law always places 256)", 0,
+        limits::kMaxCubes);
   t.add(p + "size", &size, "m", "side of a cube", 1e-3, 10.0);
   t.add(p + "placement_margin", &placementMargin, "m",
         "cube centres drawn at least this far inside the field's bounding box", 0.0, kBig);

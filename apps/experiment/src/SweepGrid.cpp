@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstdio>
 #include <set>
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 #include "swarmplan/planners/StrategyRegistry.hpp"
 #include "swarmplan/scenario/CubeDistribution.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
@@ -73,8 +73,12 @@ std::vector<std::uint64_t> parseSeedList(const std::string& text) {
     const std::uint64_t last = parseUnsigned(item.substr(dash + 1), "--seeds");
     if (last < first)
       throw InputError("--seeds '" + item + "': a range must go up (first-last, first <= last)");
-    if (last - first >= 10'000'000)
-      throw InputError("--seeds '" + item + "': more than 10,000,000 seeds in one range");
+    // Before the range is expanded: the whole list must fit in one sweep.
+    if (last - first >= limits::kMaxSweepRuns ||
+        seeds.size() + (last - first) >= limits::kMaxSweepRuns)
+      throw InputError("--seeds '" + text + "': more than " +
+                       std::to_string(limits::kMaxSweepRuns) + " seeds; a sweep has at most " +
+                       std::to_string(limits::kMaxSweepRuns) + " runs");
     for (std::uint64_t s = first;; ++s) {
       seeds.push_back(s);
       if (s == last) break;
@@ -92,8 +96,9 @@ std::vector<int> parseRoversList(const std::string& text) {
   std::vector<int> out;
   for (const std::string& item : parseNameList(text, "--rovers")) {
     const std::uint64_t n = parseUnsigned(item, "--rovers");
-    if (n < 1 || n > 100000)
-      throw InputError("--rovers '" + item + "': a swarm has 1 to 100000 rovers");
+    if (n < 1 || n > static_cast<std::uint64_t>(limits::kMaxRovers))
+      throw InputError("--rovers '" + item + "': a swarm has 1 to " +
+                       std::to_string(limits::kMaxRovers) + " rovers");
     out.push_back(static_cast<int>(n));
   }
   return out;
@@ -105,10 +110,20 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
   if (spec.distributions.empty())
     throw InputError("--distributions: give at least one distribution");
   if (spec.seeds.empty()) throw InputError("--seeds: give at least one seed");
-  if (spec.minutes && !(*spec.minutes > 0.0 && *spec.minutes <= 1e6)) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", *spec.minutes);
-    throw InputError(std::string("--minutes ") + text + ": must be in (0, 1e6]");
+  if (spec.minutes && !(*spec.minutes > 0.0 && *spec.minutes <= limits::kMaxMinutes))
+    throw InputError("--minutes " + formatNumber(*spec.minutes) + ": must be in (0, " +
+                     formatNumber(limits::kMaxMinutes) + "]");
+  // The grid's size before any of its cells is checked or listed (every axis is at least 1).
+  {
+    const double runs = static_cast<double>(spec.scenarios.size()) *
+                        static_cast<double>(spec.strategies.size()) *
+                        static_cast<double>(spec.distributions.size()) *
+                        static_cast<double>(std::max<std::size_t>(1, spec.rovers.size())) *
+                        static_cast<double>(spec.seeds.size());
+    if (runs > static_cast<double>(limits::kMaxSweepRuns))
+      throw InputError("the sweep's grid has " + formatNumber(runs) +
+                       " runs (scenarios x strategies x distributions x rovers x seeds); a "
+                       "sweep has at most " + std::to_string(limits::kMaxSweepRuns));
   }
 
   SweepPlan plan;

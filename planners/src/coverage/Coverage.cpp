@@ -9,6 +9,7 @@
 #include "InsetSkeleton.hpp"
 #include "Spiral.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 
 namespace swarmplan {
 
@@ -18,8 +19,6 @@ namespace {
 // the path is always kept at least kMinInsetRelative inside so that it never grazes a wall.
 constexpr double kToleranceRelative = 1e-10;
 constexpr double kMinInsetRelative = 1e-7;
-// Guard against a swath so small that the plan could not be held in memory.
-constexpr double kMaxSweepLines = 2e5;
 // Below this share of the reachable area covered, the lawnmower gets a headland pass.
 constexpr double kHeadlandBelow = 0.99;
 // A direction change above this counts as a turn.
@@ -141,26 +140,6 @@ double coveredOfReachable(const CoverageCertificate& c) {
   return std::min(1.0, c.coveredFraction / c.reachableFraction);
 }
 
-CoveragePattern parseCoveragePattern(const std::string& name) {
-  if (name == "lawnmower") return CoveragePattern::Lawnmower;
-  if (name == "spiral" || name == "spiral-in") return CoveragePattern::SpiralIn;
-  if (name == "spiral-out") return CoveragePattern::SpiralOut;
-  throw UnknownNameError("coverage: unknown pattern '" + name +
-                         "' (expected lawnmower, spiral, spiral-in or spiral-out)");
-}
-
-std::string toString(CoveragePattern p) {
-  switch (p) {
-    case CoveragePattern::Lawnmower:
-      return "lawnmower";
-    case CoveragePattern::SpiralIn:
-      return "spiral-in";
-    case CoveragePattern::SpiralOut:
-      return "spiral-out";
-  }
-  return "lawnmower";
-}
-
 CoveragePath planCoverage(const std::vector<PolygonWithHoles>& part, const CoverageOptions& options,
                           std::optional<Vec2> start) {
   if (!std::isfinite(options.swathWidth) || options.swathWidth <= 0.0)
@@ -194,10 +173,10 @@ CoveragePath planCoverage(const std::vector<PolygonWithHoles>& part, const Cover
     }
     extent = std::max(1.0, box.size().norm());
     const double lines = box.size().maxCoeff() / options.swathWidth;
-    if (lines > kMaxSweepLines)
+    if (lines > limits::kMaxSweepLines)
       throw InputError("coverage: swathWidth " + describe(options.swathWidth) +
                        " m is too small for a part " + describe(box.size().maxCoeff()) +
-                       " m across (over " + describe(kMaxSweepLines) + " swaths)");
+                       " m across (over " + describe(limits::kMaxSweepLines) + " swaths)");
   }
   const double tolerance = kToleranceRelative * extent;
   const double minInset = kMinInsetRelative * extent;

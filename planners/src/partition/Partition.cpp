@@ -595,13 +595,6 @@ RingSet ringsOf(const PolygonWithHoles& p) {
   return rings;
 }
 
-std::string formatNumber(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
-
 void checkOptions(const PartitionOptions& options, const std::string& where) {
   if (!(options.swathWidth > 0.0) || !std::isfinite(options.swathWidth))
     throw InputError(where + ": swathWidth must be a positive number of metres, got " +
@@ -652,23 +645,6 @@ std::vector<Part> partitionRings(const RingSet& rings, int n, PartitionMethod me
 }
 
 }  // namespace
-
-PartitionMethod parsePartitionMethod(const std::string& name) {
-  if (name == "strips") return PartitionMethod::Strips;
-  if (name == "sectors") return PartitionMethod::Sectors;
-  if (name == "balanced") return PartitionMethod::Balanced;
-  throw UnknownNameError("unknown partition method '" + name +
-                         "' (known: strips, sectors, balanced)");
-}
-
-std::string toString(PartitionMethod method) {
-  switch (method) {
-    case PartitionMethod::Strips: return "strips";
-    case PartitionMethod::Sectors: return "sectors";
-    case PartitionMethod::Balanced: return "balanced";
-  }
-  return "sectors";
-}
 
 PartitionPlan partitionField(const Field& field, int n, const PartitionOptions& options) {
   checkOptions(options, "partition of " + field.name());

@@ -3,6 +3,7 @@
 // names the file, field or value; apps/ turns it into one line on stderr and exit code 2.
 // Expected outcomes (no path, time ran out) are values, never these.
 
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -26,6 +27,13 @@ class UnknownNameError : public InputError {
   for (char& c : message)
     if (c == '\n' || c == '\r') c = ' ';
   return message;
+}
+
+/// `v` as error messages write numbers: six significant digits, as a stream's default ("%g").
+[[nodiscard]] inline std::string formatNumber(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
 }  // namespace swarmplan

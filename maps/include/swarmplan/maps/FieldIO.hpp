@@ -32,7 +32,8 @@ namespace swarmplan {
 /// counter-clockwise, closed rings).
 [[nodiscard]] std::string fieldToGeoJson(const Field& field);
 
-/// Reads a whole file; throws InputError naming the path when it cannot be read.
+/// Reads a whole file; throws InputError naming the path when it cannot be read or holds more
+/// than limits::kMaxInputFileBytes (checked before reading, and while reading a pipe).
 [[nodiscard]] std::string readTextFile(const std::string& path);
 /// Writes `content` to a temporary beside `path`, then renames: all or nothing.
 void writeFileAtomic(const std::string& path, const std::string& content);

@@ -67,6 +67,9 @@ struct ScenarioSource {
 /// A preset by name (swarmathon-prelim, swarmathon-final, swarmathon-prelim-rocks) or a YAML
 /// scenario file by path. Throws UnknownNameError / InputError naming the file and key.
 [[nodiscard]] ScenarioSource readScenarioSource(const std::string& presetOrPath);
+/// The text of a YAML scenario file; `file` names every error and is where relative field
+/// paths are taken from. Throws InputError / UnknownNameError.
+[[nodiscard]] ScenarioSource parseScenarioSource(const std::string& text, const std::string& file);
 
 /// readScenarioSource, resolved with no command line (resolveScenario).
 [[nodiscard]] Scenario loadScenario(const std::string& presetOrPath);

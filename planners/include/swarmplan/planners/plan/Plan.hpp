@@ -32,6 +32,13 @@ struct Plan {
   std::vector<RoverRoute> routes;   ///< one per rover, sorted by rover
 };
 
+/// Checks what makePlan checks first, without planning: rovers in [1, limits::kMaxPlanParts],
+/// a finite positive swath, a part no smaller than a swath squared, at most
+/// limits::kMaxSweepLines swath lines over all parts; throws InputError. Cheap: callers run it
+/// before building anything per rover (start poses).
+void checkPlanRequest(const Field& field, int rovers, const PartitionOptions& partition,
+                      const CoverageOptions& coverage);
+/// Partitions the field and plans a coverage path in each part (checkPlanRequest first).
 [[nodiscard]] Plan makePlan(const Field& field, int rovers, const PartitionOptions& partition,
                             const CoverageOptions& coverage);
 [[nodiscard]] std::string planToJson(const Plan& plan);
