@@ -464,8 +464,12 @@ void SharedMap::save(const std::string& path) const {
 }
 
 SharedMap SharedMap::load(const std::string& path) {
+  (void)fileKind(path);  // a wrong extension is named before the file is read
+  return parse(readTextFile(path), path);
+}
+
+SharedMap SharedMap::parse(std::string content, const std::string& path) {
   const FileKind kind = fileKind(path);
-  std::string content = readTextFile(path);
   std::istringstream in(std::move(content), std::ios::binary);
   const char* what = kind == FileKind::Binary ? "an OctoMap binary (.bt) file"
                                               : "an OctoMap full (.ot) file";

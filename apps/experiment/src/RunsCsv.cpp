@@ -199,7 +199,11 @@ RunsCsvContents readRunsCsv(const std::filesystem::path& path) {
   RunsCsvContents contents;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) return contents;
-  const std::string text = readTextFile(path.string());
+  return parseRunsCsv(readTextFile(path.string()), path.string());
+}
+
+RunsCsvContents parseRunsCsv(const std::string& text, const std::string& source) {
+  RunsCsvContents contents;
   if (text.empty()) return contents;
   std::size_t start = 0;
   int lineNo = 0;
@@ -216,11 +220,11 @@ RunsCsvContents readRunsCsv(const std::filesystem::path& path) {
     if (lineNo == 1) {
       if (line != runsCsvHeader())
         throw InputError(
-            path.string() +
+            source +
             ": the header is not that of this swarmplan's runs.csv; use another --out");
       continue;
     }
-    RunRecord r = parseRow(line, path.string() + " line " + std::to_string(lineNo));
+    RunRecord r = parseRow(line, source + " line " + std::to_string(lineNo));
     if (!seen.insert(r.key).second) {
       ++contents.duplicates;
       continue;

@@ -116,6 +116,8 @@ class SharedMap final : public SharedMapView {
   /// nodes elsewhere in a foreign map are ignored. InputError naming the path for a missing,
   /// unreadable or malformed file, or an .ot file that does not hold an OcTree.
   [[nodiscard]] static SharedMap load(const std::string& path);
+  /// As load(), from the bytes of a file named `path` (its extension says .bt or .ot).
+  [[nodiscard]] static SharedMap parse(std::string content, const std::string& path);
 
  private:
   struct Impl;

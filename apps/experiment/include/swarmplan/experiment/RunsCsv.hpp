@@ -55,6 +55,8 @@ struct RunsCsvContents {
 /// Reads `path`; a missing file is empty. Throws InputError naming the file and line when the
 /// header is not this version's or a complete row is malformed.
 [[nodiscard]] RunsCsvContents readRunsCsv(const std::filesystem::path& path);
+/// As readRunsCsv, from the text of a runs.csv; `source` names it in errors.
+[[nodiscard]] RunsCsvContents parseRunsCsv(const std::string& text, const std::string& source);
 /// Writes `records` sorted by key, whole or not at all.
 void writeRunsCsv(const std::filesystem::path& path, std::vector<RunRecord> records);
 

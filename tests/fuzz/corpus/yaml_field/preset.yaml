@@ -1,0 +1,2 @@
+preset: swarmathon-prelim-rocks
+name: rocks
