@@ -166,7 +166,7 @@ FieldGeometry parseGeoJsonGeometry(const std::string& text, const std::string& s
   Json doc;
   try {
     doc = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {  // parse_error, and out_of_range for 1e999
     throw InputError(where(source) + ": malformed JSON: " + e.what());
   }
   if (!doc.is_object() || !doc.contains("type") || !doc["type"].is_string())

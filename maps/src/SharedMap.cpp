@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
 
 namespace swarmplan {
@@ -297,7 +298,19 @@ struct SharedMap::Impl {
   }
 
   /// Builds the index from a loaded tree's leaves.
-  void indexTree(const octomap::OcTree& tree) {
+  /// Throws InputError naming `path` when the tree's layers hold more than
+  /// limits::kMaxMapCells cells, before any is indexed.
+  void indexTree(const octomap::OcTree& tree, const std::string& path) {
+    // A pruned leaf near the root spans up to 2^32 cells: a file of 40 bytes could ask for
+    // hours of insertions and all the memory.
+    double cells = 0.0;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      const double span = std::ldexp(1.0, static_cast<int>(tree.getTreeDepth() - it.getDepth()));
+      cells += span * span;
+    }
+    if (cells > limits::kMaxMapCells)
+      throw InputError("map file '" + path + "': its leaves span " + formatNumber(cells) +
+                       " cells; a map has at most " + formatNumber(limits::kMaxMapCells));
     for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
       const bool occupied = tree.isNodeOccupied(*it);
       // A leaf of a foreign (pruned) map may span many cells and both slices.
@@ -496,7 +509,7 @@ SharedMap SharedMap::parse(std::string content, const std::string& path) {
     throw InputError("map file '" + path + "': resolution " + std::to_string(res) +
                      " m is outside [0.001, 100]");
   SharedMap map(res);
-  map.impl_->indexTree(*tree);
+  map.impl_->indexTree(*tree, path);
   return map;
 }
 

@@ -71,7 +71,7 @@ std::string joinFeatures(const std::vector<json>& features) {
 json parseJson(const std::string& text, const std::string& source) {
   try {
     return json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for 1e999
     fail(source, std::string("not valid JSON: ") + e.what());
   }
 }

@@ -33,6 +33,18 @@ const char* kLShapeWithHoles = R"({
   ]}
 })";
 
+// Found by tests/fuzz (geojson_field): nlohmann::json throws out_of_range, not parse_error, for
+// a number too large for a double, and it escaped as an internal error (exit 1, not 2).
+TEST(FieldIO, ANumberTooLargeForADoubleIsAnInputError) {
+  const std::string text =
+      R"({"type": "Polygon", "frame": "local-metres", "coordinates": [[[0, 0], [61e308, 0], [1, 1]]]})";
+  EXPECT_NE(errorOf([&] { (void)parseGeoJsonField(text, "big.geojson"); }).find("big.geojson"),
+            std::string::npos);
+  EXPECT_NE(errorOf([&] { (void)parseGeoJsonGeometry(text, "big.geojson", "", FieldCrs::Wgs84); })
+                .find("malformed JSON"),
+            std::string::npos);
+}
+
 TEST(FieldIO, ParsesFeatureWithHolesZoneAndName) {
   const Field f = parseGeoJsonField(kLShapeWithHoles, "ell.geojson");
   EXPECT_EQ(f.name(), "ell");

@@ -41,6 +41,32 @@ SharedMap randomMap(int n, std::uint64_t seed, double resolution = 0.1) {
   return map;
 }
 
+// Found by tests/fuzz (octomap): a file of one pruned leaf at the root (43 bytes) spans 2^32
+// cells of the visited slice; loading it inserted them one by one (hours, all the memory).
+// It is refused before any cell is indexed (limits::kMaxMapCells).
+TEST(SharedMap, AFileWhoseLeavesSpanTooManyCellsIsRefused) {
+  std::string root = "# Octomap OcTree file\nid OcTree\nsize 1\nres 0.1\ndata\n";
+  const float logOdds = -2.0F;  // free: the visited slice
+  root.append(reinterpret_cast<const char*>(&logOdds), sizeof logOdds);
+  root.push_back('\0');  // no children: the root is a leaf
+  try {
+    (void)SharedMap::parse(root, "root-leaf.ot");
+    ADD_FAILURE() << "a root leaf of 2^32 cells was indexed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("root-leaf.ot': its leaves span 4.29497e+09 cells"),
+              std::string::npos)
+        << e.what();
+  }
+  // A leaf at the finest depth is one cell, and loads.
+  SharedMap map(0.1);
+  map.queueVisited(RoverId{0}, Vec2(1.0, 1.0));
+  map.apply();
+  const std::string path = (std::filesystem::temp_directory_path() / "one-cell-test.ot").string();
+  map.save(path);
+  EXPECT_EQ(SharedMap::parse(readTextFile(path), path).visitedCells(), 1u);
+  std::filesystem::remove(path);
+}
+
 TEST(SharedMap, NothingChangesBeforeApply) {
   SharedMap map;
   map.queueVisited(RoverId{0}, Vec2(1.0, 1.0));

@@ -128,6 +128,19 @@ TEST(ExportRoundTrip, GeographicFormatsReadBackWithinAMillimetre) {
   }
 }
 
+// The out_of_range that tests/fuzz found in the field reader, in the readers of QGC .plan and
+// GeoJSON exports: a number too large for a double is bad input, not an internal error.
+TEST(ExportRoundTrip, ANumberTooLargeForADoubleIsAnInputError) {
+  for (ExportFormat format : {ExportFormat::QgcPlan, ExportFormat::GeoJson}) {
+    try {
+      (void)readExport(R"({"fileType": "Plan", "version": 1e999})", format, kDatum, "big");
+      ADD_FAILURE() << "no error for 1e999 in " << toString(format);
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("not valid JSON"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(ExportRoundTrip, GeoJsonWithDatumReadsBackWithinItsSevenDecimals) {
   const Plan plan = smallPlan();
   const std::string text = exportPlan(plan, ExportFormat::GeoJson, {0, 1}, withDatum());

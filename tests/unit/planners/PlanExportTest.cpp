@@ -163,6 +163,19 @@ TEST(PlanJson, RoundTripIsExact) {
   EXPECT_EQ(planToJson(back), text);
 }
 
+// Found with tests/fuzz (the same out_of_range as FieldIO's): a number too large for a double
+// in plan.json is bad input, not an internal error.
+TEST(PlanJson, ANumberTooLargeForADoubleIsAnInputError) {
+  std::string text = planToJson(handMadePlan());
+  text.replace(text.find("\"version\": 1"), 12, "\"version\": 1e999");
+  try {
+    (void)planFromJson(text, "big.json");
+    ADD_FAILURE() << "no error for 1e999";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("big.json: not valid JSON"), std::string::npos) << e.what();
+  }
+}
+
 TEST(PlanJson, EmptyHeadingRoundTripsAsNull) {
   Plan plan = handMadePlan();
   plan.coverage.heading.reset();

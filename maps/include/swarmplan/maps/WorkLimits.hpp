@@ -28,6 +28,10 @@ inline constexpr int kMaxFieldVertices = 5'000;
 /// clipped against the part and becomes waypoints held in memory.
 inline constexpr double kMaxSweepLines = 2e5;
 
+/// Cells of a shared map read from a .bt/.ot file (each a hash-table entry, ~40 bytes): a
+/// pruned leaf of a foreign map spans many cells, one near the root 2^32 of them.
+inline constexpr double kMaxMapCells = 1e7;
+
 /// Cells of one camera coverage grid (two bytes and a counter each: ~300 MB at the limit).
 inline constexpr double kMaxCoverageCells = 5e7;
 
