@@ -187,6 +187,65 @@ FileKind fileKind(const std::string& path) {
                    "(OctoMap full)");
 }
 
+/// Why OctoMap's reader must not see `content`, or "" when it may. OctoMap reads the nodes
+/// recursively with no depth limit, and past the end of a truncated stream it keeps a stale
+/// child mask: a 115-byte .ot overflowed the stack (found by tests/fuzz). The node stream is
+/// walked here first, without recursion: every node whole, no tree deeper than 16 levels.
+std::string treeShapeProblem(const std::string& content, FileKind kind) {
+  constexpr int kMaxDepth = 16;  // OctoMap's key range (OcTreeKey: 16 bits a coordinate)
+  // The header exactly as OctoMap writes it: its first line, comment lines, then "id OcTree",
+  // "size N", "res R" and "data", one a line. OctoMap itself reads the header token by token
+  // and would take other layouts (a second "id", keys split over lines), where this walk
+  // could not tell where the nodes start; those are refused.
+  const char* first = kind == FileKind::Binary ? "# Octomap OcTree binary file"
+                                               : "# Octomap OcTree file";
+  const std::string usual = std::string("its header is not OctoMap's (") + first +
+                            ", comments, id OcTree, size, res, data)";
+  std::size_t at = 0;
+  auto nextLine = [&](std::string& line) {
+    const std::size_t end = content.find('\n', at);
+    if (end == std::string::npos) return false;
+    line = content.substr(at, end - at);
+    at = end + 1;
+    return true;
+  };
+  std::string line;
+  if (!nextLine(line) || line != first) return usual;
+  while (nextLine(line) && line.rfind('#', 0) == 0) {
+  }
+  if (line != "id OcTree") return usual;
+  if (!nextLine(line) || line.rfind("size ", 0) != 0 ||
+      line.find_first_not_of("0123456789", 5) != std::string::npos || line.size() == 5)
+    return usual;
+  const bool empty = line == "size 0";
+  if (!nextLine(line) || line.rfind("res ", 0) != 0) return usual;
+  if (!nextLine(line) || line != "data") return usual;
+  if (empty) return "";
+  const std::size_t nodeBytes = kind == FileKind::Binary ? 2 : sizeof(float) + 1;
+  std::vector<int> pending{0};  // depths of the nodes still to read, in reading order
+  while (!pending.empty()) {
+    const int depth = pending.back();
+    pending.pop_back();
+    if (content.size() - at < nodeBytes) return "its node data ends in the middle of the tree";
+    std::vector<int> children;
+    if (kind == FileKind::Binary) {
+      // Two bits a child (bytes for children 1-4 and 5-8): 11 is an inner node.
+      for (int i = 0; i < 8; ++i) {
+        const auto bits = static_cast<unsigned char>(content[at + static_cast<std::size_t>(i / 4)]);
+        if (((bits >> (2 * (i % 4))) & 3U) == 3U) children.push_back(depth + 1);
+      }
+    } else {
+      const auto mask = static_cast<unsigned char>(content[at + sizeof(float)]);
+      for (int i = 0; i < 8; ++i)
+        if ((mask >> i) & 1U) children.push_back(depth + 1);
+    }
+    at += nodeBytes;
+    if (!children.empty() && depth + 1 > kMaxDepth) return "its tree is deeper than 16 levels";
+    pending.insert(pending.end(), children.rbegin(), children.rend());
+  }
+  return "";
+}
+
 }  // namespace
 
 struct SharedMap::Impl {
@@ -483,9 +542,11 @@ SharedMap SharedMap::load(const std::string& path) {
 
 SharedMap SharedMap::parse(std::string content, const std::string& path) {
   const FileKind kind = fileKind(path);
-  std::istringstream in(std::move(content), std::ios::binary);
   const char* what = kind == FileKind::Binary ? "an OctoMap binary (.bt) file"
                                               : "an OctoMap full (.ot) file";
+  if (const std::string problem = treeShapeProblem(content, kind); !problem.empty())
+    throw InputError("map file '" + path + "': not " + what + ": " + problem);
+  std::istringstream in(std::move(content), std::ios::binary);
   std::string why;
   std::unique_ptr<octomap::OcTree> tree;
   {

@@ -67,6 +67,38 @@ TEST(SharedMap, AFileWhoseLeavesSpanTooManyCellsIsRefused) {
   std::filesystem::remove(path);
 }
 
+// Found by tests/fuzz (octomap): OctoMap reads nodes recursively without a depth limit and
+// keeps a stale child mask past the end of a truncated stream; a 115-byte .ot overflowed the
+// stack. Truncated node data and trees deeper than 16 levels are refused before OctoMap reads.
+TEST(SharedMap, TruncatedOrTooDeepNodeDataIsRefusedBeforeOctoMapReadsIt) {
+  const std::string header = "# Octomap OcTree file\nid OcTree\nsize 20\nres 0.1\ndata\n";
+  auto node = [](unsigned char children) {
+    const float logOdds = 0.85F;
+    std::string n(reinterpret_cast<const char*>(&logOdds), sizeof logOdds);
+    n.push_back(static_cast<char>(children));
+    return n;
+  };
+  std::string chain = header;
+  for (int depth = 0; depth < 20; ++depth) chain += node(0x01);  // each node one child
+  chain += node(0x00);
+  std::string truncated = header + node(0x03) + node(0x00);  // the second child is missing
+  // The fuzzer's own: a header whose first "id" is cut short by a second header (OctoMap reads
+  // tokens and takes it; where its nodes start is OctoMap's guess), then a node with a child
+  // and nothing after it. Only the header OctoMap writes is read.
+  std::string twoIds = "# Octomap OcTree file\nid OcT\x01# Octomap OcTree file\n" + header.substr(22) +
+                       node(0x01);
+  for (const auto& [content, problem] :
+       {std::pair{chain, "deeper than 16 levels"}, std::pair{truncated, "ends in the middle"},
+        std::pair{twoIds, "its header is not OctoMap's"}}) {
+    try {
+      (void)SharedMap::parse(content, "bad.ot");
+      ADD_FAILURE() << "no error for " << problem;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(problem), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(SharedMap, NothingChangesBeforeApply) {
   SharedMap map;
   map.queueVisited(RoverId{0}, Vec2(1.0, 1.0));
