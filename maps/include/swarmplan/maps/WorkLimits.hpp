@@ -32,7 +32,8 @@ inline constexpr double kMaxSweepLines = 2e5;
 /// pruned leaf of a foreign map spans many cells, one near the root 2^32 of them.
 inline constexpr double kMaxMapCells = 1e7;
 
-/// Cells of one camera coverage grid (two bytes and a counter each: ~300 MB at the limit).
+/// Cells of one camera coverage grid (a 4-byte count and a 1-byte flag each: 250 MB at the
+/// limit).
 inline constexpr double kMaxCoverageCells = 5e7;
 
 /// Simulated rover-steps of one round (rovers x round length / tick). The simulator does
