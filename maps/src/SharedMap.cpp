@@ -18,6 +18,7 @@
 #include <utility>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
 
 namespace swarmplan {
@@ -186,6 +187,65 @@ FileKind fileKind(const std::string& path) {
                    "(OctoMap full)");
 }
 
+/// Why OctoMap's reader must not see `content`, or "" when it may. OctoMap reads the nodes
+/// recursively with no depth limit, and past the end of a truncated stream it keeps a stale
+/// child mask: a 115-byte .ot overflowed the stack (found by tests/fuzz). The node stream is
+/// walked here first, without recursion: every node whole, no tree deeper than 16 levels.
+std::string treeShapeProblem(const std::string& content, FileKind kind) {
+  constexpr int kMaxDepth = 16;  // OctoMap's key range (OcTreeKey: 16 bits a coordinate)
+  // The header exactly as OctoMap writes it: its first line, comment lines, then "id OcTree",
+  // "size N", "res R" and "data", one a line. OctoMap itself reads the header token by token
+  // and would take other layouts (a second "id", keys split over lines), where this walk
+  // could not tell where the nodes start; those are refused.
+  const char* first = kind == FileKind::Binary ? "# Octomap OcTree binary file"
+                                               : "# Octomap OcTree file";
+  const std::string usual = std::string("its header is not OctoMap's (") + first +
+                            ", comments, id OcTree, size, res, data)";
+  std::size_t at = 0;
+  auto nextLine = [&](std::string& line) {
+    const std::size_t end = content.find('\n', at);
+    if (end == std::string::npos) return false;
+    line = content.substr(at, end - at);
+    at = end + 1;
+    return true;
+  };
+  std::string line;
+  if (!nextLine(line) || line != first) return usual;
+  while (nextLine(line) && line.rfind('#', 0) == 0) {
+  }
+  if (line != "id OcTree") return usual;
+  if (!nextLine(line) || line.rfind("size ", 0) != 0 ||
+      line.find_first_not_of("0123456789", 5) != std::string::npos || line.size() == 5)
+    return usual;
+  const bool empty = line == "size 0";
+  if (!nextLine(line) || line.rfind("res ", 0) != 0) return usual;
+  if (!nextLine(line) || line != "data") return usual;
+  if (empty) return "";
+  const std::size_t nodeBytes = kind == FileKind::Binary ? 2 : sizeof(float) + 1;
+  std::vector<int> pending{0};  // depths of the nodes still to read, in reading order
+  while (!pending.empty()) {
+    const int depth = pending.back();
+    pending.pop_back();
+    if (content.size() - at < nodeBytes) return "its node data ends in the middle of the tree";
+    std::vector<int> children;
+    if (kind == FileKind::Binary) {
+      // Two bits a child (bytes for children 1-4 and 5-8): 11 is an inner node.
+      for (int i = 0; i < 8; ++i) {
+        const auto bits = static_cast<unsigned char>(content[at + static_cast<std::size_t>(i / 4)]);
+        if (((bits >> (2 * (i % 4))) & 3U) == 3U) children.push_back(depth + 1);
+      }
+    } else {
+      const auto mask = static_cast<unsigned char>(content[at + sizeof(float)]);
+      for (int i = 0; i < 8; ++i)
+        if ((mask >> i) & 1U) children.push_back(depth + 1);
+    }
+    at += nodeBytes;
+    if (!children.empty() && depth + 1 > kMaxDepth) return "its tree is deeper than 16 levels";
+    pending.insert(pending.end(), children.rbegin(), children.rend());
+  }
+  return "";
+}
+
 }  // namespace
 
 struct SharedMap::Impl {
@@ -297,7 +357,19 @@ struct SharedMap::Impl {
   }
 
   /// Builds the index from a loaded tree's leaves.
-  void indexTree(const octomap::OcTree& tree) {
+  /// Throws InputError naming `path` when the tree's layers hold more than
+  /// limits::kMaxMapCells cells, before any is indexed.
+  void indexTree(const octomap::OcTree& tree, const std::string& path) {
+    // A pruned leaf near the root spans up to 2^32 cells: a file of 40 bytes could ask for
+    // hours of insertions and all the memory.
+    double cells = 0.0;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
+      const double span = std::ldexp(1.0, static_cast<int>(tree.getTreeDepth() - it.getDepth()));
+      cells += span * span;
+    }
+    if (cells > limits::kMaxMapCells)
+      throw InputError("map file '" + path + "': its leaves span " + formatNumber(cells) +
+                       " cells; a map has at most " + formatNumber(limits::kMaxMapCells));
     for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it) {
       const bool occupied = tree.isNodeOccupied(*it);
       // A leaf of a foreign (pruned) map may span many cells and both slices.
@@ -464,11 +536,17 @@ void SharedMap::save(const std::string& path) const {
 }
 
 SharedMap SharedMap::load(const std::string& path) {
+  (void)fileKind(path);  // a wrong extension is named before the file is read
+  return parse(readTextFile(path), path);
+}
+
+SharedMap SharedMap::parse(std::string content, const std::string& path) {
   const FileKind kind = fileKind(path);
-  std::string content = readTextFile(path);
-  std::istringstream in(std::move(content), std::ios::binary);
   const char* what = kind == FileKind::Binary ? "an OctoMap binary (.bt) file"
                                               : "an OctoMap full (.ot) file";
+  if (const std::string problem = treeShapeProblem(content, kind); !problem.empty())
+    throw InputError("map file '" + path + "': not " + what + ": " + problem);
+  std::istringstream in(std::move(content), std::ios::binary);
   std::string why;
   std::unique_ptr<octomap::OcTree> tree;
   {
@@ -492,7 +570,7 @@ SharedMap SharedMap::load(const std::string& path) {
     throw InputError("map file '" + path + "': resolution " + std::to_string(res) +
                      " m is outside [0.001, 100]");
   SharedMap map(res);
-  map.impl_->indexTree(*tree);
+  map.impl_->indexTree(*tree, path);
   return map;
 }
 
