@@ -8,6 +8,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(tinyxml2 REQUIRED)
 
 set(root ${PROJECT_SOURCE_DIR})
 set(fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
@@ -44,9 +45,11 @@ fuzz_library(fuzzing_scenario
   SOURCES ${root}/scenario/src/Scenario.cpp ${root}/scenario/src/ScenarioResolver.cpp
           ${root}/scenario/src/WorldParams.cpp ${root}/scenario/src/WorldProfiles.cpp
           ${root}/scenario/src/CubeDistribution.cpp ${root}/swarm/src/BehaviourParams.cpp
-          ${root}/swarm/src/MapWriter.cpp
+          ${root}/swarm/src/BaseCodeParams.cpp ${root}/swarm/src/MapWriter.cpp
+          ${root}/scenario/src/LayoutReader.cpp ${root}/scenario/src/LayoutPlacement.cpp
+          ${root}/scenario/src/LayoutClusters.cpp ${root}/scenario/src/XmlTree.cpp
           ${root}/planners/src/StrategyRegistry.cpp
-  LINK fuzzing_plan)
+  LINK fuzzing_plan tinyxml2::tinyxml2)
 target_include_directories(fuzzing_scenario PUBLIC ${root}/scenario/include ${root}/swarm/include)
 
 fuzz_library(fuzzing_experiment SOURCES ${root}/apps/experiment/src/RunsCsv.cpp LINK fuzzing_scenario)
@@ -78,6 +81,7 @@ swarmplan_fuzzer(fuzz_kml_field FuzzKmlField.cpp fuzzing_maps)
 swarmplan_fuzzer(fuzz_octomap FuzzOctoMap.cpp fuzzing_maps)
 swarmplan_fuzzer(fuzz_plan_json FuzzPlanJson.cpp fuzzing_plan)
 swarmplan_fuzzer(fuzz_scenario_file FuzzScenarioFile.cpp fuzzing_scenario)
+swarmplan_fuzzer(fuzz_layout FuzzLayout.cpp fuzzing_scenario)
 swarmplan_fuzzer(fuzz_cli_strings FuzzCliStrings.cpp fuzzing_scenario)
 swarmplan_fuzzer(fuzz_runs_csv FuzzRunsCsv.cpp fuzzing_experiment)
 swarmplan_fuzzer(fuzz_mavlink FuzzMavlink.cpp fuzzing_mavlink)
