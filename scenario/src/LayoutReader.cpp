@@ -12,6 +12,7 @@
 #include "XmlTree.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 #include "swarmplan/scenario/Layout.hpp"
 
 namespace swarmplan {
@@ -229,10 +230,24 @@ std::string number(double v) {
   return std::string(buf, r.ptr);
 }
 
+/// A layout holds no more cubes and rocks than a generated round may (WorkLimits.hpp): the
+/// checks that follow pair every cube with every rock.
+Layout withinLimits(Layout layout) {
+  if (layout.cubes.size() > static_cast<std::size_t>(limits::kMaxCubes))
+    throw InputError(layout.source + ": " + std::to_string(layout.cubes.size()) +
+                     " cubes, more than a round may have (" + std::to_string(limits::kMaxCubes) +
+                     ", docs/RELIABILITY.md)");
+  if (layout.rocks.size() > static_cast<std::size_t>(limits::kMaxRocks))
+    throw InputError(layout.source + ": " + std::to_string(layout.rocks.size()) +
+                     " rocks, more than a round may have (" + std::to_string(limits::kMaxRocks) +
+                     ", docs/RELIABILITY.md)");
+  return layout;
+}
+
 }  // namespace
 
 Layout parseSdfLayout(const std::string& text, const std::string& source) {
-  return SdfReader(source).read(text);
+  return withinLimits(SdfReader(source).read(text));
 }
 
 Layout parseCsvLayout(const std::string& text, const std::string& source) {
@@ -278,7 +293,7 @@ Layout parseCsvLayout(const std::string& text, const std::string& source) {
     o.size = values[3];
     (o.kind == LayoutKind::Cube ? layout.cubes : layout.rocks).push_back(o);
   }
-  return layout;
+  return withinLimits(std::move(layout));
 }
 
 Layout readLayout(const std::string& path) {

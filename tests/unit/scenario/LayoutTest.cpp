@@ -9,6 +9,7 @@
 #include "ErrorOf.hpp"
 #include "TempFolderTest.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 #include "swarmplan/scenario/Layout.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
 
@@ -168,6 +169,26 @@ TEST(CsvLayout, ReadsRowsWithOptionalYawAndSize) {
   EXPECT_EQ(l.cubes[0].size, 0.0);
   EXPECT_DOUBLE_EQ(l.rocks[0].size, 2.154);
   EXPECT_EQ(l.cubes[0].name, "line 4");
+}
+
+TEST(CsvLayout, MoreCubesOrRocksThanARoundMayHaveAreRefusedWhenRead) {
+  // The limits of WorkLimits.hpp, one past each: the checks after reading pair every cube with
+  // every rock, so the reader refuses before them.
+  std::string cubes = "kind,x,y\n";
+  for (int i = 0; i <= limits::kMaxCubes; ++i) cubes += "cube," + std::to_string(i) + ",0\n";
+  EXPECT_NE(errorOf([&] { (void)parseCsvLayout(cubes, "many.csv"); })
+                .find("many.csv: " + std::to_string(limits::kMaxCubes + 1) + " cubes, more than"),
+            std::string::npos);
+  std::string rocks = "kind,x,y\n";
+  for (int i = 0; i <= limits::kMaxRocks; ++i) rocks += "rock," + std::to_string(i) + ",0\n";
+  EXPECT_NE(errorOf([&] { (void)parseCsvLayout(rocks, "rocks.csv"); })
+                .find("rocks.csv: " + std::to_string(limits::kMaxRocks + 1) + " rocks, more than"),
+            std::string::npos);
+  // At the limit, read.
+  std::string atLimit = "kind,x,y\n";
+  for (int i = 0; i < limits::kMaxRocks; ++i) atLimit += "rock," + std::to_string(i) + ",0\n";
+  EXPECT_EQ(parseCsvLayout(atLimit, "ok.csv").rocks.size(),
+            static_cast<std::size_t>(limits::kMaxRocks));
 }
 
 TEST(CsvLayout, BadRowsNameTheLine) {
