@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "BenchRounds.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/planners/RandomWalkStrategy.hpp"
@@ -37,15 +38,7 @@ void BM_GazeboPreliminaryRound(benchmark::State& state) {
   RunOptions options;
   options.recordTrace = false;
   options.recordTracks = false;
-  int collected = 0;
-  for (auto _ : state) {
-    const RunResult r = runSimulation(scenario, registry, options);
-    collected = r.collected;
-    benchmark::DoNotOptimize(r.collected);
-  }
-  state.counters["collected"] = collected;
-  state.counters["x_real_time"] = benchmark::Counter(
-      scenario.minutes * 60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  benchRounds(state, scenario, registry, options);
 }
 BENCHMARK(BM_GazeboPreliminaryRound)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "BenchRounds.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/planners/RandomWalkStrategy.hpp"
@@ -129,15 +130,7 @@ void BM_PreliminaryRound(benchmark::State& state) {
   RunOptions options;
   options.recordTrace = state.range(0) != 0;
   options.recordTracks = state.range(0) != 0;
-  int collected = 0;
-  for (auto _ : state) {
-    const RunResult r = runSimulation(scenario, registry, options);
-    collected = r.collected;
-    benchmark::DoNotOptimize(r.collected);
-  }
-  state.counters["collected"] = collected;
-  state.counters["x_real_time"] = benchmark::Counter(
-      scenario.minutes * 60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  benchRounds(state, scenario, registry, options);
 }
 BENCHMARK(BM_PreliminaryRound)->Arg(1)->Arg(0)->Unit(benchmark::kMillisecond);
 
