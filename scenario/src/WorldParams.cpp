@@ -82,6 +82,10 @@ void CameraParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "zone_tag_size", &zoneTagSize, "m", "side of a nest tag (pinhole)", 1e-4, 10.0);
   t.add(p + "detection_probability", &detectionProbability, "",
         "probability that a tag in view is detected in a frame", 0.0, 1.0);
+  t.add(p + "blackout_rate", &blackoutRate, "1/s",
+        "hazard of a camera blackout starting (no frames during it)", 0.0, 100.0);
+  t.add(p + "blackout_duration", &blackoutDuration, "s", "length of a camera blackout", 0.0,
+        kBig);
 }
 
 void GripperParams::describe(ParameterTable& t, const std::string& p) {
@@ -158,6 +162,15 @@ void CoverageParams::describe(ParameterTable& t, const std::string& p) {
         10.0);
 }
 
+void FieldFrameParams::describe(ParameterTable& t, const std::string& p) {
+  t.add(p + "rotation", &rotation, "deg", "the field's heading in the rovers' GPS/compass frame",
+        -360.0, 360.0);
+  t.add(p + "rotation_random", &rotationRandom,
+        "draw the field's rotation per seed, uniform in [0, 360), instead of field.rotation");
+  t.add(p + "rotation_known", &rotationKnown,
+        "rovers are told the field's rotation (off: the behaviour's calibration estimates it)");
+}
+
 void WorldParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "world.tick", &tick, "s", "control and integration period", 1e-4, 10.0);
   t.add(p + "world.push_cubes", &pushCubes, "rover bodies push loose cubes out of the way");
@@ -178,6 +191,7 @@ void WorldParams::describe(ParameterTable& t, const std::string& p) {
   bus.describe(t, p + "bus.");
   map.describe(t, p + "map.");
   coverage.describe(t, p + "coverage.");
+  field.describe(t, p + "field.");
 }
 
 void WorldParams::validate() const {

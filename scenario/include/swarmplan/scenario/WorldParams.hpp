@@ -76,6 +76,10 @@ struct CameraParams {
   double zoneTagSize = 0.038;         ///< m, side of a nest tag (flat on the ground)
   /// Probability that a tag in view is detected in a frame (both camera models)
   double detectionProbability = 1.0;
+  /// 1/s, hazard of a camera blackout starting (no frames delivered during it: a crashed or
+  /// unplugged camera node)
+  double blackoutRate = 0.0;
+  double blackoutDuration = 10.0;  ///< s, length of a blackout
   /// Width of the ground footprint at mid-range: the default lawnmower swath.
   [[nodiscard]] double footprintWidth() const;
 
@@ -146,6 +150,17 @@ struct BusParams {
   void describe(ParameterTable& t, const std::string& prefix);
 };
 
+/// The field's frame as the rovers' GPS and compass see it. In Gazebo the two frames are one;
+/// on the real arena the walls' heading in the compass frame is unknown, and the behaviour
+/// estimates it (docs/BEHAVIOUR.md, calibration).
+struct FieldFrameParams {
+  double rotation = 0.0;        ///< deg, the field's heading in the rovers' GPS/compass frame
+  bool rotationRandom = false;  ///< draw the rotation per seed, uniform in [0, 360), instead
+  bool rotationKnown = true;    ///< rovers are told the rotation (else they estimate it)
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
 /// The swarm's shared visited/obstacle map (maps/SharedMap.hpp, docs/MAPS.md).
 struct MapParams {
   double resolution = 0.1;  ///< m, side of a map cell
@@ -180,6 +195,7 @@ struct WorldParams {
   BusParams bus;
   MapParams map;
   CoverageParams coverage;
+  FieldFrameParams field;
 
   void describe(ParameterTable& t, const std::string& prefix = "");
   /// Throws InputError naming the first parameter outside its range in the ParameterTable
