@@ -5,6 +5,7 @@ add_library(swarmplan_swarm
   src/BehaviourController.cpp
   src/HomeEstimator.cpp
   src/PoseEstimator.cpp
+  src/FrameCalibrator.cpp
   src/WaypointDriver.cpp
   src/PathFollower.cpp
   src/PathNavigator.cpp

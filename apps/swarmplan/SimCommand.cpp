@@ -155,6 +155,25 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
                      {"relocations", s.relocations},
                      {"time_use", time},
                      {"final_state", s.finalState}});
+    if (s.calibration) {
+      // docs/FORMATS.md: the rover's frame estimates against the truth, over time and at the end.
+      const RoverCalibration& c = *s.calibration;
+      auto sample = [](const CalibrationSample& x) {
+        return nlohmann::ordered_json{{"t", x.t},
+                                      {"heading_error_deg", x.headingErrorDeg},
+                                      {"rotation_error_deg", x.rotationErrorDeg},
+                                      {"home_error_m", x.homeErrorM}};
+      };
+      nlohmann::ordered_json overTime = nlohmann::ordered_json::array();
+      for (const CalibrationSample& x : c.overTime)
+        overTime.push_back({x.t, x.headingErrorDeg, x.rotationErrorDeg, x.homeErrorM});
+      nlohmann::ordered_json calibration = sample(c.end);
+      calibration.erase("t");
+      calibration["estimated"] = c.estimated;
+      calibration["team_heard"] = c.teamHeard;
+      calibration["over_time"] = overTime;
+      stats.back()["calibration"] = calibration;
+    }
   }
   j["rovers_stats"] = stats;
   const std::vector<StateTime> swarm = swarmTimeUse(run.roverStats);

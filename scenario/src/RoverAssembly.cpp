@@ -1,6 +1,7 @@
 #include "swarmplan/scenario/RoverAssembly.hpp"
 
 #include "swarmplan/maps/Random.hpp"
+#include "swarmplan/scenario/FieldFrame.hpp"
 #include "swarmplan/swarm/BaseCodeController.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
 
@@ -38,6 +39,7 @@ std::vector<std::unique_ptr<Controller>> buildControllers(
     behaviour.knownField = environment.knownField;
     behaviour.map = environment.map;
     behaviour.plannerSeed = Rng(scenario.seed, RngCategory::Planner, i).next();
+    behaviour.fieldRotation = toldFieldRotation(scenario.world.field, scenario.seed);
     controllers.push_back(std::make_unique<BehaviourController>(
         entry.make(setup, *parameters, environment.groundTruth), scenario.behaviour, starts[i],
         behaviour));

@@ -41,6 +41,19 @@ void requireInRange(const ParameterTable& table, const std::string& name, double
   }
 }
 
+/// A field.rotation given at a level is used as given: it turns a profile's
+/// field.rotation_random off, unless the same level sets that too.
+struct RotationGiven {
+  bool rotation = false, random = false;
+  void note(const std::string& name) {
+    rotation = rotation || name == "field.rotation";
+    random = random || name == "field.rotation_random";
+  }
+  void apply(ParameterTable& table) const {
+    if (rotation && !random) table.set("field.rotation_random", "0");
+  }
+};
+
 }  // namespace
 
 Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& o,
@@ -59,11 +72,14 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
   }
 
   // 3. The file's parameters, then the file on its own must make sense.
+  RotationGiven fileRotation;
   for (const ScenarioSource::Assignment& a : source.parameters) {
     if (!table.has(a.name))
       throw UnknownNameError(source.origin + ": unknown key '" + a.key + "'");
     inFile(source, a.key, [&] { table.set(a.name, a.value); });
+    fileRotation.note(a.name);
   }
+  fileRotation.apply(table);
   if (source.isFile) inFile(source, "scenario", [&] { s.validate(); });
 
   // 4. The command line's named options.
@@ -114,6 +130,7 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
       if (n == name) return true;
     return false;
   };
+  RotationGiven cliRotation;
   for (const std::string& assignment : o.params) {
     std::pair<std::string, std::string> split;
     try {
@@ -135,10 +152,12 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
       for (const ParameterRoute& route : o.routes)
         if (startsWith(name, route.prefix)) target = route.table;
       target->set(name, value);
+      if (target == &table) cliRotation.note(name);
     } catch (const InputError& e) {
       throw InputError("--param '" + assignment + "': " + e.what());
     }
   }
+  cliRotation.apply(table);
 
   // The strategy's parameters (the file's, then --param's) as the factory will get them: every
   // name must be the strategy's and every value in range.

@@ -4,7 +4,9 @@
 #include <sstream>
 
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/Random.hpp"
 #include "swarmplan/maps/WorkLimits.hpp"
+#include "swarmplan/scenario/FieldFrame.hpp"
 
 namespace swarmplan {
 
@@ -213,6 +215,18 @@ void WorldParams::validate() const {
   if (camera.farRange < camera.nearRange)
     throw InputError("camera.far_range: must not be below camera.near_range, got " +
                      text(camera.farRange));
+}
+
+double fieldRotation(const FieldFrameParams& frame, std::uint64_t seed) {
+  if (!frame.rotationRandom) return frame.rotation * kPi / 180.0;
+  // The hazard stream of an index no rover has (rovers are 0 .. kMaxRovers - 1).
+  constexpr std::uint64_t kFieldRotationStream = std::uint64_t{1} << 40;
+  return Rng(seed, RngCategory::Hazards, kFieldRotationStream).uniform(0.0, 2.0 * kPi);
+}
+
+std::optional<double> toldFieldRotation(const FieldFrameParams& frame, std::uint64_t seed) {
+  if (!frame.rotationKnown) return std::nullopt;
+  return fieldRotation(frame, seed);
 }
 
 }  // namespace swarmplan

@@ -117,6 +117,8 @@ const std::vector<ProfileValue>& physicalValues() {
       {"gripper.success_probability", "0.7", "U", "gripper faults on the real rovers; rate not published"},
       {"body.relocate_after", "30", "C", "rules 2018-2019: a rover stuck on cubes over 30 s is moved"},
       {"body.relocate_distance", "1", "C", "rules: moved about 1 m"},
+      {"field.rotation_random", "1", "U", "the report (I-III) calibrates the walls' orientation: the arena's heading in the GPS/compass frame is not known; drawn uniform per seed"},
+      {"field.rotation_known", "0", "D", "the report: rovers calibrate the wall orientation and home location themselves"},
   };
   return values;
 }

@@ -16,6 +16,7 @@
 #include "swarmplan/sim/WorldCubeOracle.hpp"
 #include "swarmplan/scenario/RoverAssembly.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
+#include "swarmplan/swarm/FrameCalibrator.hpp"
 #include "swarmplan/swarm/SharedMapFeed.hpp"
 
 namespace swarmplan {
@@ -71,6 +72,61 @@ class RunSampler final : public WorldObserver {
   IntervalSampler score_;
   IntervalSampler track_;
   bool recordTracks_;
+};
+
+/// Samples each behaviour-driven rover's frame estimates against the truth
+/// (RoverStats::calibration).
+class CalibrationSampler final : public WorldObserver {
+ public:
+  CalibrationSampler(const World& world, double interval) : interval_(interval) {
+    for (int i = 0; i < world.roverCount(); ++i)
+      behaviours_.push_back(
+          dynamic_cast<const BehaviourController*>(&world.controller(RoverId{i})));
+    samples_.resize(behaviours_.size());
+  }
+
+  void afterTick(const World& world) override {
+    if (!interval_.due(world.now().seconds)) return;
+    for (std::size_t i = 0; i < behaviours_.size(); ++i)
+      if (behaviours_[i] != nullptr && !world.rovers()[i].stopped)
+        samples_[i].push_back(sample(world, i));
+  }
+
+  [[nodiscard]] std::optional<RoverCalibration> take(const World& world, std::size_t i) {
+    if (behaviours_[i] == nullptr) return std::nullopt;
+    RoverCalibration c;
+    c.estimated = behaviours_[i]->calibration().estimated();
+    c.teamHeard = behaviours_[i]->calibration().teamHeard();
+    c.overTime = std::move(samples_[i]);
+    c.end = sample(world, i);
+    return c;
+  }
+
+ private:
+  [[nodiscard]] CalibrationSample sample(const World& world, std::size_t i) const {
+    constexpr double kDeg = 180.0 / kPi;
+    const BehaviourController& b = *behaviours_[i];
+    const RoverId id{static_cast<int>(i)};
+    const double rotation = world.sensorRotation();
+    CalibrationSample s;
+    s.t = world.now().seconds;
+    s.headingErrorDeg =
+        kDeg * wrapAngle(b.calibration().compassOffset() - (rotation + world.compassError(id)));
+    s.rotationErrorDeg = kDeg * wrapAngle(b.calibration().gpsRotation() - rotation);
+    // Where the rover believes home is, relative to where it believes it is, from where it is.
+    const Pose2 estimate = b.poseEstimate();
+    const Pose2& truth = world.rovers()[i].pose;
+    const Vec2 d = b.homeEstimate() - estimate.position;
+    const double turn = truth.yaw - estimate.yaw;
+    const double c = std::cos(turn), sn = std::sin(turn);
+    const Vec2 believedHome = truth.position + Vec2(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
+    s.homeErrorM = (believedHome - world.field().zone().centre).norm();
+    return s;
+  }
+
+  std::vector<const BehaviourController*> behaviours_;
+  std::vector<std::vector<CalibrationSample>> samples_;
+  IntervalSampler interval_;
 };
 
 /// Once per tick, before the sampler: counts the tick's camera footprints into the coverage
@@ -223,6 +279,8 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   world.addObserver(&feeder);  // first: the sampler reads this tick's coverage
   world.addObserver(&sampler);
   world.addObserver(&stateTimer);
+  CalibrationSampler calibration(world, options.calibrationInterval);
+  world.addObserver(&calibration);
   if (options.recordTrace) world.addObserver(&trace);
   sampler.sample(world, true);
   if (options.recordTrace) trace.record(world);
@@ -257,6 +315,7 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
     s.stateTime = stateTimer.take(i);
     s.finalState = rovers[i].stopped ? std::string("stopped")
                                      : std::string(world.controller(RoverId{s.id}).stateName());
+    s.calibration = calibration.take(world, i);
     result.roverStats.push_back(std::move(s));
   }
   if (options.recordTrace) result.trace = trace.take();

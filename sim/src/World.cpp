@@ -10,6 +10,7 @@
 #include "UniformGrid.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Random.hpp"
+#include "swarmplan/scenario/FieldFrame.hpp"
 #include "swarmplan/sim/SimBus.hpp"
 #include "swarmplan/sim/SimRoverIO.hpp"
 #include "world/CameraModel.hpp"
@@ -27,6 +28,11 @@
 namespace swarmplan {
 
 namespace {
+
+Vec2 rotateBy(const Vec2& v, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
 
 std::string fmt(double v) {
   std::ostringstream os;
@@ -94,6 +100,7 @@ struct World::Impl {
   detail::CubePusher pusher;
   detail::GripperModel grippers;
   detail::GpsDrift::Step gpsStep;  ///< the drift's factors over one GPS period
+  double sensorRotation = 0.0;  ///< rad, field.rotation: the sensors' frame from the field's
 
   long ticks = 0;
   std::vector<CameraCapture> captures;  ///< this tick's camera footprints
@@ -132,6 +139,7 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   sonar = detail::SonarModel(params.sonar, params.body.contactRadius);
   if (params.sonar.rays > 0) raySonar = detail::RaySonarModel(params.sonar, params.body.contactRadius);
   camera = detail::CameraModel(params.camera, field.zone(), n, params.cubes.size);
+  sensorRotation = fieldRotation(params.field, seed);
   gpsStep = detail::GpsDrift::step(detail::SensorSchedule(params.gps.rate).period,
                                    params.gps.driftSigma, params.gps.driftTau);
   statics = detail::StaticObstacles(field, staticGrid);
@@ -219,8 +227,13 @@ void World::Impl::sense(double t) {
       continue;
     }
 
+    // Pose readings are in the rovers' GPS/compass frame, turned by field.rotation.
     OdometryReading& odo = rio.odometryReading();
     odo.pose = r.odometryPose;
+    if (sensorRotation != 0.0) {
+      odo.pose.position = rotateBy(odo.pose.position, sensorRotation);
+      odo.pose.yaw = wrapAngleFast(odo.pose.yaw + sensorRotation);
+    }
     odo.stamp = SimTime{t};
 
     if (r.imu.due(t)) {
@@ -231,6 +244,7 @@ void World::Impl::sense(double t) {
                         (params.imu.yawNoiseSigma > 0.0
                              ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma)
                              : 0.0));
+      if (sensorRotation != 0.0) imu.yaw = wrapAngleFast(imu.yaw + sensorRotation);
       imu.yawRate = rt.angularVelocity;
       if (params.imu.yawRateBiasRate > 0.0) {
         if (t > 0.0)
@@ -260,7 +274,8 @@ void World::Impl::sense(double t) {
         if (s > 0.0) noise.x() = r.sensorRng.normal(0.0, s);
         if (sy > 0.0) noise.y() = r.sensorRng.normal(0.0, sy);
       }
-      rio.setGps(GpsFix{rt.pose.position + r.gpsDrift.value + noise, SimTime{t}});
+      const Vec2 fix = rt.pose.position + r.gpsDrift.value + noise;
+      rio.setGps(GpsFix{sensorRotation != 0.0 ? rotateBy(fix, sensorRotation) : fix, SimTime{t}});
     }
     const Vec2& heading = fwd[static_cast<std::size_t>(i)];
     if (r.sonar.due(t)) {
@@ -469,5 +484,9 @@ int World::inField() const {
 const ContactCounts& World::contacts() const { return impl_->contacts.counts(); }
 const std::vector<CameraCapture>& World::captures() const { return impl_->captures; }
 SimBus& World::bus() { return impl_->bus; }
+double World::sensorRotation() const { return impl_->sensorRotation; }
+double World::compassError(RoverId id) const {
+  return impl_->sim.at(static_cast<std::size_t>(id.value)).imuBias.value;
+}
 
 }  // namespace swarmplan

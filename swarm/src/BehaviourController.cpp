@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "PathNavigator.hpp"
+#include "swarmplan/swarm/FrameCalibrator.hpp"
 #include "swarmplan/swarm/HomeEstimator.hpp"
 #include "swarmplan/swarm/PoseEstimator.hpp"
 #include "swarmplan/swarm/WaypointDriver.hpp"
@@ -15,6 +16,8 @@ namespace swarmplan {
 
 std::string_view toString(BehaviourState s) {
   switch (s) {
+    case BehaviourState::Calibrate:
+      return "calibrate";
     case BehaviourState::Search:
       return "search";
     case BehaviourState::Approach:
@@ -77,8 +80,9 @@ std::optional<TeamEvent> toTeamEvent(const Envelope& e) {
           t.point = m.pose.position;
           t.yaw = m.pose.yaw;
         } else if constexpr (std::is_same_v<M, VisitedMessage> ||
-                             std::is_same_v<M, ObstacleMessage>) {
-          return std::nullopt;
+                             std::is_same_v<M, ObstacleMessage> ||
+                             std::is_same_v<M, CalibrationMessage>) {
+          return std::nullopt;  // the shared map's, and the behaviour's own calibration
         } else if constexpr (std::is_same_v<M, PickupMessage>) {
           t.kind = TeamEvent::Kind::Pickup;
           t.point = m.point;
@@ -144,7 +148,9 @@ struct BehaviourController::Impl {
         home(HomeEstimatorOptions{p.dropoff.zoneSide, p.localisation.homeUpdateGain,
                                   p.localisation.zoneTagTolerance}),
         driver(p.drive),
-        navigator(p.path, p.drive, env) {}
+        navigator(p.path, p.drive, env),
+        calibrator(p.calibration, start, env.fieldRotation),
+        state(calibrator.estimated() ? BehaviourState::Calibrate : BehaviourState::Search) {}
 
   std::unique_ptr<SearchStrategy> strategy;
   BehaviourParams params;
@@ -154,6 +160,7 @@ struct BehaviourController::Impl {
   HomeEstimator home;
   WaypointDriver driver;
   PathNavigator navigator;  ///< around known obstacles in search, return and resume
+  FrameCalibrator calibrator;  ///< the field's frame in the sensors' frames
   BehaviourState state = BehaviourState::Search;
 
   // Per-tick inputs, refreshed at the top of step().
@@ -251,6 +258,22 @@ struct BehaviourController::Impl {
     return false;
   }
 
+  /// The start phase: stand still, average the compass, publish the estimate and hear the
+  /// team's; then search.
+  void calibrate(RoverIO& io) {
+    calibrator.observe(now, io.imu());
+    if (const std::optional<double> offset = calibrator.takeAnnouncement(now, io.id()))
+      io.broadcast(CalibrationMessage{*offset});
+    for (const Envelope& e : io.inbox())
+      if (const auto* c = std::get_if<CalibrationMessage>(&e.message))
+        calibrator.hear(e.from, c->compassOffset);
+    if (calibrator.calibrating(now)) {
+      io.drive(VelocityCommand{});
+      return;
+    }
+    state = BehaviourState::Search;
+  }
+
   void announce(RoverIO& io) {
     announcements.clear();
     strategy->takeAnnouncements(announcements);
@@ -265,6 +288,7 @@ struct BehaviourController::Impl {
     lastFrameCaptured = frame.captured.seconds;
     // The frame is ~0.6 s old: place its tags from where the rover was when it was captured.
     const Pose2 viewer = pose.poseAt(frame.captured);
+    calibrator.observeZone(viewer.yaw, frame.tags);  // nest tags track the compass's drift
     // Driving in, the near edge is trusted until the rover is over it; releasing and backing
     // out, the home estimate stays as it is.
     const bool dropping = state == BehaviourState::Dropoff;
@@ -745,8 +769,12 @@ void BehaviourController::step(SimTime now, RoverIO& io) {
   m.now = now;
   m.id = io.id();
   m.swarmSize = io.swarmSize();
-  const OdometryReading& odometry = io.odometry();
-  m.pose.update(now, odometry, io.imu(), io.gps());
+  if (m.state == BehaviourState::Calibrate) {
+    m.calibrate(io);
+    if (m.state == BehaviourState::Calibrate) return;
+  }
+  const OdometryReading odometry = m.calibrator.toField(io.odometry());
+  m.pose.update(now, odometry, m.calibrator.toField(io.imu()), m.calibrator.toField(io.gps()));
   if (m.pose.reanchorCount() != m.reanchorsSeen) {
     m.reanchorsSeen = m.pose.reanchorCount();
     // The estimate jumped; a drive-in target measured from the camera moves with it, so that
@@ -784,6 +812,8 @@ void BehaviourController::step(SimTime now, RoverIO& io) {
 
   VelocityCommand cmd;
   switch (m.state) {
+    case BehaviourState::Calibrate:  // left above
+      break;
     case BehaviourState::Search:
       cmd = m.search();
       break;
@@ -817,6 +847,9 @@ std::string_view BehaviourController::stateName() const {
 }
 BehaviourState BehaviourController::state() const {
   return impl_->state;
+}
+const FrameCalibrator& BehaviourController::calibration() const {
+  return impl_->calibrator;
 }
 Pose2 BehaviourController::poseEstimate() const {
   return impl_->pose.pose();

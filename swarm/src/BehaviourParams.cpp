@@ -126,6 +126,24 @@ void PathParams::describe(ParameterTable& t, const std::string& p) {
         1.0, 1e9);
 }
 
+void CalibrationParams::describe(ParameterTable& t, const std::string& p) {
+  t.add(p + "enabled", &enabled,
+        "estimate the field's rotation at the start when the rovers are not told it (off: take "
+        "calibration.assumed_rotation)");
+  t.add(p + "duration", &duration, "s", "time on the start pose averaging the compass", 0.0,
+        3600.0);
+  t.add(p + "team_wait", &teamWait, "s",
+        "time after that for the team's estimates before driving off", 0.0, 3600.0);
+  t.add(p + "assumed_rotation", &assumedRotation, "rad",
+        "the field's rotation taken when it is not told and not calibrated", -2.0 * kPi, 2.0 * kPi);
+  t.add(p + "zone_gain", &zoneGain, "",
+        "share of one frame's nest-tag measurement of the heading error folded into the compass "
+        "offset after the start phase (0: never)",
+        0.0, 1.0);
+  t.add(p + "zone_max_error", &zoneMaxError, "rad",
+        "nest-tag measurements further than this from the estimate are not used", 0.0, kPi / 4);
+}
+
 void BehaviourParams::describe(ParameterTable& t, const std::string& p) {
   drive.describe(t, p + "drive.");
   pickup.describe(t, p + "pickup.");
@@ -133,6 +151,7 @@ void BehaviourParams::describe(ParameterTable& t, const std::string& p) {
   avoidance.describe(t, p + "avoidance.");
   localisation.describe(t, p + "localisation.");
   path.describe(t, p + "path.");
+  calibration.describe(t, p + "calibration.");
 }
 
 }  // namespace swarmplan

@@ -44,6 +44,7 @@ BusRecord encodeEnvelope(const Envelope& envelope) {
                  },
                  [&](const RoleChangeMessage& m) { r.value = m.role; },
                  [&](const PartDoneMessage& m) { r.value = m.part; },
+                 [&](const CalibrationMessage& m) { r.yaw = m.compassOffset; },
              },
              envelope.message);
   return r;
@@ -80,10 +81,13 @@ std::optional<Envelope> decodeEnvelope(const BusRecord& r) {
     case 8:
       m = PartDoneMessage{r.value};
       break;
+    case 9:
+      m = CalibrationMessage{r.yaw};
+      break;
     default:
       return std::nullopt;
   }
-  static_assert(std::variant_size_v<Message> == 9,
+  static_assert(std::variant_size_v<Message> == 10,
                 "a new Message kind needs a BusMessage.msg constant and a case here");
   return Envelope{RoverId{r.sender}, SimTime{r.sent}, m};
 }

@@ -2,6 +2,7 @@
 // small line chart shared by the run, plan and sweep pages.
 
 const STATE_COLOURS = {
+  calibrate: '#aec7e8',
   search: '#1f77b4',
   approach: '#ff7f0e',
   pickup: '#d62728',

@@ -17,7 +17,8 @@ std::vector<Message> everyKind() {
           CubeLeftMessage{Vec2(-2.0, -3.0)},
           ClaimMessage{42, Vec2(1.0, 1.0)},
           RoleChangeMessage{3},
-          PartDoneMessage{5}};
+          PartDoneMessage{5},
+          CalibrationMessage{0.3}};
 }
 
 bool sameMessage(const Message& a, const Message& b) {

@@ -106,6 +106,7 @@ TEST(RosMessages, TheWireConstantsMatchTheMessageDefinitions) {
   EXPECT_EQ(static_cast<int>(WireGrip::Close), swarmplan_msgs::GripperCommand::CLOSE);
   EXPECT_EQ(WireWaypoint::Remove, swarmie_msgs::Waypoint::ACTION_REMOVE);
   EXPECT_EQ(swarmplan_msgs::BusMessage::PART_DONE, 8);
+  EXPECT_EQ(swarmplan_msgs::BusMessage::CALIBRATION, 9);
 }
 
 TEST(RosMessages, NegativeStampsBecomeTimeZero) {

@@ -11,7 +11,8 @@ using namespace swarmplan;
 
 namespace {
 bool startsWithAny(const std::string& name) {
-  for (const char* p : {"drive.", "pickup.", "dropoff.", "avoidance.", "localisation.", "path."})
+  for (const char* p :
+       {"drive.", "pickup.", "dropoff.", "avoidance.", "localisation.", "path.", "calibration."})
     if (name.rfind(p, 0) == 0) return true;
   return false;
 }
@@ -46,7 +47,8 @@ TEST(BehaviourParams, NamesArePrefixedSnakeCaseUniqueAndDocumented) {
   for (const char* n : {"drive.cruise_speed", "drive.heading_tolerance", "pickup.give_up_time",
                         "pickup.max_retries", "dropoff.spiral_growth", "avoidance.trigger_range",
                         "localisation.reanchor_distance", "localisation.gps_average_count",
-                        "path.planner", "path.clearance", "path.work_budget"})
+                        "path.planner", "path.clearance", "path.work_budget",
+                        "calibration.duration"})
     EXPECT_TRUE(t.has(n)) << n;
   EXPECT_EQ(t.entries().front().unit, "m/s");
 }

@@ -9,10 +9,11 @@ uint8 CUBE_LEFT=5
 uint8 CLAIM=6
 uint8 ROLE_CHANGE=7
 uint8 PART_DONE=8
+uint8 CALIBRATION=9
 int32 sender     # RoverId of the sender (its index in the swarm)
 time sent        # when it was sent (the sender's clock)
 uint8 kind
 float64 x        # point, or pose position
 float64 y
-float64 yaw      # POSE only
+float64 yaw      # POSE heading; CALIBRATION compass offset (the field's heading in the compass frame)
 int32 value      # CUBE_SIGHTING count, CLAIM task, ROLE_CHANGE role, PART_DONE part

@@ -29,6 +29,29 @@ struct StateTime {
 /// The swarm's time use: every rover's StateTime summed per state, in order of first entry.
 [[nodiscard]] std::vector<StateTime> swarmTimeUse(const std::vector<struct RoverStats>& rovers);
 
+/// How wrong a rover's idea of its frame is at one moment (ground truth against its estimates;
+/// docs/BEHAVIOUR.md "Calibration").
+struct CalibrationSample {
+  double t = 0.0;
+  /// deg, its estimate of the field's heading in its compass frame minus the true one (the
+  /// field's rotation plus the compass's offset and drift now): the error of every heading it
+  /// derives from the compass
+  double headingErrorDeg = 0.0;
+  /// deg, its estimate of the field's heading in the GPS frame minus the true rotation: the
+  /// error by which it turns every GPS fix
+  double rotationErrorDeg = 0.0;
+  /// m, from the zone's centre to where the rover would drive to reach home: its home estimate
+  /// placed in the world from its true pose through its pose estimate
+  double homeErrorM = 0.0;
+};
+
+struct RoverCalibration {
+  bool estimated = false;  ///< its calibration estimated the frame (not told, not assumed)
+  int teamHeard = 0;       ///< rovers whose estimates its GPS rotation averages
+  std::vector<CalibrationSample> overTime;  ///< every RunOptions::calibrationInterval
+  CalibrationSample end;                    ///< at the end of the run
+};
+
 struct RoverStats {
   int id = 0;
   double distance = 0.0;
@@ -41,6 +64,8 @@ struct RoverStats {
   int relocations = 0;        ///< times moved off a pile (body.relocate_after)
   std::vector<StateTime> stateTime;  ///< in order of first entry
   std::string finalState;
+  /// Rovers driven by the behaviour (not the base code): its frame estimates against the truth.
+  std::optional<RoverCalibration> calibration;
 };
 
 struct RunOptions {
@@ -48,6 +73,7 @@ struct RunOptions {
   bool recordTracks = true;    ///< fill RunResult::tracks (for pictures)
   double trackInterval = 1.0;  ///< s between track samples
   double scoreInterval = 10.0; ///< s between collected_over_time samples
+  double calibrationInterval = 60.0;  ///< s between RoverCalibration::overTime samples
   bool recordMapUpdates = false;  ///< fill RunResult::mapUpdates (tests, debugging, replay)
   /// More observers (the replay recorder), after the simulation's own; each also sees the
   /// world once before the first tick (t = 0). They must not outlive the call's use of them.

@@ -68,6 +68,12 @@ class World {
   [[nodiscard]] const std::vector<CameraCapture>& captures() const;
   /// The world's bus, for listeners besides the rovers (SimBus::addListener).
   [[nodiscard]] SimBus& bus();
+  /// rad, the field's heading in the rovers' GPS/compass frame (field.rotation): every pose
+  /// reading is turned by it.
+  [[nodiscard]] double sensorRotation() const;
+  /// rad, a rover's compass error now (its constant offset and drift, not the white noise):
+  /// its IMU reads true heading + sensorRotation() + this + noise.
+  [[nodiscard]] double compassError(RoverId id) const;
 
  private:
   struct Impl;

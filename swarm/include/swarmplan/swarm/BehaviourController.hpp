@@ -4,6 +4,11 @@
 //   search --(cube seen)--> approach --(close)--> pickup --(holding)--> return --(at zone)-->
 //   dropoff --(released, backed out)--> resume --(at resume target / none)--> search
 //
+// When the field's rotation is not told (BehaviourEnvironment::fieldRotation), a calibrate
+// state comes first: standing on the start pose, the rover estimates the field's heading in its
+// compass and GPS frames with its team (FrameCalibrator) and turns every reading into the field
+// frame from then on.
+//
 // Sonar avoidance (turn in place until clear, then a waypoint ahead) pre-empts driving in
 // search, return and resume. Driving to a search waypoint, home, a delivery point or a resume
 // target, the rover plans a path (PathPlanner) when the straight line runs into a known
@@ -23,7 +28,9 @@
 
 namespace swarmplan {
 
-enum class BehaviourState { Search, Approach, Pickup, Return, Dropoff, Resume, Avoid };
+enum class BehaviourState { Calibrate, Search, Approach, Pickup, Return, Dropoff, Resume, Avoid };
+
+class FrameCalibrator;
 
 /// What a rover knows of its world beyond its sensors. Pointers may be null; what they point
 /// to must outlive the controller.
@@ -33,6 +40,10 @@ struct BehaviourEnvironment {
   /// Seeds this rover's path planner: the simulator derives it from (run seed, rover id) with
   /// Rng(seed, RngCategory::Planner, id), so that every rover plans its own way, reproducibly.
   std::uint64_t plannerSeed = 0;
+  /// rad, the field's heading in the rovers' GPS/compass frame when they are told it (0: the
+  /// frames are one, as in Gazebo); nullopt: not told, the behaviour's calibration estimates it
+  /// at the start (state calibrate; swarm/FrameCalibrator.hpp).
+  std::optional<double> fieldRotation = 0.0;
 };
 
 [[nodiscard]] std::string_view toString(BehaviourState s);
@@ -48,6 +59,8 @@ class BehaviourController final : public Controller {
   [[nodiscard]] std::string_view stateName() const override;
 
   [[nodiscard]] BehaviourState state() const;
+  /// The estimates of the field's frame in the rover's sensor frames (swarm/FrameCalibrator.hpp).
+  [[nodiscard]] const FrameCalibrator& calibration() const;
   /// The current pose estimate and home estimate (field frame).
   [[nodiscard]] Pose2 poseEstimate() const;
   [[nodiscard]] Vec2 homeEstimate() const;

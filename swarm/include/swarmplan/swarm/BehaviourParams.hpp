@@ -112,6 +112,23 @@ struct PathParams {
   void describe(ParameterTable& t, const std::string& prefix);
 };
 
+/// The start-up calibration of the field's frame (FrameCalibrator, docs/BEHAVIOUR.md
+/// "Calibration"): used when the rovers are not told the field's rotation (field.rotation_known).
+struct CalibrationParams {
+  bool enabled = true;          ///< estimate the rotation (off: take assumedRotation)
+  double duration = 10.0;       ///< s standing on the start pose, averaging the compass
+  double teamWait = 1.0;        ///< s after that for the team's estimates before driving off
+  double assumedRotation = 0.0; ///< rad, the rotation taken when not told and not calibrating
+  /// Share of one camera frame's nest-tag measurement of the heading error folded into the
+  /// compass offset after the start phase (tracks the compass's drift; 0: never)
+  double zoneGain = 0.05;
+  /// rad, a nest-tag measurement further from the current estimate than this is not used (the
+  /// tags' axes repeat every 90 degrees)
+  double zoneMaxError = 15.0 * kPi / 180.0;
+
+  void describe(ParameterTable& t, const std::string& prefix);
+};
+
 struct BehaviourParams {
   DriveParams drive;
   PickupParams pickup;
@@ -119,6 +136,7 @@ struct BehaviourParams {
   AvoidanceParams avoidance;
   LocalisationParams localisation;
   PathParams path;
+  CalibrationParams calibration;
 
   void describe(ParameterTable& t, const std::string& prefix = "");
 };

@@ -49,9 +49,15 @@ struct PartDoneMessage {
   int part = 0;
 };
 
+/// The sender's start-up calibration: the field's heading in its compass frame (rad); the
+/// team's mean is the field's heading in the GPS frame (swarm/FrameCalibrator.hpp).
+struct CalibrationMessage {
+  double compassOffset = 0.0;
+};
+
 using Message = std::variant<PoseMessage, VisitedMessage, ObstacleMessage, PickupMessage,
                              CubeSightingMessage, CubeLeftMessage, ClaimMessage,
-                             RoleChangeMessage, PartDoneMessage>;
+                             RoleChangeMessage, PartDoneMessage, CalibrationMessage>;
 
 struct Envelope {
   RoverId from;
