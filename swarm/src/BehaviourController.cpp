@@ -258,20 +258,25 @@ struct BehaviourController::Impl {
     return false;
   }
 
-  /// The start phase: stand still, average the compass, publish the estimate and hear the
-  /// team's; then search.
-  void calibrate(RoverIO& io) {
+  /// The start phase: average the compass, publish the estimate and hear the team's. Returns
+  /// whether the phase goes on; when it has ended, the state is search.
+  bool calibrate(RoverIO& io) {
     calibrator.observe(now, io.imu());
     if (const std::optional<double> offset = calibrator.takeAnnouncement(now, io.id()))
       io.broadcast(CalibrationMessage{*offset});
     for (const Envelope& e : io.inbox())
       if (const auto* c = std::get_if<CalibrationMessage>(&e.message))
         calibrator.hear(e.from, c->compassOffset);
-    if (calibrator.calibrating(now)) {
-      io.drive(VelocityCommand{});
-      return;
-    }
+    if (calibrator.calibrating(now)) return true;
     state = BehaviourState::Search;
+    return false;
+  }
+
+  /// A PoseMessage every localisation.pose_broadcast_period.
+  void broadcastPose(RoverIO& io) {
+    if (now.seconds < nextPoseBroadcast) return;
+    io.broadcast(PoseMessage{pose.pose()});
+    nextPoseBroadcast = now.seconds + params.localisation.poseBroadcastPeriod;
   }
 
   void announce(RoverIO& io) {
@@ -769,9 +774,13 @@ void BehaviourController::step(SimTime now, RoverIO& io) {
   m.now = now;
   m.id = io.id();
   m.swarmSize = io.swarmSize();
-  if (m.state == BehaviourState::Calibrate) {
-    m.calibrate(io);
-    if (m.state == BehaviourState::Calibrate) return;
+  if (m.state == BehaviourState::Calibrate && m.calibrate(io)) {
+    // Standing on the start pose: the team still hears it (a strategy that listens takes a
+    // silent rover for a failed one and shares its part out) and it hears the team.
+    if (m.listening) m.hear(io.inbox());
+    m.broadcastPose(io);
+    io.drive(VelocityCommand{});
+    return;
   }
   const OdometryReading odometry = m.calibrator.toField(io.odometry());
   m.pose.update(now, odometry, m.calibrator.toField(io.imu()), m.calibrator.toField(io.gps()));
@@ -787,10 +796,7 @@ void BehaviourController::step(SimTime now, RoverIO& io) {
   if (m.listening) m.hear(io.inbox());
   m.senseCamera(io.camera());
 
-  if (now.seconds >= m.nextPoseBroadcast) {
-    io.broadcast(PoseMessage{m.pose.pose()});
-    m.nextPoseBroadcast = now.seconds + m.params.localisation.poseBroadcastPeriod;
-  }
+  m.broadcastPose(io);
 
   const SonarReadings& sonar = io.sonar();
   const GripperState gripper = io.gripper();
