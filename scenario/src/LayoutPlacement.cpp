@@ -118,6 +118,10 @@ std::vector<Vec2> layoutCubes(const Layout& layout, const Field& field, const La
     if (!field.contains(c.position))
       throw InputError(layout.source + ": " + cubeName(c) + " is outside the field " +
                        field.name());
+    // A cube placed in the zone would count as collected before any rover moved.
+    if (field.hasZone() && field.zone().contains(c.position))
+      throw InputError(layout.source + ": " + cubeName(c) +
+                       " is inside the collection zone (it would count as collected at the start)");
     if (c.size > 0.0 && std::abs(c.size - cubeSize) > 1e-6)
       throw InputError(layout.source + ": " + cubeName(c) + " is " + metres(c.size) +
                        " wide; the world's cubes are " + metres(cubeSize) + " (cubes.size)");

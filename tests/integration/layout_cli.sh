@@ -169,6 +169,7 @@ fi
 # --- bad layouts: exit 2, one line, nothing written ------------------------------------------
 sed 's/<\/world>//' round.world >malformed.world
 sed 's/1.0 -3.0 0.025/9.0 9.0 0.025/' round.world >outside.world
+sed 's/1.0 -3.0 0.025/0.2 -0.3 0.025/' round.world >inzone.world
 sed 's/-3.0 -3.0 0.025/4.1 0.2 0.025/' round.world >inrock.world
 sed 's/0.0 3.0 0.025/2.0 2.0 0.025/' round.world >twice.world
 printf 'kind,x,y\nball,1,2\n' >badkind.csv
@@ -214,6 +215,7 @@ check_sim_bad() {
 check_sim_bad "--layout malformed XML" --layout malformed.world
 check_sim_bad "--layout a cube outside the field" --layout outside.world
 check_sim_bad "--layout a cube inside a rock" --layout inrock.world
+check_sim_bad "--layout a cube inside the zone" --layout inzone.world
 check_sim_bad "--layout two cubes on one spot" --layout twice.world
 check_sim_bad "--layout with --distribution" --layout round.world --distribution uniform
 check_sim_bad "layout: a cube outside the field" --scenario outside.yaml

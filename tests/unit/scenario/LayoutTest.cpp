@@ -279,6 +279,11 @@ TEST(LayoutGeometry, RocksBecomeHolesAndCubesAreChecked) {
   EXPECT_NE(errorOf([&] { (void)layoutCubes(outside, field, p, 0.05); })
                 .find("w.world: cube at2 at (7.6, 0) is outside the field"),
             std::string::npos);
+  Layout inZone = l;
+  inZone.cubes[2].position = field.zone().centre + Vec2(0.45, -0.3);
+  EXPECT_NE(errorOf([&] { (void)layoutCubes(inZone, field, p, 0.05); })
+                .find("w.world: cube at2 at (0.45, -0.3) is inside the collection zone"),
+            std::string::npos);
   Layout inRock = l;
   inRock.cubes[2].position = Vec2(4.5, 4.3);  // inside the turned rock_barrier
   EXPECT_NE(errorOf([&] { (void)layoutCubes(inRock, field, p, 0.05); })
