@@ -21,6 +21,8 @@ bool sameFrame(const MavlinkFrame& a, const MavlinkFrame& b) {
 }
 
 /// A vehicle that answers every datagram we send with the next piece of the fuzzer's bytes.
+/// Time is a fake clock: a receive that gets nothing moves it on by the whole timeout at once,
+/// as a real one would have waited, so that no input waits real milliseconds.
 class ReplayLink final : public MavlinkLink {
  public:
   ReplayLink(const std::uint8_t* data, std::size_t size) {
@@ -33,16 +35,25 @@ class ReplayLink final : public MavlinkLink {
     }
   }
   void send(const std::vector<std::uint8_t>& bytes) override { sent_ += bytes.size(); }
-  std::optional<std::vector<std::uint8_t>> receive(std::chrono::milliseconds) override {
-    if (replies_.empty()) return std::nullopt;
+  std::optional<std::vector<std::uint8_t>> receive(std::chrono::milliseconds timeout) override {
+    ++receives_;
+    if (replies_.empty()) {
+      now_ += timeout;
+      return std::nullopt;
+    }
     std::vector<std::uint8_t> d = std::move(replies_.front());
     replies_.pop_front();
     return d;
   }
 
+  [[nodiscard]] std::chrono::steady_clock::time_point now() const { return now_; }
+  [[nodiscard]] std::size_t receives() const { return receives_; }
+
  private:
   std::deque<std::vector<std::uint8_t>> replies_;
   std::size_t sent_ = 0;
+  std::size_t receives_ = 0;
+  std::chrono::steady_clock::time_point now_{};
 };
 
 }  // namespace
@@ -71,16 +82,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
 
   ReplayLink link(data, size);
-  UploadOptions options;
-  options.heartbeatTimeout = std::chrono::milliseconds(1);
+  UploadOptions options;  // the driver's timeouts: on the fake clock they cost nothing
   options.heartbeatTries = 2;
-  options.requestTimeout = std::chrono::milliseconds(1);
   options.retries = 2;
+  options.clock = [&link] { return link.now(); };
   MissionUploader uploader(link, options);
   std::vector<MissionItemInt> items(3);
   for (std::size_t i = 0; i < items.size(); ++i) items[i].x = static_cast<std::int32_t>(i);
   const UploadResult result = uploader.upload(items);
   require(!result.message.empty() || result.ok(), "a failed upload says why");
   require(result.itemsSent >= 0 && result.countsSent >= 0, "counts are not negative");
+  // Each datagram is received once, and once they run out the timeouts end the upload within
+  // a few empty receives, whatever the bytes said.
+  require(link.receives() <= size + 64, "the upload ends once the replies run out");
   return 0;
 }

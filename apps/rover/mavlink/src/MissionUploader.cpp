@@ -32,9 +32,9 @@ void MissionUploader::sendMessage(std::uint32_t id, const Payload& payload) {
 
 std::optional<MavlinkFrame> MissionUploader::next(Clock::time_point deadline) {
   while (pending_.empty()) {
-    const auto now = Clock::now();
-    if (now >= deadline) return std::nullopt;
-    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now) +
+    const auto t = now();
+    if (t >= deadline) return std::nullopt;
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - t) +
                       std::chrono::milliseconds(1);
     const auto datagram = link_.receive(left);
     if (!datagram) continue;
@@ -56,7 +56,7 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
     bool found = false;
     for (int attempt = 0; attempt < options_.heartbeatTries && !found; ++attempt) {
       sendMessage(kHeartbeat, gcs.encode());
-      const auto deadline = Clock::now() + options_.heartbeatTimeout;
+      const auto deadline = now() + options_.heartbeatTimeout;
       while (const auto f = next(deadline)) {
         if (f->messageId != kHeartbeat || f->systemId == options_.systemId) continue;
         if (Heartbeat::decode(f->payload).type == 6) continue;  // another ground station
@@ -89,17 +89,17 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
   result.countsSent = 1;
   std::set<std::uint16_t> requested;
   int silentPeriods = 0;  // request timeouts in a row since the last request
-  auto deadline = Clock::now() + options_.requestTimeout;
-  auto nextHeartbeat = Clock::now() + kHeartbeatPeriod;
+  auto deadline = now() + options_.requestTimeout;
+  auto nextHeartbeat = now() + kHeartbeatPeriod;
   while (true) {
-    const auto now = Clock::now();
-    if (now >= nextHeartbeat) {
+    const auto t = now();
+    if (t >= nextHeartbeat) {
       sendMessage(kHeartbeat, gcs.encode());
-      nextHeartbeat = now + kHeartbeatPeriod;
+      nextHeartbeat = t + kHeartbeatPeriod;
     }
     const auto f = next(std::min(deadline, nextHeartbeat));
     if (!f) {
-      if (Clock::now() < deadline) continue;  // only the heartbeat was due
+      if (now() < deadline) continue;  // only the heartbeat was due
       if (requested.empty()) {
         if (result.countsSent > options_.retries)
           return fail(result, UploadResult::Status::Timeout,
@@ -115,7 +115,7 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
                                    std::to_string(requested.size()) + " of " +
                                    std::to_string(items.size()) + " requested)");
       }
-      deadline = Clock::now() + options_.requestTimeout;
+      deadline = now() + options_.requestTimeout;
       continue;
     }
     if (f->systemId != result.targetSystem) continue;
@@ -130,7 +130,7 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
       ++result.itemsSent;
       requested.insert(r.seq);
       silentPeriods = 0;
-      deadline = Clock::now() + options_.requestTimeout;
+      deadline = now() + options_.requestTimeout;
     } else if (f->messageId == kMissionAck) {
       const MissionAck ack = MissionAck::decode(f->payload);
       if (ack.targetSystem != options_.systemId || ack.missionType != 0) continue;

@@ -11,11 +11,14 @@
 //   waits up to retries x requestTimeout for the next request or the ACK.
 // - Outcomes are values (UploadResult): accepted, rejected by MISSION_ACK with the error
 //   type named, timeout, or a protocol error (a request beyond the count, an early ACK).
-// Uses the wall clock (steady_clock) for its timeouts: apps/ only. Not thread-safe.
+// Time: UploadOptions::clock, steady_clock::now by default (the wall clock, which is why this
+// lives in apps/); tests and the fuzz harness give a fake clock that their link advances
+// whenever a receive gets nothing, so that no one waits real milliseconds. Not thread-safe.
 
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +38,9 @@ struct UploadOptions {
   int heartbeatTries = 5;
   std::chrono::milliseconds requestTimeout{1500};  ///< for a request, or the ACK
   int retries = 5;
+  /// Where the timeouts' time comes from; the link's receive(timeout) is expected to return
+  /// by then on this clock.
+  std::function<std::chrono::steady_clock::time_point()> clock = std::chrono::steady_clock::now;
 };
 
 struct UploadResult {
@@ -60,6 +66,7 @@ class MissionUploader {
   void sendMessage(std::uint32_t id, const Payload& payload);
   /// The next whole frame received before `deadline`, or nullopt.
   std::optional<MavlinkFrame> next(std::chrono::steady_clock::time_point deadline);
+  [[nodiscard]] std::chrono::steady_clock::time_point now() const { return options_.clock(); }
 
   MavlinkLink& link_;
   UploadOptions options_;
