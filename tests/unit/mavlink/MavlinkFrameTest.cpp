@@ -139,5 +139,29 @@ TEST(MavlinkMessages, ResultNames) {
   EXPECT_EQ(missionResultName(200), "MAV_MISSION_RESULT 200");
 }
 
+TEST(MavlinkFrameCodec, ADatagramsGarbageThatLooksLikeALongFrameDoesNotSwallowTheNext) {
+  MavlinkFrame hb;
+  hb.systemId = 1;
+  hb.componentId = 1;
+  hb.messageId = kHeartbeat;
+  hb.payload = Heartbeat{}.encode();
+  const std::vector<std::uint8_t> frame = encodeFrame(hb);
+  // A magic byte and a length of 255: as a stream, the parser waits for 267 more bytes.
+  std::vector<std::uint8_t> garbage = {0x13, 0xFD, 0xFF, 0x00, 0x07};
+  std::vector<std::uint8_t> garbageThenFrame = garbage;
+  garbageThenFrame.insert(garbageThenFrame.end(), frame.begin(), frame.end());
+  FrameParser stream;
+  EXPECT_TRUE(stream.push(garbage.data(), garbage.size()).empty());
+  EXPECT_TRUE(stream.push(frame.data(), frame.size()).empty()) << "swallowed, as a stream";
+  FrameParser datagrams;
+  EXPECT_TRUE(datagrams.pushDatagram(garbage.data(), garbage.size()).empty());
+  EXPECT_EQ(datagrams.pushDatagram(frame.data(), frame.size()).size(), 1u);
+  EXPECT_EQ(datagrams.pushDatagram(garbageThenFrame.data(), garbageThenFrame.size()).size(), 1u)
+      << "garbage and a whole frame in one datagram";
+  // A frame cut short at a datagram's end is dropped with it, not completed by the next.
+  EXPECT_TRUE(datagrams.pushDatagram(frame.data(), frame.size() - 3).empty());
+  EXPECT_TRUE(datagrams.pushDatagram(frame.data() + frame.size() - 3, 3).empty());
+}
+
 }  // namespace
 }  // namespace swarmplan::mavlink

@@ -85,6 +85,17 @@ std::vector<std::uint8_t> encodeFrame(const MavlinkFrame& f) {
 
 std::vector<MavlinkFrame> FrameParser::push(const std::uint8_t* data, std::size_t size) {
   buffer_.insert(buffer_.end(), data, data + size);
+  return parse(false);
+}
+
+std::vector<MavlinkFrame> FrameParser::pushDatagram(const std::uint8_t* data, std::size_t size) {
+  buffer_.assign(data, data + size);
+  std::vector<MavlinkFrame> frames = parse(true);
+  buffer_.clear();
+  return frames;
+}
+
+std::vector<MavlinkFrame> FrameParser::parse(bool wholeDatagram) {
   std::vector<MavlinkFrame> frames;
   std::size_t at = 0;
   while (at < buffer_.size()) {
@@ -95,11 +106,19 @@ std::vector<MavlinkFrame> FrameParser::push(const std::uint8_t* data, std::size_
     }
     const bool v2 = magic == kMagicV2;
     const std::size_t header = v2 ? kHeaderV2 : kHeaderV1;
-    if (buffer_.size() - at < 2) break;  // need the length byte
+    if (buffer_.size() - at < 2) {  // need the length byte
+      if (!wholeDatagram) break;
+      ++at;
+      continue;
+    }
     const std::size_t length = buffer_[at + 1];
     const bool isSigned = v2 && buffer_.size() - at >= 3 && (buffer_[at + 2] & kIncompatSigned) != 0;
     const std::size_t total = header + length + 2 + (isSigned ? kSignatureLength : 0);
-    if (buffer_.size() - at < total) break;  // wait for the rest
+    if (buffer_.size() - at < total) {
+      if (!wholeDatagram) break;  // wait for the rest
+      ++at;  // the rest will not come: resynchronise at the next magic byte
+      continue;
+    }
     const std::uint8_t* p = buffer_.data() + at;
     MavlinkFrame f;
     f.version = v2 ? 2 : 1;

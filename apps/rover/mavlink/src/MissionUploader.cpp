@@ -38,7 +38,7 @@ std::optional<MavlinkFrame> MissionUploader::next(Clock::time_point deadline) {
                       std::chrono::milliseconds(1);
     const auto datagram = link_.receive(left);
     if (!datagram) continue;
-    for (MavlinkFrame& f : parser_.push(datagram->data(), datagram->size()))
+    for (MavlinkFrame& f : parser_.pushDatagram(datagram->data(), datagram->size()))
       pending_.push_back(std::move(f));
   }
   MavlinkFrame f = std::move(pending_.front());

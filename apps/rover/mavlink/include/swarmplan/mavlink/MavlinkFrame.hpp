@@ -48,10 +48,17 @@ class FrameParser {
  public:
   /// Appends `size` bytes and returns the frames completed by them, in order.
   std::vector<MavlinkFrame> push(const std::uint8_t* data, std::size_t size);
+  /// The frames of one UDP datagram, which holds whole frames (MAVLink over UDP never splits
+  /// one): a frame cut short and garbage are dropped with the datagram instead of waiting for
+  /// bytes that will not come, so that a garbage byte that looks like the start of a long
+  /// frame cannot swallow the frames of the datagrams after it. Bytes kept by push() before
+  /// are dropped too.
+  std::vector<MavlinkFrame> pushDatagram(const std::uint8_t* data, std::size_t size);
   /// Frames skipped so far because of a bad CRC.
   [[nodiscard]] std::size_t crcErrors() const { return crcErrors_; }
 
  private:
+  std::vector<MavlinkFrame> parse(bool wholeDatagram);
   std::vector<std::uint8_t> buffer_;
   std::size_t crcErrors_ = 0;
 };
