@@ -88,16 +88,34 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
   sendMessage(kMissionCount, count.encode());
   result.countsSent = 1;
   std::set<std::uint16_t> requested;
-  int silentPeriods = 0;  // request timeouts in a row since the last request
+  // Progress is a request for another item than the last one answered (or the ACK): a vehicle
+  // that asks for the same item again and again, because the items do not reach it, is given
+  // the same (retries + 1) request timeouts as a silent one, and the whole exchange after the
+  // first request is bounded too, whatever order the vehicle asks in.
+  int silentPeriods = 0;  // request timeouts in a row since the last progress
+  std::optional<std::uint16_t> lastSeq;
+  int sameSeqRequests = 0;  // requests for lastSeq in a row
+  const auto stall = (options_.retries + 1) * options_.requestTimeout;
+  std::optional<Clock::time_point> giveUpAt;  // set by the first request
   auto deadline = now() + options_.requestTimeout;
   auto nextHeartbeat = now() + kHeartbeatPeriod;
   while (true) {
     const auto t = now();
+    if (giveUpAt && t >= *giveUpAt)
+      return fail(result, UploadResult::Status::Timeout,
+                  "the upload did not complete within " +
+                      std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(
+                                         static_cast<int>(items.size() + 1) * stall)
+                                         .count()) +
+                      " ms of the first request (" + std::to_string(requested.size()) + " of " +
+                      std::to_string(items.size()) + " items requested)");
     if (t >= nextHeartbeat) {
       sendMessage(kHeartbeat, gcs.encode());
       nextHeartbeat = t + kHeartbeatPeriod;
     }
-    const auto f = next(std::min(deadline, nextHeartbeat));
+    auto wake = std::min(deadline, nextHeartbeat);
+    if (giveUpAt) wake = std::min(wake, *giveUpAt);
+    const auto f = next(wake);
     if (!f) {
       if (now() < deadline) continue;  // only the heartbeat was due
       if (requested.empty()) {
@@ -109,11 +127,22 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
         ++result.countsSent;
       } else if (++silentPeriods > options_.retries) {
         const bool allAsked = requested.size() == items.size();
+        if (sameSeqRequests > 1 && !allAsked)
+          return fail(result, UploadResult::Status::Timeout,
+                      "the vehicle kept requesting item " + std::to_string(*lastSeq) + " (" +
+                          std::to_string(sameSeqRequests) +
+                          " times): the items do not reach it");
         return fail(result, UploadResult::Status::Timeout,
-                    allAsked ? "no MISSION_ACK after the last item"
+                    allAsked ? "no MISSION_ACK after the last item (sent again " +
+                                   std::to_string(silentPeriods - 1) + " times)"
                              : "the vehicle stopped requesting items (" +
                                    std::to_string(requested.size()) + " of " +
                                    std::to_string(items.size()) + " requested)");
+      } else if (requested.size() == items.size()) {
+        // Every item was asked for and no ACK came: the last item or the ACK was lost. Send
+        // the last item again; ArduPilot and PX4 answer it with the ACK again.
+        sendMessage(kMissionItemInt, items[*lastSeq].encode());
+        ++result.itemsSent;
       }
       deadline = now() + options_.requestTimeout;
       continue;
@@ -129,8 +158,15 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
       sendMessage(kMissionItemInt, items[r.seq].encode());  // a repeated request is answered again
       ++result.itemsSent;
       requested.insert(r.seq);
-      silentPeriods = 0;
-      deadline = now() + options_.requestTimeout;
+      if (!giveUpAt) giveUpAt = now() + static_cast<int>(items.size() + 1) * stall;
+      if (lastSeq == r.seq) {
+        ++sameSeqRequests;
+      } else {
+        lastSeq = r.seq;
+        sameSeqRequests = 1;
+        silentPeriods = 0;
+        deadline = now() + options_.requestTimeout;
+      }
     } else if (f->messageId == kMissionAck) {
       const MissionAck ack = MissionAck::decode(f->payload);
       if (ack.targetSystem != options_.systemId || ack.missionType != 0) continue;

@@ -8,7 +8,13 @@
 // - Timeouts and retries: MISSION_COUNT is sent again when no request follows it within
 //   requestTimeout (at most `retries` times); a request seen again is answered again (the
 //   vehicle lost the item); once requests began, the vehicle drives the pace and the uploader
-//   waits up to retries x requestTimeout for the next request or the ACK.
+//   waits up to (retries + 1) x requestTimeout for progress: a request for another item than
+//   the last one, or the ACK (a vehicle re-requesting the same item for ever times out). When
+//   every item was asked for and no ACK comes within requestTimeout, the last item is sent
+//   again (the item or the ACK was lost; ArduPilot and PX4 ACK it again), up to `retries` times.
+// - Bounded: an upload returns within heartbeatTries x heartbeatTimeout (finding the vehicle)
+//   + (items + 2) x (retries + 1) x requestTimeout on its clock, whatever the vehicle sends.
+//   Each datagram is parsed on its own (FrameParser::pushDatagram).
 // - Outcomes are values (UploadResult): accepted, rejected by MISSION_ACK with the error
 //   type named, timeout, or a protocol error (a request beyond the count, an early ACK).
 // Time: UploadOptions::clock, steady_clock::now by default (the wall clock, which is why this
