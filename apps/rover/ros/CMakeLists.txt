@@ -38,6 +38,7 @@ add_library(swarmplan_ros_link STATIC
   RoverLink.cpp
   SimLink.cpp
   BusLink.cpp
+  MasterWatch.cpp
 )
 set_target_properties(swarmplan_ros_link PROPERTIES CXX_STANDARD 17)
 add_dependencies(swarmplan_ros_link swarmplan_ros_messages)

@@ -14,6 +14,9 @@ void DriverParams::describe(ParameterTable& t, const std::string& prefix) {
         100);
   t.add(prefix + "stop_spacing", &stopSpacing, "s", "wall time between the exit's zero commands",
         0.0, 1.0);
+  t.add(prefix + "master_check_period", &masterCheckPeriod, "s",
+        "wall time between two checks that the ROS master answers (lost, back: re-register)", 0.1,
+        60.0);
 }
 
 void SwarmieParams::describe(ParameterTable& t, const std::string& prefix) {

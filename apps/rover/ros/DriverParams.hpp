@@ -18,6 +18,7 @@ struct DriverParams {
   double maxTurnRate = 3.3;      ///< rad/s, |angular| commands are clamped to this
   int stopRepeats = 3;           ///< zero commands sent to every rover on exit
   double stopSpacing = 0.05;     ///< s (wall clock) between them, so that they get out
+  double masterCheckPeriod = 1.0;  ///< s (wall clock) between two checks that the master answers
 
   void describe(ParameterTable& t, const std::string& prefix);
 };

@@ -101,6 +101,7 @@ int runRosPlanMode(const RosPlanOptions& o) {
   stopAll(node, {&io}, settings.driver);
   std::cout << "swarmplan-rover: " << o.rover << ": " << reached << " waypoints reached, "
             << queue.remaining().size() << " left; stopped" << std::endl;
+  if (!ticker.failed().empty()) return 1;
   return finished ? 0 : (RosNode::stopRequested() ? 0 : 1);
 }
 

@@ -98,7 +98,7 @@ int runRosStrategyMode(const RosStrategyOptions& o) {
             << " obstacle cells; run seed " << scenario.seed << std::endl;
   for (std::size_t i = 0; i < names.size(); ++i)
     std::cout << "  " << names[i] << ": " << controllers[i]->stateName() << std::endl;
-  return 0;
+  return ticker.failed().empty() ? 0 : 1;
 }
 
 }  // namespace swarmplan::ros1

@@ -32,14 +32,21 @@ cleanup() {
 trap cleanup EXIT
 
 # Starts rosmaster --core on a free loopback port with a private ROS_HOME; waits until it answers.
+# Sets MASTER_PORT and MASTER_PID.
 start_master() {
-  local port
-  port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-  export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$SCRATCH/ros_home"
+  MASTER_PORT=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+  export ROS_MASTER_URI="http://127.0.0.1:$MASTER_PORT" ROS_IP=127.0.0.1 ROS_HOME="$SCRATCH/ros_home"
   unset ROS_HOSTNAME
   mkdir -p "$ROS_HOME"
-  rosmaster --core -p "$port" >master.log 2>&1 &
-  PIDS+=($!)
+  run_master master.log
+}
+
+# run_master LOG: starts rosmaster on MASTER_PORT (again, after a test stopped it) and waits
+# until it answers; sets MASTER_PID.
+run_master() {
+  rosmaster --core -p "$MASTER_PORT" >"$1" 2>&1 &
+  MASTER_PID=$!
+  PIDS+=("$MASTER_PID")
   local i
   for i in $(seq 1 100); do
     if python3 -c "import xmlrpc.client, sys; xmlrpc.client.ServerProxy('$ROS_MASTER_URI').getPid('/t')" 2>/dev/null; then
@@ -47,8 +54,8 @@ start_master() {
     fi
     sleep 0.1
   done
-  echo "FAIL rosmaster did not start on port $port"
-  cat master.log
+  echo "FAIL rosmaster did not start on port $MASTER_PORT"
+  cat "$1"
   exit 1
 }
 
