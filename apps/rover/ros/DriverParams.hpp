@@ -12,12 +12,12 @@ namespace swarmplan::ros1 {
 
 /// Safety and timing of the driver loop.
 struct DriverParams {
-  double rate = 10.0;            ///< Hz, control tick (the controllers' 10 Hz)
-  double odometryTimeout = 0.5;  ///< s, odometry older than this stops the rover (watchdog)
-  double maxSpeed = 0.46;        ///< m/s, |linear| commands are clamped to this
-  double maxTurnRate = 3.3;      ///< rad/s, |angular| commands are clamped to this
-  int stopRepeats = 3;           ///< zero commands sent to every rover on exit
-  double stopSpacing = 0.05;     ///< s (wall clock) between them, so that they get out
+  double rate = 10.0;              ///< Hz, control tick (the controllers' 10 Hz)
+  double odometryTimeout = 0.5;    ///< s, odometry older than this stops the rover (watchdog)
+  double maxSpeed = 0.46;          ///< m/s, |linear| commands are clamped to this
+  double maxTurnRate = 3.3;        ///< rad/s, |angular| commands are clamped to this
+  int stopRepeats = 3;             ///< zero commands sent to every rover on exit
+  double stopSpacing = 0.05;       ///< s (wall clock) between them, so that they get out
   double masterCheckPeriod = 1.0;  ///< s (wall clock) between two checks that the master answers
 
   void describe(ParameterTable& t, const std::string& prefix);

@@ -85,7 +85,8 @@ std::string reregister() {
     if (!ros::master::execute("registerSubscriber", args, result, payload, false))
       throw std::runtime_error("registerSubscriber " + topic + " failed");
     std::set<std::string> publishers = connected[topic];
-    for (int i = 0; i < payload.size(); ++i) publishers.insert(static_cast<std::string>(payload[i]));
+    for (int i = 0; i < payload.size(); ++i)
+      publishers.insert(static_cast<std::string>(payload[i]));
     XmlRpcValue update;
     update[0] = std::string("/master");
     update[1] = topic;

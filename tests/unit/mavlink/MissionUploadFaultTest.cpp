@@ -10,9 +10,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cstdint>
-#include <cctype>
 #include <deque>
 #include <iostream>
 #include <map>
@@ -38,8 +38,8 @@ constexpr std::uint8_t kCancelled = 15;  // MAV_MISSION_OPERATION_CANCELLED
 
 /// How the simulated vehicle times its side of the protocol.
 struct VehicleTiming {
-  milliseconds rerequest{500};  ///< quiet time before the item waited for is requested again
-  int maxRerequests = 20;       ///< then the transfer is cancelled (MISSION_ACK 15)
+  milliseconds rerequest{500};         ///< quiet time before the item waited for is requested again
+  int maxRerequests = 20;              ///< then the transfer is cancelled (MISSION_ACK 15)
   milliseconds heartbeatPeriod{1000};  ///< its own HEARTBEAT, unprompted
 };
 
@@ -165,8 +165,8 @@ struct LinkFaults {
   double duplicate = 0.0;  ///< delivered twice
   double reorder = 0.0;    ///< delivered after the next one (or a few)
   double garbage = 0.0;    ///< random bytes before it, or a datagram of them
-  int dropItems = 0;  ///< the first this many MISSION_ITEM_INTs to the vehicle are lost
-  int dropAcks = 0;   ///< the first this many MISSION_ACKs to the ground station are lost
+  int dropItems = 0;       ///< the first this many MISSION_ITEM_INTs to the vehicle are lost
+  int dropAcks = 0;        ///< the first this many MISSION_ACKs to the ground station are lost
 };
 
 /// The message id of a datagram holding one whole frame, or nullopt.
@@ -345,7 +345,8 @@ Outcome runUpload(const LinkFaults& faults, std::uint32_t seed, int n, VehicleTi
   o.took = link.now() - Clock::time_point{};
   o.receives = link.receives();
   o.held = vehicle.mission();
-  link.drain(std::min<milliseconds>(timing.rerequest * (timing.maxRerequests + 2), milliseconds(60000)));
+  link.drain(
+      std::min<milliseconds>(timing.rerequest * (timing.maxRerequests + 2), milliseconds(60000)));
   o.heldLater = vehicle.mission();
   o.unrequestedItems = vehicle.unrequestedItems();
   for (const MissionItemInt& heard : vehicle.itemsHeard())
@@ -372,7 +373,9 @@ TEST(MissionUploadFaults, SucceedsWithTheExactMissionOrFailsWithAMessageOverMany
   int lowFaultSucceeded = 0;
   for (std::uint32_t seed = 0; seed < 600; ++seed) {
     std::mt19937 pick(seed * 7919U + 17U);
-    auto rate = [&pick](double top) { return std::uniform_real_distribution<double>(0, top)(pick); };
+    auto rate = [&pick](double top) {
+      return std::uniform_real_distribution<double>(0, top)(pick);
+    };
     LinkFaults f;
     const double scale = seed % 3 == 0 ? 0.1 : (seed % 3 == 1 ? 0.3 : 0.6);
     f.loss = rate(scale);
