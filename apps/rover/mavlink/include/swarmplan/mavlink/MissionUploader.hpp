@@ -8,14 +8,23 @@
 // - Timeouts and retries: MISSION_COUNT is sent again when no request follows it within
 //   requestTimeout (at most `retries` times); a request seen again is answered again (the
 //   vehicle lost the item); once requests began, the vehicle drives the pace and the uploader
-//   waits up to retries x requestTimeout for the next request or the ACK.
+//   waits up to (retries + 1) x requestTimeout for progress: a request for another item than
+//   the last one, or the ACK (a vehicle re-requesting the same item for ever times out). When
+//   every item was asked for and no ACK comes within requestTimeout, the last item is sent
+//   again (the item or the ACK was lost; ArduPilot and PX4 ACK it again), up to `retries` times.
+// - Bounded: an upload returns within heartbeatTries x heartbeatTimeout (finding the vehicle)
+//   + (items + 2) x (retries + 1) x requestTimeout on its clock, whatever the vehicle sends.
+//   Each datagram is parsed on its own (FrameParser::pushDatagram).
 // - Outcomes are values (UploadResult): accepted, rejected by MISSION_ACK with the error
 //   type named, timeout, or a protocol error (a request beyond the count, an early ACK).
-// Uses the wall clock (steady_clock) for its timeouts: apps/ only. Not thread-safe.
+// Time: UploadOptions::clock, steady_clock::now by default (the wall clock, which is why this
+// lives in apps/); tests and the fuzz harness give a fake clock that their link advances
+// whenever a receive gets nothing, so that no one waits real milliseconds. Not thread-safe.
 
 #include <chrono>
 #include <cstdint>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +44,9 @@ struct UploadOptions {
   int heartbeatTries = 5;
   std::chrono::milliseconds requestTimeout{1500};  ///< for a request, or the ACK
   int retries = 5;
+  /// Where the timeouts' time comes from; the link's receive(timeout) is expected to return
+  /// by then on this clock.
+  std::function<std::chrono::steady_clock::time_point()> clock = std::chrono::steady_clock::now;
 };
 
 struct UploadResult {
@@ -60,6 +72,7 @@ class MissionUploader {
   void sendMessage(std::uint32_t id, const Payload& payload);
   /// The next whole frame received before `deadline`, or nullopt.
   std::optional<MavlinkFrame> next(std::chrono::steady_clock::time_point deadline);
+  [[nodiscard]] std::chrono::steady_clock::time_point now() const { return options_.clock(); }
 
   MavlinkLink& link_;
   UploadOptions options_;
