@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -45,7 +47,29 @@ struct SimRosOptions {
   double duration = 0.0;
   std::string summary;
   std::vector<std::string> cutOdometry;
+  std::string pauseClock;
 };
+
+// "SECONDS", finite and >= 0, or -1.
+double parseSeconds(const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double t = std::stod(text, &used);
+    return used == text.size() && t >= 0.0 && std::isfinite(t) ? t : -1.0;
+  } catch (const std::exception&) {
+    return -1.0;
+  }
+}
+
+// "AFTER:FOR" -> (AFTER, FOR), simulated seconds.
+std::pair<double, double> parsePause(const std::string& text) {
+  const auto colon = text.find(':');
+  const double after = colon == std::string::npos ? -1.0 : parseSeconds(text.substr(0, colon));
+  const double length = colon == std::string::npos ? -1.0 : parseSeconds(text.substr(colon + 1));
+  if (!(after >= 0.0) || !(length > 0.0))
+    throw InputError("--pause-clock '" + text + "': expected AFTER:FOR (seconds, FOR > 0)");
+  return {after, length};
+}
 
 // "NAME:SECONDS" -> (NAME, SECONDS)
 std::pair<std::string, double> parseCut(const std::string& text) {
@@ -70,6 +94,7 @@ nlohmann::ordered_json summaryJson(const World& world, const Scenario& scenario,
                                    const std::vector<std::string>& names,
                                    const std::vector<SimRosBridge*>& bridges,
                                    const std::vector<std::vector<std::array<double, 3>>>& tracks,
+                                   const std::optional<std::array<double, 2>>& clockPaused,
                                    bool interrupted) {
   nlohmann::ordered_json j;
   j["scenario"] = scenario.name;
@@ -78,6 +103,7 @@ nlohmann::ordered_json summaryJson(const World& world, const Scenario& scenario,
   j["seed"] = scenario.seed;
   j["sim_seconds"] = world.now().seconds;
   j["interrupted"] = interrupted;
+  if (clockPaused) j["clock_paused"] = {(*clockPaused)[0], (*clockPaused)[1]};  // [from, to] s
   j["cubes_total"] = static_cast<int>(world.cubes().size());
   j["collected"] = world.collected();
   j["carried"] = world.carried();
@@ -144,6 +170,8 @@ int run(const SimRosOptions& o, const CLI::App& app) {
       throw InputError("--summary '" + o.summary + "': no such directory");
   }
   const double seconds = o.duration > 0.0 ? o.duration : scenario.minutes * 60.0;
+  std::optional<std::pair<double, double>> pause;
+  if (!o.pauseClock.empty()) pause = parsePause(o.pauseClock);
 
   Field field = scenario.buildField();
   const std::vector<Pose2> starts = scenario.resolvedStartPoses();
@@ -191,11 +219,19 @@ int run(const SimRosOptions& o, const CLI::App& app) {
   // The only wall clock read: pacing simulated time to --rate (never in any result).
   const auto wallStart = std::chrono::steady_clock::now();
   double nextScore = 1.0;
+  // --pause-clock: [from, to] of simulated time without /clock, once a rover has heard a command.
+  std::optional<std::array<double, 2>> clockPaused;
   while (!RosNode::stopRequested() && world.now().seconds + 1e-9 < seconds) {
     node.spinOnce();
     world.tick();
     record();
-    clock.clock(world.now().seconds);
+    const double t = world.now().seconds;
+    if (pause && !clockPaused &&
+        std::any_of(bridges.begin(), bridges.end(),
+                    [](const SimRosBridge* b) { return b->commandsHeard() > 0; }))
+      clockPaused = std::array<double, 2>{t + pause->first, t + pause->first + pause->second};
+    if (!clockPaused || t + 1e-9 < (*clockPaused)[0] || t + 1e-9 >= (*clockPaused)[1])
+      clock.clock(t);
     if (world.now().seconds + 1e-9 >= nextScore) {
       publishScore();
       nextScore += 1.0;
@@ -209,7 +245,7 @@ int run(const SimRosOptions& o, const CLI::App& app) {
   publishScore();
   if (!o.summary.empty())
     writeFileAtomic(o.summary, summaryJson(world, scenario, toString(profile), names, bridges,
-                                           tracks, interrupted)
+                                           tracks, clockPaused, interrupted)
                                        .dump(1) +
                                    "\n");
   std::cout << "swarmplan-sim-ros: " << world.now().seconds << " s simulated: collected "
@@ -257,6 +293,11 @@ int main(int argc, char** argv) {
                  "NAME:SECONDS, repeatable: stop publishing that rover's odometry SECONDS after "
                  "its first command (a fault for testing watchdogs)")
       ->type_name("NAME:T");
+  app.add_option("--pause-clock", o.pauseClock,
+                 "AFTER:FOR: AFTER simulated seconds after the first command a rover hears, stop "
+                 "publishing /clock for FOR simulated seconds while the world runs on (a fault for "
+                 "testing the driver's clock timeout; the summary gives clock_paused)")
+      ->type_name("AFTER:FOR");
   try {
     app.parse(argc, argv);
     return run(o, app);
