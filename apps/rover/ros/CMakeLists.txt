@@ -53,6 +53,7 @@ add_library(swarmplan_ros STATIC
   DriverParams.cpp
   SkidMapping.cpp
   CommandGuard.cpp
+  ClockWatchdog.cpp
   BusCodec.cpp
   RosRoverIO.cpp
   RosBus.cpp
