@@ -1,14 +1,56 @@
 #include "DriverLoop.hpp"
 
 #include <algorithm>
+#include <chrono>
+#include <iomanip>
 #include <iostream>
+#include <sstream>
+#include <utility>
 
 namespace swarmplan::ros1 {
 
-ControlTicker::ControlTicker(RosNode& node, const DriverParams& params)
+namespace {
+
+constexpr double kPoll = 0.002;  // s of wall time per wait for callbacks
+
+/// Seconds of a steady wall clock (the clock watchdog's; never in any result).
+double wallNow() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+ControlTicker::ControlTicker(RosNode& node, const DriverParams& params,
+                             std::vector<RosRoverIO*> rovers)
     : node_(node),
       period_(1.0 / params.rate),
-      master_(std::make_unique<MasterWatch>(params.masterCheckPeriod)) {}
+      rovers_(std::move(rovers)),
+      master_(std::make_unique<MasterWatch>(params.masterCheckPeriod)) {
+  // On wall time ROS time is the wall clock: it cannot stand still, and a step of the system
+  // clock keeps its old handling (the tick waits for it).
+  if (node_.simulatedTime()) clock_.emplace(params.clockTimeout, period_);
+}
+
+bool ControlTicker::watchClock(double now) {
+  const double wall = wallNow();
+  switch (clock_->observe(wall, now)) {
+    case ClockWatchdog::Change::Stalled: {
+      std::ostringstream line;
+      line << "clock: simulated time has not advanced for " << std::fixed << std::setprecision(1)
+           << clock_->sinceAdvance(wall) << " s: rovers stopped";
+      std::cerr << line.str() << std::endl;
+      break;
+    }
+    case ClockWatchdog::Change::Resumed:
+      std::cerr << "clock: time is moving again" << std::endl;
+      break;
+    case ClockWatchdog::Change::None:
+      break;
+  }
+  if (clock_->stopDue(wall))
+    for (RosRoverIO* io : rovers_) io->stop();
+  return clock_->stalled();
+}
 
 bool ControlTicker::reportMaster(double now) {
   for (const MasterEvent& e : master_->takeEvents()) {
@@ -38,13 +80,27 @@ bool ControlTicker::reportMaster(double now) {
 double ControlTicker::start(bool& ok) {
   ok = node_.waitForClock();
   next_ = node_.now();
+  if (clock_) clock_->observe(wallNow(), next_);
   return next_;
 }
 
 bool ControlTicker::next(double& now) {
   next_ += period_;
-  if (!node_.waitUntil(next_)) return false;
-  now = node_.now();
+  if (!clock_) {
+    if (!node_.waitUntil(next_)) return false;
+    now = node_.now();
+  } else {
+    // Polls as RosNode::waitUntil does, watching the clock at every poll so that a stall is
+    // seen within a poll of the timeout; the master is reported meanwhile too.
+    while (true) {
+      if (RosNode::stopRequested()) return false;
+      now = node_.now();
+      const bool stalled = watchClock(now);
+      if (stalled && !reportMaster(now)) return false;
+      if (!stalled && now >= next_) break;
+      node_.spinWall(kPoll);
+    }
+  }
   if (!reportMaster(now)) return false;
   // Behind by more than a tick (a slow machine, a clock jump): drop the missed ticks.
   next_ = std::max(next_, now - period_);

@@ -55,7 +55,7 @@ int runRosPlanMode(const RosPlanOptions& o) {
             << (node.simulatedTime() ? "simulated" : "wall") << " time" << std::endl;
 
   bool ok = false;
-  ControlTicker ticker(node, settings.driver);
+  ControlTicker ticker(node, settings.driver, {&io});
   const double t0 = ticker.start(ok);
   bool wasStale = false;
   bool waiting = false;

@@ -68,7 +68,7 @@ int runRosStrategyMode(const RosStrategyOptions& o) {
             << (node.simulatedTime() ? "simulated" : "wall") << " time)" << std::endl;
 
   bool ok = false;
-  ControlTicker ticker(node, settings.driver);
+  ControlTicker ticker(node, settings.driver, all);
   const double t0 = ticker.start(ok);
   std::vector<bool> wasStale(names.size(), false);
   double now = t0;

@@ -29,13 +29,14 @@ ScenarioOverrides withParams(std::vector<std::string> params) {
 
 TEST(DriverSetup, ParametersGoToTheirGroup) {
   const StrategyRegistry strategies = builtinStrategies();
-  ScenarioOverrides o =
-      withParams({"driver.odometry_timeout=0.8", "driver.master_check_period=2",
-                  "swarmie.skid_max=100", "drive.cruise_speed=0.3", "strategy.step_length=0.7"});
+  ScenarioOverrides o = withParams({"driver.odometry_timeout=0.8", "driver.master_check_period=2",
+                                    "driver.clock_timeout=2.5", "swarmie.skid_max=100",
+                                    "drive.cruise_speed=0.3", "strategy.step_length=0.7"});
   o.strategy = "random-walk";
   const DriverSettings s = resolveDriverSettings("swarmathon-prelim", o, &strategies);
   EXPECT_EQ(s.driver.odometryTimeout, 0.8);
   EXPECT_EQ(s.driver.masterCheckPeriod, 2.0);
+  EXPECT_EQ(s.driver.clockTimeout, 2.5);
   EXPECT_EQ(s.swarmie.skidMax, 100.0);
   EXPECT_EQ(s.scenario.behaviour.drive.cruiseSpeed, 0.3);
   ParameterTable t;
@@ -52,6 +53,8 @@ TEST(DriverSetup, BadParametersNameThemselves) {
   EXPECT_THROW(resolve({"driver.odometry_timeout=-1"}), InputError);
   EXPECT_THROW(resolve({"driver.master_check_period=0"}),
                InputError);  // would poll the master flat out
+  EXPECT_THROW(resolve({"driver.clock_timeout=0.05"}),
+               InputError);  // shorter than the gap between two /clock messages
   EXPECT_THROW(resolve({"strategy.step_length=0.5"}), InputError);
   EXPECT_THROW(resolve({"noequals"}), InputError);
   try {
