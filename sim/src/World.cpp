@@ -42,7 +42,7 @@ const BusParams& validatedBus(const WorldParams& p) {
 /// The simulator-side state of one rover's odometry, GPS and IMU besides its truth and RoverIO.
 struct RoverSim {
   Rng sensorRng;
-  Rng hazardRng;  ///< piles, GPS outages, the heading offset (each only when its model is on)
+  Rng hazardRng;  ///< piles, GPS outages, camera blackouts, the heading offset (each only when on)
   detail::SensorSchedule sonar, camera, gps, imu;
   detail::GpsDrift gpsDrift;
   detail::ImuBias imuBias;
@@ -50,6 +50,7 @@ struct RoverSim {
   double yawRateBias = 0.0;      ///< imu.yaw_rate_bias_rate's walk
   bool onPile = false;           ///< a pile was under the body at the last push
   double gpsOutageUntil = -1.0;  ///< s, no fixes before this
+  double cameraBlackoutUntil = -1.0;  ///< s, no frames captured or delivered before this
   double stuckSince = 0.0;       ///< s stuck on the current pile
 
   RoverSim(std::uint64_t seed, int index, const WorldParams& p)
@@ -271,7 +272,15 @@ void World::Impl::sense(double t) {
         sonar.read(i, rt.pose.position, heading, statics.edges(), roverBins, r.sensorRng,
                    SimTime{t}, rio.sonarReadings());
     }
-    if (r.camera.due(t))
+    // A blackout (camera.blackout_rate) starts at a due frame and lasts blackout_duration: the
+    // frames in flight are lost and none is captured, so none arrives.
+    const bool cameraDue = r.camera.due(t);
+    if (cameraDue && params.camera.blackoutRate > 0.0 && t >= r.cameraBlackoutUntil &&
+        r.hazardRng.bernoulli(1.0 - std::exp(-params.camera.blackoutRate * r.camera.period))) {
+      r.cameraBlackoutUntil = t + params.camera.blackoutDuration;
+      camera.dropPending(i);
+    }
+    if (cameraDue && t >= r.cameraBlackoutUntil)
       captures.push_back(camera.capture(i, t, rt.pose.position, heading, cubes, &r.sensorRng));
     camera.deliver(i, t, rio.cameraFrame());  // the frames whose latency has passed
     rio.setGripper(grippers.state(i));

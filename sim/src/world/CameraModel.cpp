@@ -166,4 +166,10 @@ void CameraModel::deliver(int rover, double t, CameraFrame& out) {
   }
 }
 
+void CameraModel::dropPending(int rover) {
+  Pending& r = pending_[static_cast<std::size_t>(rover)];
+  r.head = 0;
+  r.count = 0;
+}
+
 }  // namespace swarmplan::detail

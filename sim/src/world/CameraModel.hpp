@@ -41,6 +41,8 @@ class CameraModel {
   /// Moves the frames of `rover` whose latency has passed by time t into `out`, oldest first
   /// (each replaces the one before: `out` ends with the newest due frame).
   void deliver(int rover, double t, CameraFrame& out);
+  /// Forgets the frames of `rover` not yet delivered (a camera blackout loses them).
+  void dropPending(int rover);
 
  private:
   /// Frames captured and not yet delivered: a ring reused frame after frame.

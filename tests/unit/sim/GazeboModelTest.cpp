@@ -449,6 +449,71 @@ TEST(PhysicalModels, GpsOutagesStopTheFixesForTheirDuration) {
   EXPECT_NEAR(silent, outages * 30.0, outages * 0.3);
 }
 
+/// The capture times and cube tags of every frame rover 0 receives standing still for `total`
+/// s at (0, 3) facing +x, with one cube in view.
+struct ArrivedFrames {
+  std::vector<double> captured;
+  std::vector<int> cubes;
+};
+ArrivedFrames framesStandingBeforeACube(const WorldParams& p, double total) {
+  World world(squareField(12.0), p, {{Vec2(0.0, 3.0), 0.0}}, {Vec2(0.4, 3.0)}, 5);
+  ArrivedFrames got;
+  std::vector<std::unique_ptr<Controller>> cs;
+  cs.push_back(std::make_unique<ScriptedController>([&got](SimTime, RoverIO& io) {
+    const CameraFrame& f = io.camera();
+    if (f.captured.seconds >= 0.0 && (got.captured.empty() || f.captured.seconds != got.captured.back())) {
+      got.captured.push_back(f.captured.seconds);
+      got.cubes.push_back(countTags(f, TagKind::Cube));
+    }
+  }));
+  world.setControllers(std::move(cs));
+  world.runUntil(SimTime{total});
+  return got;
+}
+
+TEST(PhysicalModels, CameraBlackoutsStopTheFramesAndDetectionsForTheirDuration) {
+  WorldParams p = testing::idealParams();
+  p.camera.blackoutRate = 0.02;
+  p.camera.blackoutDuration = 8.0;
+  const double total = 10000.0;
+  const double period = 1.0 / p.camera.rate;
+  const ArrivedFrames got = framesStandingBeforeACube(p, total);
+  ASSERT_GT(got.captured.size(), 1000u);
+  int blackouts = 0;
+  double silent = 0.0;
+  for (std::size_t k = 0; k < got.captured.size(); ++k) {
+    EXPECT_EQ(got.cubes[k], 1) << "a frame that arrives sees the cube, at " << got.captured[k];
+    if (k == 0) continue;
+    const double gap = got.captured[k] - got.captured[k - 1];
+    if (gap < 1.0) continue;  // (a tick's rounding can stretch a gap between frames to 0.2 s)
+    // A blackout starts at a due frame, loses the frames in flight (latency) and captures none
+    // for its duration; several may follow back to back: a whole number of durations.
+    const double lost = gap - period - p.camera.latency;
+    const double n = std::round(lost / p.camera.blackoutDuration);
+    EXPECT_GE(n, 1.0) << "gap of " << gap << " s at " << got.captured[k];
+    EXPECT_NEAR(lost, n * p.camera.blackoutDuration, 0.5 * period + 1e-6);
+    blackouts += static_cast<int>(n);
+    silent += n * p.camera.blackoutDuration;
+  }
+  // Blackouts start at rate 0.02/s between them: about total / (1/rate + duration) of them.
+  const double expected = total / (1.0 / p.camera.blackoutRate + p.camera.blackoutDuration);
+  EXPECT_NEAR(blackouts, expected, 4.0 * std::sqrt(expected));
+  EXPECT_NEAR(silent / total, expected * p.camera.blackoutDuration / total, 0.05);
+}
+
+TEST(PhysicalModels, ACameraBlackoutRateOfZeroLosesNoFrame) {
+  WorldParams off = testing::idealParams();
+  off.camera.blackoutDuration = 8.0;  // unused at rate 0
+  const ArrivedFrames got = framesStandingBeforeACube(off, 600.0);
+  const ArrivedFrames plain = framesStandingBeforeACube(testing::idealParams(), 600.0);
+  const double period = 1.0 / off.camera.rate;
+  ASSERT_NEAR(static_cast<double>(got.captured.size()), (600.0 - off.camera.latency) / period, 1.0);
+  for (std::size_t k = 1; k < got.captured.size(); ++k)
+    EXPECT_LT(got.captured[k] - got.captured[k - 1], 2.0 * period + 1e-6);
+  EXPECT_EQ(got.captured, plain.captured);
+  EXPECT_EQ(got.cubes, plain.cubes);
+}
+
 TEST(GazeboHazards, NoRoverMovesBeforeTheStartDelay) {
   WorldParams p = testing::idealParams();
   p.startDelay = 15.0;
