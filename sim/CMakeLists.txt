@@ -16,6 +16,7 @@ add_library(swarmplan_sim
   src/SimRoverIO.cpp
   src/TraceRecorder.cpp
   src/ReplayRecorder.cpp
+  src/InvariantObserver.cpp
   src/Simulation.cpp
   src/WorldCubeOracle.cpp
 )
