@@ -47,11 +47,11 @@ struct RoverSim {
   detail::GpsDrift gpsDrift;
   detail::ImuBias imuBias;
   Pose2 odometryPose;
-  double yawRateBias = 0.0;      ///< imu.yaw_rate_bias_rate's walk
-  bool onPile = false;           ///< a pile was under the body at the last push
-  double gpsOutageUntil = -1.0;  ///< s, no fixes before this
+  double yawRateBias = 0.0;           ///< imu.yaw_rate_bias_rate's walk
+  bool onPile = false;                ///< a pile was under the body at the last push
+  double gpsOutageUntil = -1.0;       ///< s, no fixes before this
   double cameraBlackoutUntil = -1.0;  ///< s, no frames captured or delivered before this
-  double stuckSince = 0.0;       ///< s stuck on the current pile
+  double stuckSince = 0.0;            ///< s stuck on the current pile
 
   RoverSim(std::uint64_t seed, int index, const WorldParams& p)
       : sensorRng(seed, RngCategory::Sensors, static_cast<std::uint64_t>(index)),
