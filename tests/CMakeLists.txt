@@ -14,6 +14,7 @@ endfunction()
 
 add_subdirectory(unit)
 add_subdirectory(integration)
+add_subdirectory(soak)
 add_subdirectory(browser)
 
 # The ROS 1 adapters: unit tests that need no master, and end-to-end tests that start their own

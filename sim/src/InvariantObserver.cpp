@@ -25,7 +25,9 @@ std::string point(const Vec2& p) {
   return os.str();
 }
 
-bool finite(const Vec2& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+bool finite(const Vec2& p) {
+  return std::isfinite(p.x()) && std::isfinite(p.y());
+}
 
 const char* stateName(CubeState s) {
   switch (s) {
@@ -64,8 +66,8 @@ std::string describeViolation(const InvariantViolation& v) {
 }
 
 TickTruth TickTruth::of(const World& world) {
-  return TickTruth{world.tickCount(), world.now().seconds, &world.rovers(), &world.cubes(),
-                   world.collected(), world.carried()};
+  return TickTruth{world.tickCount(), world.now().seconds, &world.rovers(),
+                   &world.cubes(),    world.collected(),   world.carried()};
 }
 
 InvariantObserver::InvariantObserver(InvariantOptions options) : options_(options) {}
@@ -109,7 +111,8 @@ void InvariantObserver::check(const Field& field, const WorldParams& params,
       case CubeState::Carried: {
         ++carried;
         if (cube.carrier < 0 || cube.carrier >= nRovers) {
-          fail(truth, -1, c, "carried by rover " + std::to_string(cube.carrier) + ", which does not exist");
+          fail(truth, -1, c,
+               "carried by rover " + std::to_string(cube.carrier) + ", which does not exist");
           break;
         }
         const RoverTruth& r = rovers[static_cast<std::size_t>(cube.carrier)];
@@ -127,11 +130,14 @@ void InvariantObserver::check(const Field& field, const WorldParams& params,
       }
       case CubeState::Field:
       case CubeState::Collected: {
-        if (cube.state == CubeState::Field) ++onField;
-        else ++collected;
+        if (cube.state == CubeState::Field)
+          ++onField;
+        else
+          ++collected;
         if (cube.carrier != -1)
           fail(truth, cube.carrier, c,
-               std::string(stateName(cube.state)) + " but names carrier " + std::to_string(cube.carrier));
+               std::string(stateName(cube.state)) + " but names carrier " +
+                   std::to_string(cube.carrier));
         if (!geometry_->field.contains(cube.position))
           fail(truth, -1, c,
                std::string(stateName(cube.state)) + " at " + point(cube.position) +
@@ -143,7 +149,8 @@ void InvariantObserver::check(const Field& field, const WorldParams& params,
         break;
       }
       default:
-        fail(truth, -1, c, "in no known state (" + std::to_string(static_cast<int>(cube.state)) + ")");
+        fail(truth, -1, c,
+             "in no known state (" + std::to_string(static_cast<int>(cube.state)) + ")");
     }
   }
   if (onField + carried + collected != nCubes)
@@ -156,21 +163,21 @@ void InvariantObserver::check(const Field& field, const WorldParams& params,
              std::to_string(truth.collected));
   if (carried != truth.carried)
     fail(truth, -1, -1,
-         std::to_string(carried) + " cubes carried, the World counts " + std::to_string(truth.carried));
+         std::to_string(carried) + " cubes carried, the World counts " +
+             std::to_string(truth.carried));
 
   // Rovers: finite, in the free area, clear of walls and rocks, holding only their own cube.
   for (int i = 0; i < nRovers; ++i) {
     const RoverTruth& r = rovers[static_cast<std::size_t>(i)];
-    if (!finite(r.pose.position) || !std::isfinite(r.pose.yaw) || !std::isfinite(r.linearVelocity) ||
-        !std::isfinite(r.angularVelocity)) {
+    if (!finite(r.pose.position) || !std::isfinite(r.pose.yaw) ||
+        !std::isfinite(r.linearVelocity) || !std::isfinite(r.angularVelocity)) {
       fail(truth, i, -1,
            "pose " + point(r.pose.position) + " yaw " + fmt(r.pose.yaw) + " velocities (" +
                fmt(r.linearVelocity) + ", " + fmt(r.angularVelocity) + ") are not finite");
       continue;
     }
     if (!geometry_->field.contains(r.pose.position))
-      fail(truth, i, -1,
-           "centre " + point(r.pose.position) + " is outside the field's free area");
+      fail(truth, i, -1, "centre " + point(r.pose.position) + " is outside the field's free area");
     else if (!geometry_->statics.clearOf(r.pose.position, radius - options_.contactTolerance))
       fail(truth, i, -1,
            "disc at " + point(r.pose.position) + " reaches more than " +

@@ -65,8 +65,9 @@ class BrokenState : public ::testing::Test {
   }
 
   /// Checks the world's state after `breakIt` has changed a copy of it: the violations found.
-  std::vector<InvariantViolation> broken(const std::function<void(std::vector<RoverTruth>&,
-                                                                  std::vector<CubeTruth>&, TickTruth&)>& breakIt) {
+  std::vector<InvariantViolation> broken(
+      const std::function<void(std::vector<RoverTruth>&, std::vector<CubeTruth>&, TickTruth&)>&
+          breakIt) {
     TickTruth truth = TickTruth::of(world_);
     breakIt(rovers_, cubes_, truth);
     truth.rovers = &rovers_;
@@ -97,7 +98,8 @@ TEST_F(BrokenState, TheUnbrokenStateHasNoViolation) {
 }
 
 TEST_F(BrokenState, ARoverInARock) {
-  const auto v = broken([](auto& rovers, auto&, auto&) { rovers[1].pose.position = Vec2(2.35, 3.0); });
+  const auto v =
+      broken([](auto& rovers, auto&, auto&) { rovers[1].pose.position = Vec2(2.35, 3.0); });
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].rover, 1);
   EXPECT_NE(v[0].what.find("wall or rock"), std::string::npos) << v[0].what;
@@ -109,9 +111,8 @@ TEST_F(BrokenState, ARoverReachingIntoAWallBeyondTheToleranceOnly) {
   EXPECT_TRUE(broken([r](auto& rovers, auto&, auto&) {
                 rovers[1].pose.position = Vec2(6.0 - r + 0.5e-6, 0.0);
               }).empty());
-  const auto v = broken([r](auto& rovers, auto&, auto&) {
-    rovers[1].pose.position = Vec2(6.0 - r + 2e-6, 0.0);
-  });
+  const auto v = broken(
+      [r](auto& rovers, auto&, auto&) { rovers[1].pose.position = Vec2(6.0 - r + 2e-6, 0.0); });
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].rover, 1);
 }
@@ -155,7 +156,8 @@ TEST_F(BrokenState, ACubeInTwoStatesOrMiscounted) {
     truth.collected = 2;
   });
   ASSERT_EQ(v.size(), 2u);
-  EXPECT_NE(v[1].what.find("1 cubes collected, the World counts 2"), std::string::npos) << v[1].what;
+  EXPECT_NE(v[1].what.find("1 cubes collected, the World counts 2"), std::string::npos)
+      << v[1].what;
 }
 
 TEST_F(BrokenState, ACarriedCubeAwayFromItsGripperOrItsCarrier) {
