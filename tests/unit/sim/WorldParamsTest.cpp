@@ -41,9 +41,9 @@ TEST(WorldParams, NamesUseTheProjectPrefixes) {
   }
   for (const char* prefix :
        {"world", "body", "sonar", "camera", "gripper", "gps", "imu", "odometry", "cubes", "bus",
-        "map", "coverage"})
+        "map", "coverage", "field"})
     EXPECT_GT(perPrefix[prefix], 0) << prefix;
-  EXPECT_EQ(perPrefix.size(), 12u);
+  EXPECT_EQ(perPrefix.size(), 13u);
 }
 
 TEST(WorldParams, DefaultsAreTheSpecsSwarmathonValues) {
@@ -92,10 +92,10 @@ TEST(WorldParams, EveryNumericFieldIsBoundAndItsDefaultIsInRange) {
   WorldParams w;
   ParameterTable t;
   w.describe(t, "");
-  // 5 world + 13 body + 10 sonar + 18 camera + 5 gripper + 7 gps + 6 imu + 2 odometry
-  // + 9 cubes + 2 bus + 8 map (resolution and the writer's 7) + 1 coverage: a new field must
-  // be bound too.
-  EXPECT_EQ(t.entries().size(), 86u);
+  // 5 world + 13 body + 10 sonar + 20 camera + 5 gripper + 7 gps + 6 imu + 2 odometry
+  // + 9 cubes + 2 bus + 8 map (resolution and the writer's 7) + 1 coverage + 3 field: a new
+  // field must be bound too.
+  EXPECT_EQ(t.entries().size(), 91u);
   for (const auto& e : t.entries()) {
     if (!isNumeric(e)) continue;
     EXPECT_LT(e.min, e.max) << e.name;
