@@ -75,6 +75,7 @@ struct SoakOptions {
   int maxRocks = 8;
   double rockMin = 0.15, rockMax = 1.2;
   double rockWallClearance = 0.5, rockStartClearance = 0.6, rockRockClearance = 0.5;
+  double rockZoneClearance = 0.5;   ///< m from a rock to the zone's corners
   double startWallClearance = 1.0;  ///< m from any start pose to the walls
   int maxCubes = 128;               ///< uniform and clustered rounds: 1 to this many cubes
   int maxFailures = 5;
@@ -157,12 +158,15 @@ Field soakField(Rng& rng, const std::vector<Pose2>& starts, const SoakOptions& o
     double r;
   };
   std::vector<Disc> rocks;
+  const double zoneHalfDiagonal = std::sqrt(0.5) * ArenaParams{}.zoneSide;
   const int wanted = static_cast<int>(rng.below(static_cast<std::uint64_t>(o.maxRocks + 1)));
   for (int attempt = 0; attempt < 400 && static_cast<int>(rocks.size()) < wanted; ++attempt) {
     const Disc d{Vec2(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y())),
                  rng.uniform(o.rockMin, o.rockMax)};
     bool clear = contains(region.outer, d.c) &&
                  distanceToBoundary(region.outer, d.c) > d.r + o.rockWallClearance;
+    // A few rovers' start poses leave most of the ground round the zone free: keep off it too.
+    clear = clear && d.c.norm() > d.r + zoneHalfDiagonal + o.rockZoneClearance;
     for (const Pose2& p : starts)
       clear =
           clear && (p.position - d.c).norm() > d.r + o.rockStartClearance + o.startWallClearance;
