@@ -1,6 +1,7 @@
 #include "swarmplan/maps/CoverageGrid.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -35,7 +36,8 @@ void rowCrossings(const Vec2* p, std::size_t n, double y, std::vector<double>& o
 CoverageGrid::CoverageGrid(const Field& field, double resolution)
     : field_(field), resolution_(resolution) {
   if (!(resolution >= 0.001 && resolution <= 100.0))
-    throw InputError("coverage.resolution: must be in [0.001, 100] m, got " + formatNumber(resolution));
+    throw InputError("coverage.resolution: must be in [0.001, 100] m, got " +
+                     formatNumber(resolution));
   const Box2& b = field_.bounds();
   origin_ = b.min;
   const Vec2 size = b.size();
@@ -49,7 +51,9 @@ CoverageGrid::CoverageGrid(const Field& field, double resolution)
   rows_ = static_cast<int>(rows);
   const std::size_t cells = static_cast<std::size_t>(cols_) * static_cast<std::size_t>(rows_);
   counts_.assign(cells, 0);
-  free_.assign(cells, 0);
+  inverse_ = 1.0 / resolution_;
+  wordsPerRow_ = (static_cast<std::size_t>(cols_) + 63) / 64;
+  freeBits_.assign(wordsPerRow_ * static_cast<std::size_t>(rows_), 0);
   // Free cells by scan lines over every ring (even-odd: outer minus holes).
   std::vector<double> xs;
   for (int row = 0; row < rows_; ++row) {
@@ -59,12 +63,17 @@ CoverageGrid::CoverageGrid(const Field& field, double resolution)
     for (const Ring& hole : field_.holes()) rowCrossings(hole.data(), hole.size(), y, xs);
     std::sort(xs.begin(), xs.end());
     for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
-      const int c0 = std::max(0, static_cast<int>(std::ceil((xs[k] - origin_.x()) / resolution_ - 0.5)));
-      const int c1 = std::min(cols_ - 1, static_cast<int>(std::ceil((xs[k + 1] - origin_.x()) / resolution_ - 0.5)) - 1);
-      for (int col = c0; col <= c1; ++col) free_[index(col, row)] = 1;
+      const int c0 =
+          std::max(0, static_cast<int>(std::ceil((xs[k] - origin_.x()) / resolution_ - 0.5)));
+      const int c1 =
+          std::min(cols_ - 1,
+                   static_cast<int>(std::ceil((xs[k + 1] - origin_.x()) / resolution_ - 0.5)) - 1);
+      std::uint64_t* words = freeBits_.data() + static_cast<std::size_t>(row) * wordsPerRow_;
+      for (int col = c0; col <= c1; ++col) words[col >> 6] |= std::uint64_t{1} << (col & 63);
     }
   }
-  freeCells_ = static_cast<std::size_t>(std::count(free_.begin(), free_.end(), std::uint8_t{1}));
+  freeCells_ = 0;
+  for (const std::uint64_t w : freeBits_) freeCells_ += static_cast<std::size_t>(std::popcount(w));
 }
 
 namespace {
@@ -78,22 +87,41 @@ inline int floorSmall(double v) {
   const int i = static_cast<int>(v);
   return i - static_cast<int>(static_cast<double>(i) > v);
 }
+/// std::sort of up to 16 doubles is libstdc++'s insertion sort; this is that sort, step by
+/// step (so the same order even for NaN), without the bounds warnings it raises on a
+/// fixed-size array.
+inline void sortSmall(double* v, std::size_t n) {
+  for (std::size_t i = 1; i < n; ++i) {
+    const double x = v[i];
+    if (x < v[0]) {
+      for (std::size_t k = i; k > 0; --k) v[k] = v[k - 1];
+      v[0] = x;
+      continue;
+    }
+    std::size_t at = i;
+    for (; x < v[at - 1]; --at) v[at] = v[at - 1];
+    v[at] = x;
+  }
+}
 }  // namespace
 
-void CoverageGrid::markRow(int row, double x0, double x1) {
+inline void CoverageGrid::markRow(int row, double x0, double x1) {
   // Columns whose centre x = origin + (col + 0.5) res lies in [x0, x1).
-  const double inv = 1.0 / resolution_;
+  const double inv = inverse_;
   const double hi = static_cast<double>(cols_);
   const int c0 = std::max(0, ceilSmall(std::clamp((x0 - origin_.x()) * inv - 0.5, -1.0, hi)));
   const int c1 =
       std::min(cols_ - 1, ceilSmall(std::clamp((x1 - origin_.x()) * inv - 0.5, -1.0, hi)) - 1);
-  std::uint32_t* count = counts_.data() + index(0, row);
-  const std::uint8_t* isFree = free_.data() + index(0, row);
-  // Branch-free: a free cell seen for the first time adds to the seen share; counts saturate.
+  std::uint32_t* __restrict count = counts_.data() + index(0, row);
+  const std::uint64_t* __restrict isFree =
+      freeBits_.data() + static_cast<std::size_t>(row) * wordsPerRow_;
+  // A free cell seen for the first time adds to the seen share; counts saturate. Consecutive
+  // frames of a rover overlap by most of their cells, so a first sighting is the rare branch.
   std::size_t firstSeen = 0;
   for (int col = c0; col <= c1; ++col) {
     const std::uint32_t c = count[col];
-    firstSeen += static_cast<std::size_t>((c == 0) & (isFree[col] != 0));
+    if (c == 0) [[unlikely]]
+      firstSeen += static_cast<std::size_t>((isFree[col >> 6] >> (col & 63)) & 1U);
     count[col] = c + static_cast<std::uint32_t>(c != std::numeric_limits<std::uint32_t>::max());
   }
   seenFree_ += firstSeen;
@@ -118,7 +146,7 @@ void CoverageGrid::markPolygon(const Vec2* p, std::size_t n) {
     edges_.push_back({a.x(), a.y(), b.y(), (b.x() - a.x()) / (b.y() - a.y())});
   }
   // Rows whose centre y lies in [yLo, yHi].
-  const double inv = 1.0 / resolution_;
+  const double inv = inverse_;
   const double rows = static_cast<double>(rows_);
   const int r0 = std::max(0, ceilSmall(std::clamp((yLo - origin_.y()) * inv - 0.5, -1.0, rows)));
   const int r1 =
@@ -138,11 +166,50 @@ void CoverageGrid::markPolygon(const Vec2* p, std::size_t n) {
   }
 }
 
-void CoverageGrid::markSeen(const Ring& polygon) { markPolygon(polygon.data(), polygon.size()); }
+void CoverageGrid::markSeen(const Ring& polygon) {
+  markPolygon(polygon.data(), polygon.size());
+}
 
 void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
-  const Vec2 quad[4] = {a, b, c, d};
-  markPolygon(quad, 4);
+  // markPolygon() for four points, step by step the same arithmetic (so bitwise the same
+  // cells), with its scratch on the stack: a camera footprint spans a handful of rows.
+  const Vec2 p[4] = {a, b, c, d};
+  double yLo = p[0].y(), yHi = p[0].y();
+  for (std::size_t i = 1; i < 4; ++i) {
+    yLo = std::min(yLo, p[i].y());
+    yHi = std::max(yHi, p[i].y());
+  }
+  if (!std::isfinite(yLo) || !std::isfinite(yHi)) return;
+  for (std::size_t i = 0; i < 4; ++i)
+    if (!std::isfinite(p[i].x())) return;
+  Edge edges[4];
+  std::size_t edgeCount = 0;
+  for (std::size_t i = 0, j = 3; i < 4; j = i++) {
+    const Vec2& from = p[j];
+    const Vec2& to = p[i];
+    if (from.y() == to.y()) continue;
+    edges[edgeCount++] = {from.x(), from.y(), to.y(), (to.x() - from.x()) / (to.y() - from.y())};
+  }
+  const double inv = inverse_;
+  const double rows = static_cast<double>(rows_);
+  const int r0 = std::max(0, ceilSmall(std::clamp((yLo - origin_.y()) * inv - 0.5, -1.0, rows)));
+  const int r1 =
+      std::min(rows_ - 1, floorSmall(std::clamp((yHi - origin_.y()) * inv - 0.5, -1.0, rows)));
+  double crossings[4];
+  for (int row = r0; row <= r1; ++row) {
+    const double y = origin_.y() + (row + 0.5) * resolution_;
+    std::size_t k = 0;
+    for (std::size_t e = 0; e < edgeCount; ++e) {
+      const Edge& edge = edges[e];
+      if ((edge.ay <= y) != (edge.by <= y)) crossings[k++] = edge.ax + (y - edge.ay) * edge.dxdy;
+    }
+    if (k == 2) {
+      markRow(row, std::min(crossings[0], crossings[1]), std::max(crossings[0], crossings[1]));
+      continue;
+    }
+    sortSmall(crossings, k);
+    for (std::size_t m = 0; m + 1 < k; m += 2) markRow(row, crossings[m], crossings[m + 1]);
+  }
 }
 
 double CoverageGrid::fraction() const {
@@ -200,7 +267,8 @@ CoverageGrid CoverageGrid::load(const std::string& path, std::string* label) {
       throw InputError(path + ": key 'version' " + need("version").dump() + " is not supported");
     const double resolution = need("resolution").get<double>();
     if (!(resolution >= 0.001 && resolution <= 100.0))
-      throw InputError(path + ": key 'resolution' " + formatNumber(resolution) + " is outside [0.001, 100]");
+      throw InputError(path + ": key 'resolution' " + formatNumber(resolution) +
+                       " is outside [0.001, 100]");
     const Field field = parseGeoJsonField(need("field").dump(), path + " (key 'field')");
     CoverageGrid grid(field, resolution);
     if (need("cols").get<long long>() != grid.cols_ || need("rows").get<long long>() != grid.rows_)
@@ -226,7 +294,10 @@ CoverageGrid CoverageGrid::load(const std::string& path, std::string* label) {
       throw InputError(path + ": key 'counts_rle' holds " + std::to_string(at) + " cells, not " +
                        std::to_string(grid.counts_.size()));
     for (std::size_t i = 0; i < grid.counts_.size(); ++i)
-      grid.seenFree_ += static_cast<std::size_t>((grid.counts_[i] != 0) & (grid.free_[i] != 0));
+      grid.seenFree_ += static_cast<std::size_t>(grid.counts_[i] != 0) &
+                        static_cast<std::size_t>(grid.freeBit(
+                            static_cast<int>(i % static_cast<std::size_t>(grid.cols_)),
+                            static_cast<int>(i / static_cast<std::size_t>(grid.cols_))));
     if (label != nullptr) *label = j.value("label", std::string());
     return grid;
   } catch (const Json::exception& e) {

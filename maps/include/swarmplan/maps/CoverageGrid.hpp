@@ -7,7 +7,9 @@
 // free cells count towards fraction(), but every cell keeps its count so that pictures show
 // what the cameras saw. markSeen() adds one to every cell whose centre lies inside a polygon
 // (a camera footprint), by scan lines: its cost is the number of rows it spans plus the cells
-// it marks (edge slopes once per polygon, no branch per cell). Counts saturate at 2^32 - 1.
+// it marks (edge slopes once per polygon, no branch per cell; a quadrilateral without any heap
+// scratch, and the free flags as bits so that a footprint touches few cache lines beyond its
+// counts). Counts saturate at 2^32 - 1.
 //
 // File (docs/FORMATS.md, "coverage.json"): JSON with the resolution, origin, size, the field as
 // GeoJSON and the counts run-length encoded, so that a run directory can be drawn again.
@@ -46,7 +48,7 @@ class CoverageGrid {
   [[nodiscard]] int cols() const { return cols_; }
   [[nodiscard]] int rows() const { return rows_; }
   [[nodiscard]] std::uint32_t count(int col, int row) const { return counts_[index(col, row)]; }
-  [[nodiscard]] bool isFree(int col, int row) const { return free_[index(col, row)] != 0; }
+  [[nodiscard]] bool isFree(int col, int row) const { return freeBit(col, row) != 0; }
   [[nodiscard]] Vec2 cellCentre(int col, int row) const {
     return origin_ + resolution_ * Vec2(col + 0.5, row + 0.5);
   }
@@ -66,6 +68,12 @@ class CoverageGrid {
     return static_cast<std::size_t>(row) * static_cast<std::size_t>(cols_) +
            static_cast<std::size_t>(col);
   }
+  /// 1 if cell (col, row) is free, else 0: bit col % 64 of word col / 64 of the row's words.
+  [[nodiscard]] std::uint64_t freeBit(int col, int row) const {
+    const std::size_t word =
+        static_cast<std::size_t>(row) * wordsPerRow_ + static_cast<std::size_t>(col >> 6);
+    return (freeBits_[word] >> (col & 63)) & 1U;
+  }
   void markRow(int row, double x0, double x1);
   void markPolygon(const Vec2* points, std::size_t n);
 
@@ -74,7 +82,9 @@ class CoverageGrid {
   Vec2 origin_;
   int cols_ = 0, rows_ = 0;
   std::vector<std::uint32_t> counts_;
-  std::vector<std::uint8_t> free_;
+  double inverse_ = 1.0;  ///< 1 / resolution_
+  std::size_t wordsPerRow_ = 0;
+  std::vector<std::uint64_t> freeBits_;  ///< per row, wordsPerRow_ words of free flags
   std::size_t freeCells_ = 0;
   std::size_t seenFree_ = 0;
   struct Edge {
