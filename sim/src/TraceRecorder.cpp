@@ -1,5 +1,8 @@
 #include "swarmplan/sim/TraceRecorder.hpp"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 
 namespace swarmplan {
@@ -24,21 +27,51 @@ void TraceRecorder::record(const World& world) {
   const auto& rovers = world.rovers();
   // "%.4f" of -0.00001 prints "-0.0000": values that round to zero print as zero.
   auto clean = [](double v) { return (v > -5e-5 && v < 5e-5) ? 0.0 : v; };
+  // std::to_chars with a precision prints as printf's "%.*f" does in the C locale (the same
+  // digits, correctly rounded), without the format parsing and locale of snprintf.
+  auto fixed = [](char* at, char* end, double v, int precision) {
+    return std::to_chars(at, end, v, std::chars_format::fixed, precision).ptr;
+  };
+  // Finite values under 1e12 fit the buffers; anything else (never in a field) goes through
+  // snprintf as before, truncation included.
+  auto plain = [](double v) { return std::abs(v) < 1e12; };
   char numbers[160];
+  char line[192];
+  char* const end = line + sizeof line;
+  char time[48];
+  char* const timeEnd = plain(t) ? fixed(time, time + sizeof time, t, 3) : time;
   char tail[32];
-  std::snprintf(tail, sizeof tail, ",%d\n", collected);
+  tail[0] = ',';
+  char* const tailEnd = std::to_chars(tail + 1, tail + sizeof tail - 1, collected).ptr;
+  *tailEnd = '\n';
+  const std::size_t tailLength = static_cast<std::size_t>(tailEnd + 1 - tail);
   for (int i = 0; i < static_cast<int>(rovers.size()); ++i) {
     const RoverTruth& r = rovers[static_cast<std::size_t>(i)];
-    std::snprintf(numbers, sizeof numbers, "%.3f,%d,%.4f,%.4f,%.4f,", t, i,
-                  clean(r.pose.position.x()), clean(r.pose.position.y()), clean(r.pose.yaw));
-    csv_ += numbers;
+    const double x = clean(r.pose.position.x()), y = clean(r.pose.position.y());
+    const double yaw = clean(r.pose.yaw);
+    if (!(plain(t) && plain(x) && plain(y) && plain(yaw))) {
+      std::snprintf(numbers, sizeof numbers, "%.3f,%d,%.4f,%.4f,%.4f,", t, i, x, y, yaw);
+      csv_ += numbers;
+    } else {
+      char* at = std::copy(time, timeEnd, line);
+      *at++ = ',';
+      at = std::to_chars(at, end, i).ptr;
+      *at++ = ',';
+      at = fixed(at, end, x, 4);
+      *at++ = ',';
+      at = fixed(at, end, y, 4);
+      *at++ = ',';
+      at = fixed(at, end, yaw, 4);
+      *at++ = ',';
+      csv_.append(line, static_cast<std::size_t>(at - line));
+    }
     if (r.stopped) {
       csv_ += "stopped";
     } else {
       csv_ += world.controller(RoverId{i}).stateName();
     }
     csv_ += r.carriedCube >= 0 ? ",1" : ",0";
-    csv_ += tail;
+    csv_.append(tail, tailLength);
   }
   // The next sample on the interval's grid (k * interval), so rows never drift.
   if (interval_ > 0.0)
