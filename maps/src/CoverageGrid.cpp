@@ -195,6 +195,23 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
   const int r0 = std::max(0, ceilSmall(std::clamp((yLo - origin_.y()) * inv - 0.5, -1.0, rows)));
   const int r1 =
       std::min(rows_ - 1, floorSmall(std::clamp((yHi - origin_.y()) * inv - 0.5, -1.0, rows)));
+  // In a large grid each row of a footprint is a cache miss of its own: ask for all of them
+  // before the scan lines need them, so that they load side by side (no effect on a count).
+  double xLo = p[0].x(), xHi = p[0].x();
+  for (std::size_t i = 1; i < 4; ++i) {
+    xLo = std::min(xLo, p[i].x());
+    xHi = std::max(xHi, p[i].x());
+  }
+  const double hiCol = static_cast<double>(cols_ - 1);
+  const int firstCol = static_cast<int>(std::clamp((xLo - origin_.x()) * inv, 0.0, hiCol));
+  const int lastCol = static_cast<int>(std::clamp((xHi - origin_.x()) * inv, 0.0, hiCol));
+  for (int row = r0; row <= r1; ++row) {
+    const std::uint32_t* line = counts_.data() + index(0, row);
+    __builtin_prefetch(line + firstCol, 1);
+    __builtin_prefetch(line + lastCol, 1);
+    __builtin_prefetch(freeBits_.data() + static_cast<std::size_t>(row) * wordsPerRow_ +
+                       static_cast<std::size_t>(firstCol >> 6));
+  }
   double crossings[4];
   for (int row = r0; row <= r1; ++row) {
     const double y = origin_.y() + (row + 0.5) * resolution_;
