@@ -9,6 +9,8 @@ ROVER=${2:?usage: TEST SIM_ROS ROVER SWARMPLAN SCRATCH}
 SWARMPLAN=${3:?usage: TEST SIM_ROS ROVER SWARMPLAN SCRATCH}
 SCRATCH=${4:?usage: TEST SIM_ROS ROVER SWARMPLAN SCRATCH}
 abs() { echo "$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; }
+# The tests' Python checks import rostest.py (TCPROS subscriber, track and watchdog checks).
+export PYTHONPATH="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)${PYTHONPATH:+:$PYTHONPATH}"
 SIM=$(abs "$SIM")
 ROVER=$(abs "$ROVER")
 SWARMPLAN=$(abs "$SWARMPLAN")

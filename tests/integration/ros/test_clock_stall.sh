@@ -47,33 +47,19 @@ for log in drive0.log drive2.log; do
   fi
 done
 
-# A TCPROS subscriber to both drivers' commands (written in Python from the protocol, as in
-# test_master_restart.sh) logs each with its wall time: the simulator, frozen, cannot.
+# A TCPROS subscriber to both drivers' commands (rostest.connect) logs each with its wall
+# time: the simulator, frozen, cannot.
 cat >probe.py <<'PY'
-import socket, struct, sys, threading, time, xmlrpc.client
+import struct, sys, threading, time, xmlrpc.client
+import rostest
 out = open(sys.argv[2], "w", buffering=1)
-me, kind, md5 = "/probe", "geometry_msgs/Twist", b"9f195f881246fdfa2798d1d3eebca84a"
 def follow(topic):
     master = xmlrpc.client.ServerProxy(sys.argv[1])  # one per thread: a proxy is not shared
-    code, _, uris = master.registerSubscriber(me, topic, kind, "http://127.0.0.1:9/")
-    code, _, proto = xmlrpc.client.ServerProxy(uris[0]).requestTopic(me, topic, [["TCPROS"]])
-    s = socket.create_connection((proto[1], proto[2]))
-    fields = [b"callerid=" + me.encode(), b"topic=" + topic.encode(), b"type=" + kind.encode(),
-              b"md5sum=" + md5, b"tcp_nodelay=1"]
-    body = b"".join(struct.pack("<I", len(f)) + f for f in fields)
-    s.sendall(struct.pack("<I", len(body)) + body)
-    def read(n):
-        data = b""
-        while len(data) < n:
-            chunk = s.recv(n - len(data))
-            if not chunk:
-                raise EOFError("closed")
-            data += chunk
-        return data
-    read(struct.unpack("<I", read(4))[0])  # the publisher's header
+    code, _, uris = master.registerSubscriber("/probe", topic, rostest.TWIST[0], "http://127.0.0.1:9/")
+    connection = rostest.connect(uris[0], "/probe", topic)
     print("connected", topic, file=out)
     while True:
-        v = struct.unpack("<6d", read(struct.unpack("<I", read(4))[0]))  # a Twist
+        v = struct.unpack("<6d", connection.message())  # a Twist
         print(topic, repr(time.time()), v[0], v[5], file=out)
 for topic in sys.argv[3:]:
     threading.Thread(target=follow, args=(topic,), daemon=True).start()

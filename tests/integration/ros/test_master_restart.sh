@@ -59,7 +59,8 @@ done
 # A node that comes after the restart finds the driver through the new master and gets its
 # commands: registerSubscriber, requestTopic to the driver, then one message over TCPROS.
 if timeout 20 python3 - "$ROS_MASTER_URI" <<'PY'; then
-import socket, struct, sys, time, xmlrpc.client
+import sys, xmlrpc.client
+import rostest
 master = xmlrpc.client.ServerProxy(sys.argv[1])
 me, topic, kind = "/probe", "/rover1/cmd_vel", "geometry_msgs/Twist"
 code, _, state = master.getSystemState(me)
@@ -77,26 +78,12 @@ if code != 1 or not uris:
     sys.exit(1)
 got = False
 for uri in uris:
-    code, _, proto = xmlrpc.client.ServerProxy(uri).requestTopic(me, topic, [["TCPROS"]])
-    if code != 1:
+    connection = rostest.connect(uri, me, topic, timeout=5)
+    if connection is None:
         continue
-    s = socket.create_connection((proto[1], proto[2]), timeout=5)
-    fields = [b"callerid=" + me.encode(), b"topic=" + topic.encode(), b"type=" + kind.encode(),
-              b"md5sum=9f195f881246fdfa2798d1d3eebca84a", b"tcp_nodelay=1"]
-    body = b"".join(struct.pack("<I", len(f)) + f for f in fields)
-    s.sendall(struct.pack("<I", len(body)) + body)
-    def read(n):
-        data = b""
-        while len(data) < n:
-            chunk = s.recv(n - len(data))
-            if not chunk:
-                raise EOFError("closed")
-            data += chunk
-        return data
-    read(struct.unpack("<I", read(4))[0])        # the publisher's header
-    msg = read(struct.unpack("<I", read(4))[0])  # one Twist: six doubles
+    msg = connection.message()  # one Twist: six doubles
     got = len(msg) == 48
-    s.close()
+    connection.close()
 master.unregisterSubscriber(me, topic, "http://127.0.0.1:9/")
 sys.exit(0 if got else 1)
 PY
@@ -141,14 +128,12 @@ GONE_AT=$(sed -n 's/^master: .* is gone at t = \([0-9.]*\) s.*/\1/p' drive1.log 
 BACK_AT=$(sed -n 's/^master: .* is back at t = \([0-9.]*\) s.*/\1/p' drive1.log | head -1)
 LOST_AGAIN_AT=$(sed -n 's/^master: .* is gone at t = \([0-9.]*\) s.*/\1/p' drive1.log | sed -n 2p)
 if python3 - "${GONE_AT:-0}" "${BACK_AT:-0}" "${LOST_AGAIN_AT:-0}" <<'PY'; then
-import json, math, sys
+import json, sys
+from rostest import moved, watchdog_stop
 gone, back, again = float(sys.argv[1]), float(sys.argv[2]), float(sys.argv[3])
 s = json.load(open("summary.json"))
 ok = True
 r0, r1 = s["rovers"][0], s["rovers"][1]
-def moved(track, t0, t1):
-    pts = [p for p in track if t0 <= p[0] <= t1]
-    return max((math.hypot(p[1] - pts[0][1], p[2] - pts[0][2]) for p in pts), default=0.0)
 if "odometry_cut_at" not in r0:
     print("rover0's odometry was never cut")
     sys.exit(1)
@@ -160,19 +145,12 @@ if not (gone < cut < back):
 if moved(r0["track"], gone, cut) < 0.2:
     print("rover0 was not driven while the master was away:", moved(r0["track"], gone, cut), "m")
     ok = False
-stops = [c for c in r0["command_changes"] if c[0] >= cut and c[1] == 0.0 and c[2] == 0.0]
-if not stops or stops[0][0] > cut + 0.5 + 0.4:
-    print("rover0: no stop within the watchdog's time:", r0["command_changes"][-3:])
+stopped, stop = watchdog_stop(r0, cut)
+if not stopped:
+    print("rover0: the watchdog's guarantee failed with the master away (above)")
     ok = False
 else:
-    later = [c for c in r0["command_changes"] if c[0] > stops[0][0]]
-    if later:
-        print("rover0 was commanded again after the stop:", later[:3])
-        ok = False
-    if moved(r0["track"], stops[0][0] + 0.2, 1e9) > 0.01:
-        print("rover0 moved after the watchdog's stop")
-        ok = False
-    print("rover0 stopped at", stops[0][0], "s")
+    print("rover0 stopped at", stop, "s")
 after = moved(r1["track"], back, again)
 if after < 0.3:
     print("rover1 was not driven after the master came back:", after, "m")

@@ -24,7 +24,8 @@ sleep 2  # about 4 simulated seconds in which a rover that was not stopped would
 for pid in "${PIDS_DRIVERS[@]}"; do kill -INT "$pid"; wait_pid "$pid" 20; done
 stop_sim
 if python3 <<'PY'; then
-import json, math, sys
+import json, sys
+from rostest import watchdog_stop
 s = json.load(open("summary.json"))
 ok = True
 r0, r1 = s["rovers"][0], s["rovers"][1]
@@ -33,24 +34,15 @@ if "odometry_cut_at" not in r0:
     sys.exit(1)
 cut = r0["odometry_cut_at"]
 driven_before = any(c[1] != 0.0 and c[0] < cut for c in r0["command_changes"])
-stops = [c for c in r0["command_changes"] if c[0] >= cut and c[1] == 0.0 and c[2] == 0.0]
+stopped, stop = watchdog_stop(r0, cut)
 if not driven_before:
     print("rover0 was not being driven before the cut")
     ok = False
-if not stops or stops[0][0] > cut + 0.5 + 0.4:
-    print("rover0: no stop within the watchdog's time:", r0["command_changes"][-3:])
+if not stopped:
+    print("rover0: the watchdog's guarantee failed (above)")
     ok = False
 else:
-    later = [c for c in r0["command_changes"] if c[0] > stops[0][0]]
-    if later:
-        print("rover0 was commanded again after the stop:", later[:3])
-        ok = False
-    after = [p for p in r0["track"] if p[0] >= stops[0][0] + 0.2]
-    moved = max(math.hypot(p[1] - after[0][1], p[2] - after[0][2]) for p in after)
-    if moved > 0.01:
-        print("rover0 moved", moved, "m after the watchdog's stop")
-        ok = False
-    print("rover0 stopped at", stops[0][0], "s, odometry cut at", cut, "s")
+    print("rover0 stopped at", stop, "s, odometry cut at", cut, "s")
 if "odometry_cut_at" in r1 or not any(c[0] > cut + 2.0 and c[1] != 0.0 for c in r1["command_changes"]):
     print("rover1 was not driven after the cut: the watchdog must stop only the stale rover")
     ok = False
