@@ -38,6 +38,11 @@ struct LayoutOptions {
   std::vector<std::string> params;
 };
 
+/// "1 cube", "2 cubes".
+std::string counted(std::size_t n, const std::string& noun) {
+  return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
+}
+
 std::string pileSummary(const std::vector<std::vector<int>>& clusters) {
   const std::map<int, int> counts = clusterSizeCounts(clusters);
   std::string out;
@@ -100,10 +105,12 @@ void runLayoutCommand(const LayoutOptions& o) {
 
   const std::string warning = unrecognisedWarning(scene.layout);
   if (!warning.empty()) std::cerr << "swarmplan: warning: " << oneLine(warning) << "\n";
-  std::cout << "swarmplan layout: " << scene.layout.source << ": " << scene.layout.cubes.size()
-            << " cubes, " << scene.layout.rocks.size() << " rocks\n"
-            << "piles (single linkage at " << o.link << " m): " << scene.clusters.size()
-            << " piles: " << pileSummary(scene.clusters) << "\n";
+  std::cout << "swarmplan layout: " << scene.layout.source << ": "
+            << counted(scene.layout.cubes.size(), "cube") << ", "
+            << counted(scene.layout.rocks.size(), "rock") << "\n"
+            << "piles (single linkage at " << o.link
+            << " m): " << counted(scene.clusters.size(), "pile") << ": "
+            << pileSummary(scene.clusters) << "\n";
   if (scene.field)
     std::cout << "field " << scene.field->name() << ": every cube inside, none in a rock or on "
               << "another's spot\n";

@@ -107,6 +107,13 @@ if out=$("$BIN" layout objects.csv --link 0.12 2>&1) &&
 else
   fail "--link 0.12: $out"
 fi
+printf 'kind,x,y\ncube,1,1\n' >one.csv
+if out=$("$BIN" layout one.csv 2>&1) && echo "$out" | grep -q "one.csv: 1 cube, 0 rocks$" &&
+  echo "$out" | grep -q "m): 1 pile: 1 of 1$"; then
+  pass "one cube is counted in the singular: $(echo "$out" | head -2 | tr '\n' ' ')"
+else
+  fail "one cube: $out"
+fi
 if out=$("$BIN" layout round.world --scenario swarmathon-prelim 2>/dev/null) &&
   echo "$out" | grep -q "every cube inside"; then
   pass "layout --scenario checks the layout on the field"
