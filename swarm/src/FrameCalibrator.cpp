@@ -25,12 +25,21 @@ FrameCalibrator::FrameCalibrator(const CalibrationParams& params, const Pose2& s
   }
 }
 
+void FrameCalibrator::begin(SimTime now) {
+  if (!std::isfinite(phaseStart_)) phaseStart_ = now.seconds;
+}
+
+double FrameCalibrator::elapsed(SimTime now) const {
+  return std::isfinite(phaseStart_) ? now.seconds - phaseStart_ : 0.0;
+}
+
 bool FrameCalibrator::calibrating(SimTime now) const {
-  return estimating_ && now.seconds < params_.duration + params_.teamWait;
+  return estimating_ && elapsed(now) < params_.duration + params_.teamWait;
 }
 
 void FrameCalibrator::observe(SimTime now, const ImuReading& imu) {
-  if (!estimating_ || announced_ || now.seconds >= params_.duration) return;
+  begin(now);
+  if (!estimating_ || announced_ || elapsed(now) >= params_.duration) return;
   if (!(imu.stamp.seconds > lastImuStamp_)) return;  // a reading is counted once
   lastImuStamp_ = imu.stamp.seconds;
   const double offset = imu.yaw - start_.yaw;
@@ -40,7 +49,8 @@ void FrameCalibrator::observe(SimTime now, const ImuReading& imu) {
 }
 
 std::optional<double> FrameCalibrator::takeAnnouncement(SimTime now, RoverId self) {
-  if (!estimating_ || announced_ || now.seconds < params_.duration) return std::nullopt;
+  begin(now);
+  if (!estimating_ || announced_ || elapsed(now) < params_.duration) return std::nullopt;
   announced_ = true;
   // No reading at all (a dead compass): nothing to publish; the team's offsets (if any) give
   // the GPS rotation, the assumed rotation stands for the rest.

@@ -77,6 +77,27 @@ TEST(FrameCalibrator, TheStartPhaseAveragesCompassMinusStartHeading) {
   EXPECT_NEAR(c.gpsRotation(), 40.0 * kDeg, 1e-9);  // alone, its own offset
 }
 
+TEST(FrameCalibrator, ThePhaseRunsFromTheFirstStepWhateverTheClock) {
+  // A driver on ROS time steps its first at, say, 1.7e9 s (wall time) or 12 s (a simulator's
+  // /clock): the phase still lasts `duration` from there, and the offset is averaged.
+  for (const double t0 : {1.7e9, 12.0}) {
+    FrameCalibrator c(phase(), Pose2{{0.0, 1.0}, -kPi / 2}, std::nullopt);
+    c.begin(SimTime{t0});
+    c.begin(SimTime{t0 + 5.0});  // once begun, a later call changes nothing
+    for (int k = 0; k < 100; ++k) {
+      const double t = t0 + 0.1 * k;
+      EXPECT_TRUE(c.calibrating(SimTime{t}));
+      c.observe(SimTime{t}, compass(wrapAngle(-kPi / 2 + 25.0 * kDeg), t));
+    }
+    EXPECT_FALSE(c.takeAnnouncement(SimTime{t0 + 9.9}, RoverId{1}).has_value());
+    const std::optional<double> offset = c.takeAnnouncement(SimTime{t0 + 10.0}, RoverId{1});
+    ASSERT_TRUE(offset.has_value()) << "t0 " << t0;
+    EXPECT_NEAR(*offset, 25.0 * kDeg, 1e-6) << "t0 " << t0;
+    EXPECT_TRUE(c.calibrating(SimTime{t0 + 10.5}));
+    EXPECT_FALSE(c.calibrating(SimTime{t0 + 11.0}));
+  }
+}
+
 TEST(FrameCalibrator, TheGpsRotationIsTheTeamsCircularMean) {
   FrameCalibrator c(phase(1.0, 1.0), Pose2{}, std::nullopt);
   for (int k = 0; k < 10; ++k) c.observe(SimTime{0.1 * k}, compass(178.0 * kDeg, 0.1 * k));
@@ -111,6 +132,7 @@ TEST(FrameCalibrator, NoCompassReadingLeavesTheAssumedRotation) {
   CalibrationParams p = phase(2.0, 0.0);
   p.assumedRotation = 0.25;
   FrameCalibrator c(p, Pose2{}, std::nullopt);
+  c.begin(SimTime{0.0});  // the first step; no compass reading in the phase
   EXPECT_FALSE(c.takeAnnouncement(SimTime{2.0}, RoverId{0}).has_value());
   EXPECT_NEAR(c.compassOffset(), 0.25, 1e-12);
   EXPECT_NEAR(c.gpsRotation(), 0.25, 1e-12);

@@ -5,8 +5,9 @@
 // on the field needs that angle. Two estimates are kept, in radians:
 //   - the compass offset: the field's heading in this rover's compass frame (the field's
 //     rotation plus this compass's own error). At the start the rover stands on its known start
-//     pose (the rules place each rover on its slot, facing the centre) for `duration` seconds and
-//     averages compass minus start heading;
+//     pose (the rules place each rover on its slot, facing the centre) for `duration` seconds,
+//     counted from its first step (the simulator starts at t = 0, a driver on ROS time at any
+//     t), and averages compass minus start heading;
 //   - the GPS rotation: the field's heading in the GPS frame, which all rovers share. Each
 //     rover publishes its compass offset to the team; their circular mean is the estimate
 //     (the compasses' own errors average out over the team).
@@ -17,6 +18,7 @@
 // Readings are turned into the field frame by toField(); with both estimates zero they are
 // returned unchanged (bitwise). Allocation-free after the team is heard; not thread-safe.
 
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -35,7 +37,11 @@ class FrameCalibrator {
   FrameCalibrator(const CalibrationParams& params, const Pose2& start,
                   std::optional<double> knownRotation);
 
-  /// True while the start phase runs: the rover stands still and only observe()s.
+  /// Starts the phase's clock at `now` unless it runs already (observe() and
+  /// takeAnnouncement() start it too): the phase lasts from the first step.
+  void begin(SimTime now);
+  /// True while the start phase runs (and before it has begun): the rover stands still and
+  /// only observe()s.
   [[nodiscard]] bool calibrating(SimTime now) const;
   /// Folds in the raw (sensor-frame) IMU heading while calibrating; ignored after.
   void observe(SimTime now, const ImuReading& imu);
@@ -70,6 +76,8 @@ class FrameCalibrator {
     double offset = 0.0;
   };
   void recomputeRotation();
+  /// Seconds since the phase began (0 before).
+  [[nodiscard]] double elapsed(SimTime now) const;
 
   CalibrationParams params_;
   Pose2 start_;
@@ -77,6 +85,7 @@ class FrameCalibrator {
   bool announced_ = false;
   double sumCos_ = 0.0, sumSin_ = 0.0;  ///< of compass minus start heading
   int samples_ = 0;
+  double phaseStart_ = std::numeric_limits<double>::quiet_NaN();  ///< s, the first step's time
   double lastImuStamp_ = -1e300;
   double compassOffset_ = 0.0;
   double gpsRotation_ = 0.0;
