@@ -141,7 +141,7 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
       } else if (requested.size() == items.size()) {
         // Every item was asked for and no ACK came: the last item or the ACK was lost. Send
         // the last item again; ArduPilot and PX4 answer it with the ACK again.
-        sendMessage(kMissionItemInt, items[*lastSeq].encode());
+        sendMessage(kMissionItemInt, items.back().encode());
         ++result.itemsSent;
       }
       deadline = now() + options_.requestTimeout;
