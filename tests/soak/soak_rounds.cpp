@@ -64,6 +64,9 @@ struct SoakOptions {
   long repeatEvery = 10;        ///< rounds whose seed is a multiple of this run twice
   long progress = 0;            ///< a progress line every this many rounds (0: none)
   double reportSlow = 0.0;      ///< print rounds that take more CPU seconds than this (0: none)
+  /// Refused rounds (an InputError) allowed before the soak fails: a random world the code
+  /// refuses by design is not a failure, but a change that refused every round would pass.
+  long maxRefused = 0;
   InvariantOptions invariants;  ///< the checker's tolerances (negative: stricter than the World)
 
   // The field: a star-shaped ring (vertices at radii up to starRadius) or an L (half-sides up to
@@ -318,7 +321,8 @@ void runRound(const Round& round, const StrategyRegistry& registry, const SoakOp
       again.recordTracks = false;
       const RunResult second = runSimulation(scenario, registry, again);
       ++totals.compared;
-      if (first.trace.empty()) failure("the trace is empty");
+      if (std::count(first.trace.begin(), first.trace.end(), '\n') < 2)
+        failure("the trace has no rows");  // its header alone
       if (first.trace != second.trace)
         failure("the same seed gave another trace: " + firstDifference(first.trace, second.trace));
     }
@@ -335,7 +339,7 @@ void runRound(const Round& round, const StrategyRegistry& registry, const SoakOp
   std::cerr << "soak_rounds: " << what
             << " (usage: soak_rounds [--first-seed S] [--rounds N] [--max-rovers R] "
                "[--rover-seconds B] [--min-seconds T0] [--max-seconds T1] [--max-loss P] "
-               "[--repeat-every M] [--progress K] [--report-slow SECONDS] "
+               "[--repeat-every M] [--progress K] [--report-slow SECONDS] [--max-refused N] "
                "[--contact-tolerance M] [--gripper-tolerance M])"
             << std::endl;
   std::exit(2);
@@ -375,6 +379,8 @@ SoakOptions parseOptions(int argc, char** argv) {
       o.repeatEvery = parse<long>(flag, value, 0, 100000000L);
     else if (flag == "--progress")
       o.progress = parse<long>(flag, value, 0, 100000000L);
+    else if (flag == "--max-refused")
+      o.maxRefused = parse<long>(flag, value, 0, 100000000L);
     else if (flag == "--report-slow")
       o.reportSlow = parse<double>(flag, value, 0.0, 1e6);
     else if (flag == "--contact-tolerance")
@@ -423,7 +429,10 @@ int soak(int argc, char** argv) {
             << totals.contacts << " in contact with a wall or rock), " << totals.compared
             << " traces compared, " << totals.failures << " failures, " << std::fixed
             << std::setprecision(1) << cpu << " CPU s" << std::endl;
-  return totals.failures == 0 ? 0 : 1;
+  if (totals.refused > o.maxRefused)
+    std::cout << "FAIL " << totals.refused << " rounds refused, more than --max-refused "
+              << o.maxRefused << std::endl;
+  return totals.failures == 0 && totals.refused <= o.maxRefused ? 0 : 1;
 }
 
 }  // namespace
