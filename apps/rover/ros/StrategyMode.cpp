@@ -7,6 +7,7 @@
 // is sent stop.
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include "DriverLoop.hpp"
 #include "DriverSetup.hpp"
@@ -17,6 +18,7 @@
 #include "swarmplan/maps/SharedMap.hpp"
 #include "swarmplan/scenario/RoverAssembly.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
+#include "swarmplan/swarm/FrameCalibrator.hpp"
 #include "swarmplan/swarm/SharedMapFeed.hpp"
 
 namespace swarmplan::ros1 {
@@ -96,8 +98,20 @@ int runRosStrategyMode(const RosStrategyOptions& o) {
             << bus.heard() << " bus messages heard" << std::endl;
   std::cout << "shared map: " << map.visitedCells() << " visited cells, " << map.obstacleCells()
             << " obstacle cells; run seed " << scenario.seed << std::endl;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    std::cout << "  " << names[i] << ": " << controllers[i]->stateName() << std::endl;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    std::cout << "  " << names[i] << ": " << controllers[i]->stateName();
+    // The field's frame as the rover ended with it (docs/BEHAVIOUR.md "Calibration").
+    if (const auto* b = dynamic_cast<const BehaviourController*>(controllers[i].get())) {
+      const FrameCalibrator& c = b->calibration();
+      constexpr double kDegrees = 180.0 / kPi;
+      std::cout << "; calibration "
+                << (c.estimated() ? "estimated (team " + std::to_string(c.teamHeard()) + ")"
+                                  : std::string("told or assumed"))
+                << ": compass offset " << c.compassOffset() * kDegrees << " deg, GPS rotation "
+                << c.gpsRotation() * kDegrees << " deg";
+    }
+    std::cout << std::endl;
+  }
   return ticker.failed().empty() ? 0 : 1;
 }
 
