@@ -60,10 +60,10 @@ struct SoakOptions {
   double roverSeconds = 2000.0;
   double minSeconds = 20.0;
   double maxSeconds = 240.0;
-  double maxLoss = 0.5;         ///< bus.loss_probability uniform in [0, maxLoss]
-  long repeatEvery = 10;        ///< rounds whose seed is a multiple of this run twice
-  long progress = 0;            ///< a progress line every this many rounds (0: none)
-  double reportSlow = 0.0;      ///< print rounds that take more CPU seconds than this (0: none)
+  double maxLoss = 0.5;     ///< bus.loss_probability uniform in [0, maxLoss]
+  long repeatEvery = 10;    ///< rounds whose seed is a multiple of this run twice
+  long progress = 0;        ///< a progress line every this many rounds (0: none)
+  double reportSlow = 0.0;  ///< print rounds that take more CPU seconds than this (0: none)
   /// Refused rounds (an InputError) allowed before the soak fails: a random world the code
   /// refuses by design is not a failure, but a change that refused every round would pass.
   long maxRefused = 0;

@@ -25,7 +25,7 @@ ControlTicker::ControlTicker(RosNode& node, const DriverParams& params,
     : node_(node),
       period_(1.0 / params.rate),
       rovers_(std::move(rovers)),
-      master_(std::make_unique<MasterWatch>(params.masterCheckPeriod)) {
+      master_(std::make_unique<MasterWatch>(params.masterCheckPeriod, params.masterTimeout)) {
   // On wall time ROS time is the wall clock: it cannot stand still, and a step of the system
   // clock keeps its old handling (the tick waits for it).
   if (node_.simulatedTime()) clock_.emplace(params.clockTimeout, period_);

@@ -17,6 +17,9 @@ void DriverParams::describe(ParameterTable& t, const std::string& prefix) {
   t.add(prefix + "master_check_period", &masterCheckPeriod, "s",
         "wall time between two checks that the ROS master answers (lost, back: re-register)", 0.1,
         60.0);
+  t.add(prefix + "master_timeout", &masterTimeout, "s",
+        "wall time a check waits for the ROS master's answer before it counts the master as gone",
+        0.1, 60.0);
   t.add(prefix + "clock_timeout", &clockTimeout, "s",
         "wall time of ROS time not advancing (simulated time: /clock stopped) that stops every "
         "rover until it moves again (longer than the wall time between two /clock messages)",

@@ -19,6 +19,7 @@ struct DriverParams {
   int stopRepeats = 3;             ///< zero commands sent to every rover on exit
   double stopSpacing = 0.05;       ///< s (wall clock) between them, so that they get out
   double masterCheckPeriod = 1.0;  ///< s (wall clock) between two checks that the master answers
+  double masterTimeout = 2.0;      ///< s (wall clock) a check waits for the master's answer
   double clockTimeout = 1.0;       ///< s (wall clock) of ROS time not advancing: stop every rover
 
   void describe(ParameterTable& t, const std::string& prefix);

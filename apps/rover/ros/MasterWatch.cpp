@@ -6,8 +6,17 @@
 #include <ros/xmlrpc_manager.h>
 #include <xmlrpcpp/XmlRpcClient.h>
 
+#include <netdb.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
+#include <cstdlib>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -17,13 +26,105 @@ namespace {
 
 using XmlRpc::XmlRpcValue;
 
-/// The master's pid, or nullopt when it does not answer.
-std::optional<int> masterPid() {
-  XmlRpcValue args, result, payload;
-  args[0] = ros::this_node::getName();
-  if (!ros::master::execute("getPid", args, result, payload, false)) return std::nullopt;
-  if (payload.getType() != XmlRpcValue::TypeInt) return std::nullopt;
-  return static_cast<int>(payload);
+std::string xmlEscaped(const std::string& text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+/// The integers (<i4> or <int>) of an XML-RPC answer, in order.
+std::vector<long> integersOf(const std::string& xml) {
+  std::vector<long> out;
+  std::size_t at = 0;
+  while (true) {
+    const std::size_t i4 = xml.find("<i4>", at), in = xml.find("<int>", at);
+    const std::size_t open = std::min(i4, in);
+    if (open == std::string::npos) break;
+    const std::size_t start = open + (open == i4 ? 4 : 5);
+    char* end = nullptr;
+    const long v = std::strtol(xml.c_str() + start, &end, 10);
+    if (end == xml.c_str() + start) break;
+    out.push_back(v);
+    at = static_cast<std::size_t>(end - xml.c_str());
+  }
+  return out;
+}
+
+/// The master's pid, or nullopt when it does not answer within `timeout` seconds of wall time.
+/// The call is made here, on a socket with a deadline, not through ros::master::execute, which
+/// waits for ever on a master that holds the connection without answering (a stopped process,
+/// or a link to its machine that dropped without a reset), so that such a master is reported
+/// gone and the watch's thread can always be joined.
+std::optional<int> masterPid(double timeout) {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                           std::chrono::duration<double>(timeout));
+  auto msLeft = [&] {
+    const auto left =
+        std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+    return static_cast<int>(std::max<long long>(0, left.count()));
+  };
+  const std::string host = ros::master::getHost();
+  const std::string port = std::to_string(ros::master::getPort());
+  addrinfo hints{};
+  hints.ai_family = AF_UNSPEC;
+  hints.ai_socktype = SOCK_STREAM;
+  addrinfo* found = nullptr;
+  if (getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found) return std::nullopt;
+  std::unique_ptr<addrinfo, decltype(&freeaddrinfo)> addresses(found, &freeaddrinfo);
+  const int fd = ::socket(found->ai_family, found->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC,
+                          found->ai_protocol);
+  if (fd < 0) return std::nullopt;
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  if (::connect(fd, found->ai_addr, found->ai_addrlen) != 0 && errno != EINPROGRESS)
+    return std::nullopt;
+  pollfd p{fd, POLLOUT, 0};
+  if (::poll(&p, 1, msLeft()) != 1) return std::nullopt;
+  int error = 0;
+  socklen_t length = sizeof error;
+  if (::getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length) != 0 || error != 0)
+    return std::nullopt;
+  const std::string body =
+      "<?xml version=\"1.0\"?><methodCall><methodName>getPid</methodName><params><param><value>"
+      "<string>" +
+      xmlEscaped(ros::this_node::getName()) + "</string></value></param></params></methodCall>";
+  const std::string request =
+      "POST / HTTP/1.0\r\nUser-Agent: swarmplan-rover\r\nHost: " + host +
+      "\r\nContent-Type: text/xml\r\nContent-Length: " + std::to_string(body.size()) + "\r\n\r\n" +
+      body;
+  for (std::size_t sent = 0; sent < request.size();) {
+    p = {fd, POLLOUT, 0};
+    if (::poll(&p, 1, msLeft()) != 1) return std::nullopt;
+    const ssize_t n = ::send(fd, request.data() + sent, request.size() - sent, MSG_NOSIGNAL);
+    if (n <= 0) return std::nullopt;
+    sent += static_cast<std::size_t>(n);
+  }
+  std::string answer;
+  char buffer[4096];
+  while (answer.find("</methodResponse>") == std::string::npos) {
+    p = {fd, POLLIN, 0};
+    if (::poll(&p, 1, msLeft()) != 1) return std::nullopt;
+    const ssize_t n = ::recv(fd, buffer, sizeof buffer, 0);
+    if (n <= 0) return std::nullopt;
+    answer.append(buffer, static_cast<std::size_t>(n));
+    if (answer.size() > (1u << 16)) return std::nullopt;
+  }
+  // [code, status message, pid]: the first integer is the code, the last the pid.
+  const std::vector<long> numbers = integersOf(answer);
+  if (numbers.size() < 2 || numbers.front() != 1) return std::nullopt;
+  return static_cast<int>(numbers.back());
 }
 
 /// Calls this node's own slave API (roscpp answers it on its XML-RPC thread); the payload of a
@@ -101,7 +202,8 @@ std::string reregister() {
 
 }  // namespace
 
-MasterWatch::MasterWatch(double period) : period_(period), thread_([this] { run(); }) {}
+MasterWatch::MasterWatch(double period, double timeout)
+    : period_(period), timeout_(timeout), thread_([this] { run(); }) {}
 
 MasterWatch::~MasterWatch() {
   {
@@ -125,7 +227,7 @@ void MasterWatch::push(MasterEvent e) {
 }
 
 void MasterWatch::run() {
-  std::optional<int> known = masterPid();
+  std::optional<int> known = masterPid(timeout_);
   bool up = known.has_value();
   while (true) {
     {
@@ -133,7 +235,7 @@ void MasterWatch::run() {
       if (wake_.wait_for(lock, std::chrono::duration<double>(period_), [this] { return stop_; }))
         return;
     }
-    const std::optional<int> pid = masterPid();
+    const std::optional<int> pid = masterPid(timeout_);
     if (!pid) {
       if (up) push({MasterEvent::Kind::Lost, ""});
       up = false;

@@ -4,10 +4,12 @@
 // nodes are peer to peer and outlive the master, but a restarted master knows no node until
 // it registers, so that without this no node started afterwards would find the driver's
 // publishers or subscriptions (docs/ROVER_DRIVER.md, "Safety").
-// - A thread asks the master for its pid every `period` seconds of wall time (a master call
-//   can block for as long as the master holds the connection, so never on the control loop);
-//   no answer is "lost", an answer after that or a new pid (a restart between two checks) is
-//   "back", and the node's publishers and subscriptions are registered again.
+// - A thread asks the master for its pid every `period` seconds of wall time, on a socket of
+//   its own that waits at most `timeout` seconds (roscpp's master calls wait for ever on a
+//   master that holds the connection without answering: a stopped process, a dropped link);
+//   no answer in time is "lost", an answer after that or a new pid (a restart between two
+//   checks) is "back", and the node's publishers and subscriptions are registered again (with
+//   roscpp's calls, made only once the master answers again).
 // - Re-registering a subscription keeps its live connections: roscpp drops every publisher a
 //   publisherUpdate omits, so the node is told the restarted master's publishers together with
 //   those it is connected to already.
@@ -31,8 +33,9 @@ struct MasterEvent {
 
 class MasterWatch {
  public:
-  /// Starts watching the master of the running node (RosNode) every `period` s of wall time.
-  explicit MasterWatch(double period);
+  /// Starts watching the master of the running node (RosNode) every `period` s of wall time;
+  /// a check the master has not answered within `timeout` s is "lost".
+  MasterWatch(double period, double timeout);
   ~MasterWatch();
   MasterWatch(const MasterWatch&) = delete;
   MasterWatch& operator=(const MasterWatch&) = delete;
@@ -45,6 +48,7 @@ class MasterWatch {
   void push(MasterEvent e);
 
   double period_;
+  double timeout_;
   std::mutex mutex_;
   std::condition_variable wake_;
   bool stop_ = false;

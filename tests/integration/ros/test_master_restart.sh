@@ -124,9 +124,10 @@ for i in 0 1; do
 done
 sleep 1  # rover1 would move on if its stop had not been sent
 stop_sim
-GONE_AT=$(sed -n 's/^master: .* is gone at t = \([0-9.]*\) s.*/\1/p' drive1.log | head -1)
+GONE_AT=$(sed -n 's/^master: .* is gone.* at t = \([0-9.]*\) s:.*/\1/p' drive1.log | head -1)
 BACK_AT=$(sed -n 's/^master: .* is back at t = \([0-9.]*\) s.*/\1/p' drive1.log | head -1)
-LOST_AGAIN_AT=$(sed -n 's/^master: .* is gone at t = \([0-9.]*\) s.*/\1/p' drive1.log | sed -n 2p)
+# (A master that came back between two checks is "gone (restarted between two checks) at t = ...".)
+LOST_AGAIN_AT=$(sed -n 's/^master: .* is gone.* at t = \([0-9.]*\) s:.*/\1/p' drive1.log | sed -n 2p)
 if python3 - "${GONE_AT:-0}" "${BACK_AT:-0}" "${LOST_AGAIN_AT:-0}" <<'PY'; then
 import json, sys
 from rostest import moved, watchdog_stop
