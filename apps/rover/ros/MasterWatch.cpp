@@ -19,6 +19,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <utility>
 
 namespace swarmplan::ros1 {
 
@@ -81,21 +82,30 @@ std::optional<int> masterPid(double timeout) {
   addrinfo* found = nullptr;
   if (getaddrinfo(host.c_str(), port.c_str(), &hints, &found) != 0 || !found) return std::nullopt;
   std::unique_ptr<addrinfo, decltype(&freeaddrinfo)> addresses(found, &freeaddrinfo);
-  const int fd = ::socket(found->ai_family, found->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC,
-                          found->ai_protocol);
-  if (fd < 0) return std::nullopt;
-  struct Closer {
-    int fd;
-    ~Closer() { ::close(fd); }
-  } closer{fd};
-  if (::connect(fd, found->ai_addr, found->ai_addrlen) != 0 && errno != EINPROGRESS)
-    return std::nullopt;
-  pollfd p{fd, POLLOUT, 0};
-  if (::poll(&p, 1, msLeft()) != 1) return std::nullopt;
-  int error = 0;
-  socklen_t length = sizeof error;
-  if (::getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length) != 0 || error != 0)
-    return std::nullopt;
+  // The first of the host's addresses that takes the connection (a name can resolve to an
+  // IPv6 address the master does not listen on before its IPv4 one).
+  struct Socket {
+    int fd = -1;
+    ~Socket() {
+      if (fd >= 0) ::close(fd);
+    }
+  } connection;
+  pollfd p{};
+  for (const addrinfo* a = found; a && connection.fd < 0; a = a->ai_next) {
+    const int fd =
+        ::socket(a->ai_family, a->ai_socktype | SOCK_NONBLOCK | SOCK_CLOEXEC, a->ai_protocol);
+    if (fd < 0) continue;
+    Socket attempt{fd};
+    if (::connect(fd, a->ai_addr, a->ai_addrlen) != 0 && errno != EINPROGRESS) continue;
+    p = {fd, POLLOUT, 0};
+    if (::poll(&p, 1, msLeft()) != 1) return std::nullopt;  // out of time
+    int error = 0;
+    socklen_t length = sizeof error;
+    if (::getsockopt(fd, SOL_SOCKET, SO_ERROR, &error, &length) != 0 || error != 0) continue;
+    connection.fd = std::exchange(attempt.fd, -1);
+  }
+  if (connection.fd < 0) return std::nullopt;
+  const int fd = connection.fd;
   const std::string body =
       "<?xml version=\"1.0\"?><methodCall><methodName>getPid</methodName><params><param><value>"
       "<string>" +
