@@ -20,7 +20,9 @@ if wait_for_line drive0.log "watchdog: rover0 has no fresh odometry: stopped" 30
 else
   fail "no watchdog message: $(tail -3 drive0.log)"
 fi
-sleep 2  # about 4 simulated seconds in which a rover that was not stopped would move
+sleep 4  # about 8 simulated seconds in which a rover that was not stopped would move (a loaded
+         # machine runs the simulator slower than its rate: at 2 s it once got only 1.9 s past
+         # the cut, short of the 2 s in which rover1 must still be driven)
 for pid in "${PIDS_DRIVERS[@]}"; do kill -INT "$pid"; wait_pid "$pid" 20; done
 stop_sim
 if python3 <<'PY'; then
