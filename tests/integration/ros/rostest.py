@@ -3,7 +3,9 @@
 - connect(): a TCPROS subscriber written from the protocol (ROS wiki, "ROS/TCPROS"), so that a
   test can read a driver's commands without rospy;
 - moved(): how far a summary.json track strays within a time window;
-- watchdog_stop(): the odometry watchdog's guarantee, read from the simulator's ground truth.
+- watchdog_stop(): the odometry watchdog's guarantee, read from the simulator's ground truth;
+- python3 rostest.py wait-clock MASTER_URI SECONDS TIMEOUT: waits until /clock has passed
+  SECONDS (exit 0), or TIMEOUT seconds of wall time (exit 1).
 """
 import math
 import socket
@@ -11,6 +13,7 @@ import struct
 import xmlrpc.client
 
 TWIST = ("geometry_msgs/Twist", b"9f195f881246fdfa2798d1d3eebca84a")
+CLOCK = ("rosgraph_msgs/Clock", b"a9c97c1d230cfc112e270351a944ee47")
 
 
 class Connection:
@@ -78,3 +81,37 @@ def watchdog_stop(rover, cut, timeout=0.5, tick=0.4):
         print("moved", drift, "m after the watchdog's stop")
         ok = False
     return ok, stop
+
+
+def wait_clock(master_uri, seconds, timeout):
+    """Whether /clock passes `seconds` of ROS time within `timeout` seconds of wall time."""
+    import sys
+    import time
+    deadline = time.time() + timeout
+    me = "/rostest_clock"
+    master = xmlrpc.client.ServerProxy(master_uri)
+    while time.time() < deadline:
+        code, _, uris = master.registerSubscriber(me, "/clock", CLOCK[0], "http://127.0.0.1:9/")
+        for uri in uris if code == 1 else []:
+            connection = connect(uri, me, "/clock", CLOCK, timeout=max(0.1, deadline - time.time()))
+            if connection is None:
+                continue
+            try:
+                while time.time() < deadline:
+                    secs, nsecs = struct.unpack("<II", connection.message())
+                    if secs + 1e-9 * nsecs > seconds:
+                        return True
+            except (OSError, EOFError):
+                pass
+            finally:
+                connection.close()
+                master.unregisterSubscriber(me, "/clock", "http://127.0.0.1:9/")
+        time.sleep(0.1)
+    return False
+
+
+if __name__ == "__main__":
+    import sys
+    if len(sys.argv) == 5 and sys.argv[1] == "wait-clock":
+        sys.exit(0 if wait_clock(sys.argv[2], float(sys.argv[3]), float(sys.argv[4])) else 1)
+    sys.exit("usage: rostest.py wait-clock MASTER_URI SECONDS TIMEOUT")

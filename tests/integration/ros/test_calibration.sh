@@ -10,12 +10,16 @@ ROTATION=30
 start_master
 start_sim sim.log --noise physical --param field.rotation=$ROTATION --rate 6 --seed 3 \
   --duration 900 --summary summary.json
-sleep 2  # /clock well past the phase's 11 s before the driver's first step
+# /clock past the phase's 11 s before the driver's first step (on a loaded machine the
+# simulator runs slower than its rate, so wait for the clock itself).
+python3 -m rostest wait-clock "$ROS_MASTER_URI" 12 30 ||
+  { echo "FAIL /clock did not pass 12 s"; exit 1; }
 "$ROVER" --strategy partitioned --rovers rover0,rover1,rover2 --seed 3 \
   --param field.rotation_known=0 >drive.log 2>&1 &
 DRIVER=$!
 PIDS+=("$DRIVER")
-sleep 5  # about 30 simulated seconds: the phase (11 s) and some driving
+sleep 8  # about 48 simulated seconds at rate 6: the phase (11 s) and some driving, with room
+         # for a loaded machine's slower simulator
 kill -INT "$DRIVER"
 if wait_pid "$DRIVER" 20 && [ "$WAIT_RC" -eq 0 ]; then
   pass "the driver stops on SIGINT and exits 0"
