@@ -100,6 +100,16 @@ start_sim() {
   fi
 }
 
+# stop_driver PID LOG: SIGINT to a driver, which stops its rovers and exits 0.
+stop_driver() {
+  kill -INT "$1"
+  if wait_pid "$1" 20 && [ "$WAIT_RC" -eq 0 ]; then
+    pass "the driver stops on SIGINT and exits 0"
+  else
+    fail "driver after SIGINT: rc $WAIT_RC: $(tail -3 "$2")"
+  fi
+}
+
 # stop_sim: SIGINT to the simulator, which writes its summary and exits 0.
 stop_sim() {
   kill -INT "$SIM_PID"

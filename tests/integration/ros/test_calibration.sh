@@ -20,12 +20,7 @@ DRIVER=$!
 PIDS+=("$DRIVER")
 sleep 8  # about 48 simulated seconds at rate 6: the phase (11 s) and some driving, with room
          # for a loaded machine's slower simulator
-kill -INT "$DRIVER"
-if wait_pid "$DRIVER" 20 && [ "$WAIT_RC" -eq 0 ]; then
-  pass "the driver stops on SIGINT and exits 0"
-else
-  fail "driver after SIGINT: rc $WAIT_RC: $(tail -3 drive.log)"
-fi
+stop_driver "$DRIVER" drive.log
 stop_sim
 if python3 - "$ROTATION" <<'PY'; then
 import json, re, sys

@@ -41,11 +41,6 @@ fi
 n=$(grep -c "master: the ROS master at .* is gone" drive.log)
 [ "$n" -eq 1 ] || fail "the driver said $n times that the master is gone (once expected)"
 
-kill -INT "$DRIVER"
-if wait_pid "$DRIVER" 20 && [ "$WAIT_RC" -eq 0 ]; then
-  pass "the driver stops on SIGINT and exits 0"
-else
-  fail "driver after SIGINT: rc $WAIT_RC: $(tail -3 drive.log)"
-fi
+stop_driver "$DRIVER" drive.log
 stop_sim
 finish
