@@ -74,17 +74,8 @@ std::pair<double, double> parsePause(const std::string& text) {
 // "NAME:SECONDS" -> (NAME, SECONDS)
 std::pair<std::string, double> parseCut(const std::string& text) {
   const auto colon = text.rfind(':');
-  double t = -1.0;
-  if (colon != std::string::npos) {
-    try {
-      std::size_t used = 0;
-      t = std::stod(text.substr(colon + 1), &used);
-      if (used != text.size() - colon - 1) t = -1.0;
-    } catch (const std::exception&) {
-      t = -1.0;
-    }
-  }
-  if (colon == std::string::npos || !(t >= 0.0) || !std::isfinite(t))
+  const double t = colon == std::string::npos ? -1.0 : parseSeconds(text.substr(colon + 1));
+  if (!(t >= 0.0))
     throw InputError("--cut-odometry '" + text + "': expected NAME:SECONDS (seconds >= 0)");
   return {text.substr(0, colon), t};
 }

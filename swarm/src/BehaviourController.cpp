@@ -261,8 +261,7 @@ struct BehaviourController::Impl {
   /// The start phase: average the compass, publish the estimate and hear the team's. Returns
   /// whether the phase goes on; when it has ended, the state is search.
   bool calibrate(RoverIO& io) {
-    calibrator.begin(now);  // the phase runs from the first step (ROS time starts anywhere)
-    calibrator.observe(now, io.imu());
+    calibrator.observe(now, io.imu());  // the first one starts the phase's clock
     if (const std::optional<double> offset = calibrator.takeAnnouncement(now, io.id()))
       io.broadcast(CalibrationMessage{*offset});
     for (const Envelope& e : io.inbox())

@@ -10,6 +10,8 @@
 import math
 import socket
 import struct
+import sys
+import time
 import xmlrpc.client
 
 TWIST = ("geometry_msgs/Twist", b"9f195f881246fdfa2798d1d3eebca84a")
@@ -85,8 +87,6 @@ def watchdog_stop(rover, cut, timeout=0.5, tick=0.4):
 
 def wait_clock(master_uri, seconds, timeout):
     """Whether /clock passes `seconds` of ROS time within `timeout` seconds of wall time."""
-    import sys
-    import time
     deadline = time.time() + timeout
     me = "/rostest_clock"
     master = xmlrpc.client.ServerProxy(master_uri)
@@ -111,7 +111,6 @@ def wait_clock(master_uri, seconds, timeout):
 
 
 if __name__ == "__main__":
-    import sys
     if len(sys.argv) == 5 and sys.argv[1] == "wait-clock":
         sys.exit(0 if wait_clock(sys.argv[2], float(sys.argv[3]), float(sys.argv[4])) else 1)
     sys.exit("usage: rostest.py wait-clock MASTER_URI SECONDS TIMEOUT")
