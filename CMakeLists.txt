@@ -39,6 +39,7 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_subdirectory(maps)
 add_subdirectory(planners)
+add_subdirectory(formats)
 add_subdirectory(gis)
 add_subdirectory(swarm)
 add_subdirectory(scenario)

@@ -43,7 +43,7 @@ add_library(swarmplan_viewer
 add_library(swarmplan::viewer ALIAS swarmplan_viewer)
 target_include_directories(swarmplan_viewer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/viewer/include
                            PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/viewer/src)
-target_link_libraries(swarmplan_viewer PUBLIC swarmplan::sim swarmplan::planners
+target_link_libraries(swarmplan_viewer PUBLIC swarmplan::sim swarmplan::planners swarmplan::formats
                       PRIVATE nlohmann_json::nlohmann_json ZLIB::ZLIB)
 swarmplan_target_options(swarmplan_viewer)
 
@@ -92,7 +92,7 @@ add_library(swarmplan_cli STATIC
 )
 target_include_directories(swarmplan_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/swarmplan)
 target_link_libraries(swarmplan_cli PUBLIC swarmplan::experiment swarmplan::render swarmplan::viewer swarmplan::sim swarmplan::planners
-                      swarmplan::gis
+                      swarmplan::formats swarmplan::gis
                       CLI11::CLI11 nlohmann_json::nlohmann_json)
 # summary.json and --version report the project's version.
 target_compile_definitions(swarmplan_cli PUBLIC SWARMPLAN_VERSION="${PROJECT_VERSION}")
@@ -112,7 +112,7 @@ add_library(swarmplan_mavlink
 )
 add_library(swarmplan::mavlink ALIAS swarmplan_mavlink)
 target_include_directories(swarmplan_mavlink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/rover/mavlink/include)
-target_link_libraries(swarmplan_mavlink PUBLIC swarmplan::planners)
+target_link_libraries(swarmplan_mavlink PUBLIC swarmplan::formats)
 swarmplan_target_options(swarmplan_mavlink)
 
 # ROS 1 (optional; ./scripts/test builds it): the rover driver's ROS modes and the simulator on

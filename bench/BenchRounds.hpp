@@ -6,7 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 

@@ -3,7 +3,7 @@
 //   ./build/bench/bench_export
 #include <benchmark/benchmark.h>
 
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/Export.hpp"
 
 namespace swarmplan {
 namespace {

@@ -25,7 +25,7 @@
 #include "swarmplan/maps/CoverageGrid.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/maps/SharedMap.hpp"
-#include "swarmplan/planners/RandomWalkStrategy.hpp"
+#include "swarmplan/planners/strategies/RandomWalkStrategy.hpp"
 #include "swarmplan/sim/World.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
 

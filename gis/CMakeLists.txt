@@ -10,6 +10,6 @@ swarmplan_target_options(swarmplan_gdal)
 add_library(swarmplan_gis src/GeographicField.cpp)
 add_library(swarmplan::gis ALIAS swarmplan_gis)
 target_include_directories(swarmplan_gis PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarmplan_gis PUBLIC swarmplan::maps PRIVATE swarmplan::planners
+target_link_libraries(swarmplan_gis PUBLIC swarmplan::maps PRIVATE swarmplan::formats
                       swarmplan::gdal)
 swarmplan_target_options(swarmplan_gis)

@@ -12,7 +12,8 @@
 #include "swarmplan/mavlink/MissionItems.hpp"
 #include "swarmplan/mavlink/MissionUploader.hpp"
 #include "swarmplan/mavlink/UdpLink.hpp"
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/LocalTangentPlane.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::rover {
 

@@ -18,8 +18,9 @@
 #include "StagedFiles.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/Export.hpp"
 #include "swarmplan/swarm/BehaviourParams.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::cli {
 

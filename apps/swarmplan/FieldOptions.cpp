@@ -4,7 +4,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/LocalTangentPlane.hpp"
 
 namespace swarmplan::cli {
 

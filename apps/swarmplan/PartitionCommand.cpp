@@ -29,6 +29,7 @@
 #include "swarmplan/render/NumberText.hpp"
 #include "swarmplan/render/PlanPicture.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::cli {
 

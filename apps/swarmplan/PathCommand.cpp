@@ -31,7 +31,7 @@
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/planners/path/PathPlanner.hpp"
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/GeoJsonPosition.hpp"
 #include "swarmplan/render/Canvas.hpp"
 #include "swarmplan/render/NumberText.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"

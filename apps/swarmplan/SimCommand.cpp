@@ -17,7 +17,7 @@
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/maps/SeedOption.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/render/CoveragePicture.hpp"
 #include "swarmplan/render/RunPicture.hpp"
 #include "swarmplan/sim/CubeLayout.hpp"

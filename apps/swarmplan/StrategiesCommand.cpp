@@ -9,7 +9,7 @@
 
 #include "Commands.hpp"
 #include "swarmplan/maps/Parameters.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 
 namespace swarmplan::cli {
 

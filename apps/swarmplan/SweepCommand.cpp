@@ -19,7 +19,7 @@
 #include "swarmplan/experiment/TerminalProgress.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/render/SweepPlots.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"

@@ -22,6 +22,7 @@
 #include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/viewer/ReplayFile.hpp"
 #include "swarmplan/viewer/ViewerPages.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::cli {
 

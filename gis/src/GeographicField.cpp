@@ -10,7 +10,7 @@
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/LocalTangentPlane.hpp"
 
 namespace swarmplan {
 

@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/CubeDistribution.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"
 

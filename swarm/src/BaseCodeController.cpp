@@ -33,7 +33,10 @@ Vec2 unit(double yaw) { return Vec2(std::cos(yaw), std::sin(yaw)); }
 }  // namespace
 
 struct BaseCodeController::Impl {
-  std::unique_ptr<SearchStrategy> strategy;
+  std::unique_ptr<SearchStrategy> strategy;  ///< owned; the base code uses two of its roles
+  SearchPlanner& planner;
+  RoverEventSink& events;
+  TeamMember& team;  ///< only drained: the base code has no messages
   BaseCodeParams p;
   Pose2 start;
   WaypointDriver driver;
@@ -91,7 +94,13 @@ struct BaseCodeController::Impl {
   std::vector<TeamEvent> dropped;  ///< announcements: the base code has no messages
 
   Impl(std::unique_ptr<SearchStrategy> s, const BaseCodeParams& params, const Pose2& st)
-      : strategy(std::move(s)), p(params), start(st), driver(driveParams(params)) {}
+      : strategy(std::move(s)),
+        planner(strategy->planner()),
+        events(strategy->events()),
+        team(strategy->team()),
+        p(params),
+        start(st),
+        driver(driveParams(params)) {}
 
   SearchContext context() const {
     SearchContext c;
@@ -167,7 +176,7 @@ struct BaseCodeController::Impl {
           closestCube = tag.relative;
         }
         const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
-        strategy->onCubeSeen(context(), pose.position + Vec2(c * tag.relative.x() - s * tag.relative.y(),
+        events.onCubeSeen(context(), pose.position + Vec2(c * tag.relative.x() - s * tag.relative.y(),
                                                              s * tag.relative.x() + c * tag.relative.y()));
       } else if (tag.kind == TagKind::Zone) {
         if (camRight + p.dropCameraOffset > 0.0) ++zoneRight;
@@ -202,7 +211,7 @@ struct BaseCodeController::Impl {
     const SonarReadings& s = io.sonar();
     const double nearest = std::min({s.range[0], s.range[1], s.range[2]});
     if (nearest < p.triggerRange)
-      strategy->onObstacle(context(), pose.position + nearest * unit(pose.yaw));
+      events.onObstacle(context(), pose.position + nearest * unit(pose.yaw));
   }
 
   void avoid(RoverIO& io) {
@@ -263,7 +272,7 @@ struct BaseCodeController::Impl {
         waypoint = resume;
         resume.reset();
       } else {
-        const SearchProposal proposal = strategy->nextWaypoint(context());
+        const SearchProposal proposal = planner.nextWaypoint(context());
         if (proposal.finished) {
           idleUntil = now + 1.0;
           io.drive(VelocityCommand{});
@@ -321,7 +330,7 @@ struct BaseCodeController::Impl {
         io.gripper() == GripperState::Holding) {
       if (io.gripper() == GripperState::Holding) {
         carrying = true;
-        strategy->onPickup(context(), pose.position);
+        events.onPickup(context(), pose.position);
         resetPickup();
         startReturn();
         returnStep(io);
@@ -401,8 +410,8 @@ struct BaseCodeController::Impl {
 
   void finishDropoff() {
     carrying = false;
-    strategy->onDropoff(context());
-    resume = strategy->resumeTarget(context());
+    events.onDropoff(context());
+    resume = planner.resumeTarget(context());
     mode = Mode::Search;
     waypoint.reset();
     driver.reset();
@@ -537,7 +546,7 @@ void BaseCodeController::step(SimTime now, RoverIO& io) {
     case Mode::Avoid: m.avoid(io); break;
   }
   m.dropped.clear();
-  m.strategy->takeAnnouncements(m.dropped);
+  m.team.takeAnnouncements(m.dropped);
 }
 
 std::string_view BaseCodeController::stateName() const {

@@ -141,9 +141,13 @@ struct BehaviourController::Impl {
   Impl(std::unique_ptr<SearchStrategy> s, const BehaviourParams& p, const Pose2& start,
        const BehaviourEnvironment& env)
       : strategy(std::move(s)),
+        planner(strategy->planner()),
+        events(strategy->events()),
+        routing(strategy->routing()),
+        team(strategy->team()),
         params(p),
         environment(env),
-        listening(strategy->hearsTeam()),
+        listening(team.hearsTeam()),
         pose(p.localisation, start),
         home(HomeEstimatorOptions{p.dropoff.zoneSide, p.localisation.homeUpdateGain,
                                   p.localisation.zoneTagTolerance}),
@@ -152,7 +156,11 @@ struct BehaviourController::Impl {
         calibrator(p.calibration, start, env.fieldRotation),
         state(calibrator.estimated() ? BehaviourState::Calibrate : BehaviourState::Search) {}
 
-  std::unique_ptr<SearchStrategy> strategy;
+  std::unique_ptr<SearchStrategy> strategy;  ///< owned; used through its four roles:
+  SearchPlanner& planner;
+  RoverEventSink& events;
+  CubeRouting& routing;
+  TeamMember& team;
   BehaviourParams params;
   BehaviourEnvironment environment;
   bool listening = false;  ///< the strategy hears the swarm: read the inbox every tick
@@ -244,7 +252,7 @@ struct BehaviourController::Impl {
           it->heard = e.sent.seconds;
         }
       }
-      if (const std::optional<TeamEvent> t = toTeamEvent(e)) strategy->onTeamEvent(ctx, *t);
+      if (const std::optional<TeamEvent> t = toTeamEvent(e)) team.onTeamEvent(ctx, *t);
     }
   }
 
@@ -281,7 +289,7 @@ struct BehaviourController::Impl {
 
   void announce(RoverIO& io) {
     announcements.clear();
-    strategy->takeAnnouncements(announcements);
+    team.takeAnnouncements(announcements);
     for (const TeamEvent& t : announcements) io.broadcast(toMessage(t));
   }
 
@@ -331,8 +339,8 @@ struct BehaviourController::Impl {
       if (t.kind != TagKind::Cube) continue;
       const Vec2 where = toField(viewer, t.relative);
       if (home.contains(where)) continue;  // already collected
-      strategy->onCubeSeen(ctx, where);
-      if (!strategy->wantsCube(ctx, where)) continue;
+      events.onCubeSeen(ctx, where);
+      if (!routing.wantsCube(ctx, where)) continue;
       const double r = t.relative.squaredNorm();
       if (r < best) {
         best = r;
@@ -409,7 +417,7 @@ struct BehaviourController::Impl {
     const Vec2 point = toField(pose.pose(), Vec2(r * std::cos(aim), r * std::sin(aim)));
     if (listening && nearPeer(point)) return;  // another rover, not an obstacle
     io.broadcast(ObstacleMessage{point});
-    strategy->onObstacle(context(), point);
+    events.onObstacle(context(), point);
   }
 
   void enterSearch() {
@@ -492,7 +500,7 @@ struct BehaviourController::Impl {
   }
   void enterResume() {
     state = BehaviourState::Resume;
-    resumeTarget = strategy->resumeTarget(context());
+    resumeTarget = planner.resumeTarget(context());
     driver.reset();
     navigator.reset();
     if (!resumeTarget) enterSearch();
@@ -505,7 +513,7 @@ struct BehaviourController::Impl {
     }
     if (!haveWaypoint) {
       if (now.seconds < nextAsk) return {};
-      const SearchProposal p = strategy->nextWaypoint(context());
+      const SearchProposal p = planner.nextWaypoint(context());
       if (p.finished) {
         nextAsk = now.seconds + params.drive.idleRetryPeriod;
         return {};
@@ -577,8 +585,8 @@ struct BehaviourController::Impl {
           grabbed = true;
           const Vec2 where = toField(pose.pose(), Vec2(pp.gripperOffset, 0.0));
           io.broadcast(PickupMessage{where});
-          strategy->onPickup(context(), where);
-          delivery = strategy->deliveryPoint(context());
+          events.onPickup(context(), where);
+          delivery = routing.deliveryPoint(context());
           pickupPhase = PickupPhase::BackingOff;
           phaseStart = now.seconds;
         } else if (timeUp || (gripper == GripperState::Empty && retries >= pp.maxRetries)) {
@@ -679,11 +687,11 @@ struct BehaviourController::Impl {
         if (gripper == GripperState::Open || gripper == GripperState::Empty ||
             now.seconds - phaseStart >= params.pickup.releaseTimeout) {
           if (delivery) {
-            strategy->onCubeLeft(context(),
+            events.onCubeLeft(context(),
                                  toField(pose.pose(), Vec2(params.pickup.gripperOffset, 0.0)));
             delivery.reset();
           } else {
-            strategy->onDropoff(context());
+            events.onDropoff(context());
           }
           dropoffPhase = DropoffPhase::BackOut;
           phaseStart = now.seconds;

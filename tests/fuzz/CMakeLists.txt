@@ -32,12 +32,14 @@ target_include_directories(fuzzing_maps PUBLIC ${root}/maps/include)
 
 # plan.json and the datum: the plan's types and text, without the planners.
 fuzz_library(fuzzing_plan
-  SOURCES ${root}/planners/src/plan/PlanJson.cpp ${root}/planners/src/plan/PlanNames.cpp
-          ${root}/planners/src/plan/Export.cpp
-          ${root}/planners/src/plan/ExportJson.cpp ${root}/planners/src/plan/ExportText.cpp
-          ${root}/planners/src/plan/LocalTangentPlane.cpp
+  SOURCES ${root}/formats/src/PlanJson.cpp ${root}/planners/src/plan/PlanNames.cpp
+          ${root}/formats/src/Export.cpp ${root}/formats/src/Datum.cpp
+          ${root}/formats/src/FormatDetail.cpp ${root}/formats/src/FormatJson.cpp
+          ${root}/formats/src/GeoJson.cpp ${root}/formats/src/QgcPlan.cpp
+          ${root}/formats/src/QgcWpl.cpp ${root}/formats/src/Kml.cpp ${root}/formats/src/Csv.cpp
+          ${root}/formats/src/RosPath.cpp ${root}/formats/src/LocalTangentPlane.cpp
   LINK fuzzing_maps ${GeographicLib_LIBRARIES})
-target_include_directories(fuzzing_plan PUBLIC ${root}/planners/include)
+target_include_directories(fuzzing_plan PUBLIC ${root}/planners/include ${root}/formats/include)
 target_include_directories(fuzzing_plan SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
 
 # Scenario files and parameter tables, resolved without the strategies (tests/fuzz/README.md).
@@ -48,7 +50,7 @@ fuzz_library(fuzzing_scenario
           ${root}/swarm/src/BaseCodeParams.cpp ${root}/swarm/src/MapWriter.cpp
           ${root}/scenario/src/LayoutReader.cpp ${root}/scenario/src/LayoutPlacement.cpp
           ${root}/scenario/src/LayoutClusters.cpp ${root}/scenario/src/XmlTree.cpp
-          ${root}/planners/src/StrategyRegistry.cpp
+          ${root}/planners/src/strategies/StrategyRegistry.cpp
   LINK fuzzing_plan tinyxml2::tinyxml2)
 target_include_directories(fuzzing_scenario PUBLIC ${root}/scenario/include ${root}/swarm/include)
 
@@ -62,7 +64,7 @@ fuzz_library(fuzzing_mavlink
           ${root}/apps/rover/mavlink/src/MissionUploader.cpp
   LINK fuzzing_maps)
 target_include_directories(fuzzing_mavlink PUBLIC ${root}/apps/rover/mavlink/include
-                           ${root}/planners/include)
+                           ${root}/planners/include ${root}/formats/include)
 
 fuzz_library(fuzzing_bus SOURCES ${root}/apps/rover/ros/BusCodec.cpp LINK fuzzing_maps)
 target_include_directories(fuzzing_bus PUBLIC ${root}/apps/rover/ros ${root}/swarm/include)

@@ -5,7 +5,7 @@
 
 #include "FuzzInput.hpp"
 #include "swarmplan/maps/Parameters.hpp"
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/LocalTangentPlane.hpp"
 #include "swarmplan/scenario/RoverFailure.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 

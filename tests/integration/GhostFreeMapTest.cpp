@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 

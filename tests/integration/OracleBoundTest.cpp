@@ -14,7 +14,7 @@
 #include <map>
 #include <string>
 
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 

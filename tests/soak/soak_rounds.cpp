@@ -40,7 +40,7 @@
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/maps/Random.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"

@@ -7,7 +7,7 @@
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/maps/WorkLimits.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/CubeDistribution.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"

@@ -63,5 +63,5 @@ add_library(swarmplan_ros STATIC
   StrategyMode.cpp
 )
 target_include_directories(swarmplan_ros PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(swarmplan_ros PUBLIC swarmplan_ros_link swarmplan::scenario swarmplan::planners)
+target_link_libraries(swarmplan_ros PUBLIC swarmplan_ros_link swarmplan::scenario swarmplan::planners swarmplan::formats)
 swarmplan_target_options(swarmplan_ros)

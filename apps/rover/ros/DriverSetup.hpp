@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "DriverParams.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
 

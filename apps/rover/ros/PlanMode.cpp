@@ -14,6 +14,7 @@
 #include "swarmplan/planners/plan/Plan.hpp"
 #include "swarmplan/swarm/PathFollower.hpp"
 #include "swarmplan/swarm/PoseEstimator.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::ros1 {
 

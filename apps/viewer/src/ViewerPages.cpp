@@ -10,6 +10,7 @@
 #include "TraceTable.hpp"
 #include "ViewerAssets.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::viewer {
 

@@ -9,7 +9,7 @@
 
 #include "swarmplan/gis/GdalFieldReader.hpp"
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/LocalTangentPlane.hpp"
 #include "ErrorOf.hpp"
 #include "TempFolderTest.hpp"
 

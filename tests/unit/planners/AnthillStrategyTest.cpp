@@ -8,7 +8,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Field.hpp"
-#include "swarmplan/planners/AnthillStrategy.hpp"
+#include "swarmplan/planners/strategies/AnthillStrategy.hpp"
 
 using namespace swarmplan;
 

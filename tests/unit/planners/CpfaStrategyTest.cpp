@@ -9,7 +9,7 @@
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Field.hpp"
-#include "swarmplan/planners/CpfaStrategy.hpp"
+#include "swarmplan/planners/strategies/CpfaStrategy.hpp"
 
 using namespace swarmplan;
 

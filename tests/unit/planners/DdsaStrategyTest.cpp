@@ -5,8 +5,8 @@
 #include <vector>
 
 #include "swarmplan/maps/Field.hpp"
-#include "swarmplan/planners/DdsaStrategy.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/DdsaStrategy.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 
 using namespace swarmplan;
 

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/planners/OracleStrategy.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/OracleStrategy.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 
 using namespace swarmplan;
 

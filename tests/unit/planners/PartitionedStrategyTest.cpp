@@ -11,8 +11,8 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/planners/PartitionedStrategy.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/PartitionedStrategy.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 
 using namespace swarmplan;
 

@@ -8,6 +8,7 @@
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::test {
 namespace {

@@ -8,8 +8,8 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/planners/RelayStrategy.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/RelayStrategy.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 
 using namespace swarmplan;
 

@@ -6,7 +6,7 @@
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/maps/Random.hpp"
-#include "swarmplan/planners/SmssStrategy.hpp"
+#include "swarmplan/planners/strategies/SmssStrategy.hpp"
 
 using namespace swarmplan;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "swarmplan/maps/Random.hpp"
-#include "swarmplan/planners/ZoneDetour.hpp"
+#include "swarmplan/planners/strategies/ZoneDetour.hpp"
 
 using namespace swarmplan;
 

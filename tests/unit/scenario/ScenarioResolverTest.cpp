@@ -6,7 +6,7 @@
 
 #include "TempFolderTest.hpp"
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"
 

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "WorldTestSupport.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/sim/SimRoverIO.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"

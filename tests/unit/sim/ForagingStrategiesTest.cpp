@@ -15,7 +15,7 @@
 #include "CubesAccountedFor.hpp"
 #include "WorldTestSupport.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 #include "swarmplan/sim/WorldCubeOracle.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "WorldTestSupport.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/InvariantObserver.hpp"
 #include "swarmplan/sim/Simulation.hpp"

@@ -7,7 +7,7 @@
 #include "StrategyRunSupport.hpp"
 #include "WorldTestSupport.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"
-#include "swarmplan/planners/PartitionedStrategy.hpp"
+#include "swarmplan/planners/strategies/PartitionedStrategy.hpp"
 
 namespace swarmplan {
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "swarmplan/scenario/WorldProfiles.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
 namespace swarmplan {

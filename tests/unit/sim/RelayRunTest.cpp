@@ -8,7 +8,7 @@
 
 #include "StrategyRunSupport.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"
-#include "swarmplan/planners/RelayStrategy.hpp"
+#include "swarmplan/planners/strategies/RelayStrategy.hpp"
 
 namespace swarmplan {
 namespace {

@@ -11,7 +11,7 @@
 #include <set>
 #include <sstream>
 
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/sim/ReplayRecorder.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"

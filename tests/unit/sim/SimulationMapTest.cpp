@@ -8,7 +8,7 @@
 #include <set>
 #include <utility>
 
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
 namespace swarmplan {

@@ -7,7 +7,7 @@
 #include <memory>
 #include <vector>
 
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/sim/World.hpp"

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "swarmplan/maps/Random.hpp"
-#include "swarmplan/planners/SearchStrategy.hpp"
+#include "swarmplan/planners/strategies/SearchStrategy.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 #include "swarmplan/swarm/RoverIO.hpp"
 

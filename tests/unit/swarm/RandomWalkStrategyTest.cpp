@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "swarmplan/maps/Field.hpp"
-#include "swarmplan/planners/RandomWalkStrategy.hpp"
+#include "swarmplan/planners/strategies/RandomWalkStrategy.hpp"
 
 using namespace swarmplan;
 

@@ -12,8 +12,8 @@
 
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/maps/SharedMapView.hpp"
-#include "swarmplan/planners/SearchStrategy.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/SearchStrategy.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 

@@ -11,7 +11,7 @@
 
 #include "swarmplan/maps/CoverageGrid.hpp"
 #include "swarmplan/maps/SharedMap.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/swarm/MapWriter.hpp"
 #include "swarmplan/sim/World.hpp"

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "swarmplan/planners/SearchStrategy.hpp"
+#include "swarmplan/planners/strategies/SearchStrategy.hpp"
 #include "swarmplan/sim/World.hpp"
 
 namespace swarmplan {

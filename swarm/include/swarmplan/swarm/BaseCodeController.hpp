@@ -30,7 +30,7 @@
 #include <memory>
 #include <string_view>
 
-#include "swarmplan/planners/SearchStrategy.hpp"
+#include "swarmplan/planners/strategies/SearchStrategy.hpp"
 #include "swarmplan/swarm/BaseCodeParams.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 

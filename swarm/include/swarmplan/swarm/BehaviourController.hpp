@@ -22,7 +22,7 @@
 #include <optional>
 #include <string_view>
 
-#include "swarmplan/planners/SearchStrategy.hpp"
+#include "swarmplan/planners/strategies/SearchStrategy.hpp"
 #include "swarmplan/swarm/BehaviourParams.hpp"
 #include "swarmplan/swarm/Controller.hpp"
 

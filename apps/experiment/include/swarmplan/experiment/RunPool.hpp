@@ -19,7 +19,7 @@
 
 #include "swarmplan/experiment/RunsCsv.hpp"
 #include "swarmplan/experiment/SweepGrid.hpp"
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 
 namespace swarmplan::experiment {
 

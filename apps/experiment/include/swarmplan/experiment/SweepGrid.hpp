@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "swarmplan/planners/StrategyRegistry.hpp"
+#include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 
 namespace swarmplan::experiment {

@@ -1,6 +1,6 @@
 #pragma once
 // Plan: a partition plan with a coverage path per part: what `swarmplan partition` writes as
-// plan.json (docs/PLAN_FORMAT.md) and what the simulator, the exporters and the rover driver
+// plan.json (docs/PLAN_FORMAT.md; the file is read and written by swarmplan/formats/PlanFile.hpp) and what the simulator, the exporters and the rover driver
 // read. Local field-frame metres; a plan of a field read in geographic coordinates keeps the
 // datum it was projected about, and its exports default to it.
 
@@ -41,13 +41,5 @@ void checkPlanRequest(const Field& field, int rovers, const PartitionOptions& pa
 /// Partitions the field and plans a coverage path in each part (checkPlanRequest first).
 [[nodiscard]] Plan makePlan(const Field& field, int rovers, const PartitionOptions& partition,
                             const CoverageOptions& coverage);
-[[nodiscard]] std::string planToJson(const Plan& plan);
-/// Reads plan.json; throws InputError naming the source and key.
-[[nodiscard]] Plan planFromJson(const std::string& text, const std::string& source);
-/// The plan as one GeoJSON FeatureCollection: the field (kind "field"), a Feature per part
-/// (Polygon, kind "part") and per path (LineString, kind "path"), each with properties.rover.
-/// In WGS84 longitude, latitude (RFC 7946, 7 decimals) when the plan has a datum, else in
-/// local metres marked with the member "frame": "local-metres" (docs/FORMATS.md).
-[[nodiscard]] std::string planToGeoJson(const Plan& plan);
 
 }  // namespace swarmplan

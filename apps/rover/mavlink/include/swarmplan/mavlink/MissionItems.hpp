@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "swarmplan/mavlink/MavlinkMessages.hpp"
-#include "swarmplan/planners/plan/Export.hpp"
+#include "swarmplan/formats/LocalTangentPlane.hpp"
 
 namespace swarmplan::mavlink {
 
