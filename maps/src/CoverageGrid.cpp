@@ -6,6 +6,9 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
@@ -105,27 +108,80 @@ inline void sortSmall(double* v, std::size_t n) {
 }
 }  // namespace
 
-inline void CoverageGrid::markRow(int row, double x0, double x1) {
-  // Columns whose centre x = origin + (col + 0.5) res lies in [x0, x1).
-  const double inv = inverse_;
-  const double hi = static_cast<double>(cols_);
-  const int c0 = std::max(0, ceilSmall(std::clamp((x0 - origin_.x()) * inv - 0.5, -1.0, hi)));
-  const int c1 =
-      std::min(cols_ - 1, ceilSmall(std::clamp((x1 - origin_.x()) * inv - 0.5, -1.0, hi)) - 1);
-  std::uint32_t* __restrict count = counts_.data() + index(0, row);
-  const std::uint64_t* __restrict isFree =
-      freeBits_.data() + static_cast<std::size_t>(row) * wordsPerRow_;
-  // A free cell seen for the first time adds to the seen share; counts saturate. Consecutive
-  // frames of a rover overlap by most of their cells, so a first sighting is the rare branch.
-  std::size_t firstSeen = 0;
-  for (int col = c0; col <= c1; ++col) {
-    const std::uint32_t c = count[col];
-    if (c == 0) [[unlikely]]
-      firstSeen += static_cast<std::size_t>((isFree[col >> 6] >> (col & 63)) & 1U);
-    count[col] = c + static_cast<std::uint32_t>(c != std::numeric_limits<std::uint32_t>::max());
+namespace {
+/// Marks the columns of one scan line: the grid's row geometry in locals (and, with SSE2, in
+/// registers), set up once per polygon.
+struct RowMarker {
+  std::uint32_t* counts;
+  const std::uint64_t* freeBits;
+  std::size_t cols, wordsPerRow;
+  int lastCol;
+  std::size_t firstSeen = 0;  ///< free cells seen for the first time, for the grid's share
+#if defined(__SSE2__)
+  __m128d originX, inv, half, lo, hi;
+  RowMarker(std::uint32_t* c, const std::uint64_t* f, int columns, std::size_t words, double ox,
+            double inverse)
+      : counts(c),
+        freeBits(f),
+        cols(static_cast<std::size_t>(columns)),
+        wordsPerRow(words),
+        lastCol(columns - 1),
+        originX(_mm_set1_pd(ox)),
+        inv(_mm_set1_pd(inverse)),
+        half(_mm_set1_pd(0.5)),
+        lo(_mm_set1_pd(-1.0)),
+        hi(_mm_set1_pd(static_cast<double>(columns))) {}
+#else
+  double originX, inv, hi;
+  RowMarker(std::uint32_t* c, const std::uint64_t* f, int columns, std::size_t words, double ox,
+            double inverse)
+      : counts(c),
+        freeBits(f),
+        cols(static_cast<std::size_t>(columns)),
+        wordsPerRow(words),
+        lastCol(columns - 1),
+        originX(ox),
+        inv(inverse),
+        hi(static_cast<double>(columns)) {}
+#endif
+
+  /// Adds one to the cells of `row` whose centre x = origin + (col + 0.5) res lies in
+  /// [x0, x1) (clamped to the grid).
+  void mark(int row, double x0, double x1) {
+#if defined(__SSE2__)
+    // Both ends at once: per lane the same subtraction, product and subtraction as
+    // ceilSmall(std::clamp((x - origin) * inv - 0.5, -1, cols)), the clamp as max then min
+    // (the same value for any number; a NaN end clamps to -1, an empty span), and ceilSmall's
+    // truncation and correction: the same columns.
+    const __m128d v = _mm_sub_pd(_mm_mul_pd(_mm_sub_pd(_mm_set_pd(x1, x0), originX), inv), half);
+    const __m128d clamped = _mm_min_pd(_mm_max_pd(v, lo), hi);
+    const __m128i truncated = _mm_cvttpd_epi32(clamped);
+    const __m128i below =  // -1 in the lanes whose truncation lies below the value
+        _mm_shuffle_epi32(_mm_castpd_si128(_mm_cmplt_pd(_mm_cvtepi32_pd(truncated), clamped)),
+                          _MM_SHUFFLE(3, 3, 2, 0));
+    const __m128i ceiled = _mm_sub_epi32(truncated, below);
+    const int c0 = std::max(0, _mm_cvtsi128_si32(ceiled));
+    const int c1 = std::min(lastCol, _mm_cvtsi128_si32(_mm_shuffle_epi32(ceiled, 1)) - 1);
+#else
+    const int c0 = std::max(0, ceilSmall(std::clamp((x0 - originX) * inv - 0.5, -1.0, hi)));
+    const int c1 =
+        std::min(lastCol, ceilSmall(std::clamp((x1 - originX) * inv - 0.5, -1.0, hi)) - 1);
+#endif
+    std::uint32_t* __restrict count = counts + static_cast<std::size_t>(row) * cols;
+    const std::uint64_t* __restrict isFree = freeBits + static_cast<std::size_t>(row) * wordsPerRow;
+    // A free cell seen for the first time adds to the seen share; counts saturate. Consecutive
+    // frames of a rover overlap by most of their cells, so a first sighting is the rare branch.
+    std::size_t seen = 0;
+    for (int col = c0; col <= c1; ++col) {
+      const std::uint32_t c = count[col];
+      if (c == 0) [[unlikely]]
+        seen += static_cast<std::size_t>((isFree[col >> 6] >> (col & 63)) & 1U);
+      count[col] = c + static_cast<std::uint32_t>(c != std::numeric_limits<std::uint32_t>::max());
+    }
+    firstSeen += seen;
   }
-  seenFree_ += firstSeen;
-}
+};
+}  // namespace
 
 void CoverageGrid::markPolygon(const Vec2* p, std::size_t n) {
   if (n < 3) return;
@@ -151,19 +207,22 @@ void CoverageGrid::markPolygon(const Vec2* p, std::size_t n) {
   const int r0 = std::max(0, ceilSmall(std::clamp((yLo - origin_.y()) * inv - 0.5, -1.0, rows)));
   const int r1 =
       std::min(rows_ - 1, floorSmall(std::clamp((yHi - origin_.y()) * inv - 0.5, -1.0, rows)));
+  RowMarker marker(counts_.data(), freeBits_.data(), cols_, wordsPerRow_, origin_.x(), inverse_);
   for (int row = r0; row <= r1; ++row) {
     const double y = origin_.y() + (row + 0.5) * resolution_;
     crossings_.clear();
     for (const Edge& e : edges_)
       if ((e.ay <= y) != (e.by <= y)) crossings_.push_back(e.ax + (y - e.ay) * e.dxdy);
     if (crossings_.size() == 2) {
-      markRow(row, std::min(crossings_[0], crossings_[1]), std::max(crossings_[0], crossings_[1]));
+      marker.mark(row, std::min(crossings_[0], crossings_[1]),
+                  std::max(crossings_[0], crossings_[1]));
       continue;
     }
     std::sort(crossings_.begin(), crossings_.end());
     for (std::size_t k = 0; k + 1 < crossings_.size(); k += 2)
-      markRow(row, crossings_[k], crossings_[k + 1]);
+      marker.mark(row, crossings_[k], crossings_[k + 1]);
   }
+  seenFree_ += marker.firstSeen;
 }
 
 void CoverageGrid::markSeen(const Ring& polygon) {
@@ -213,6 +272,54 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
                        static_cast<std::size_t>(firstCol >> 6));
   }
   double crossings[4];
+  RowMarker marker(counts_.data(), freeBits_.data(), cols_, wordsPerRow_, origin_.x(), inverse_);
+#if defined(__SSE2__)
+  // The scan lines two edges at a time: per lane the same comparisons and the same
+  // ax + (y - ay) * dxdy as the loop below (no contraction on SSE2), so bitwise the same
+  // crossings, taken in edge order. Lanes past edgeCount never cross (+inf never <= y).
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  alignas(16) double ax[4] = {0.0, 0.0, 0.0, 0.0}, ay[4] = {kNever, kNever, kNever, kNever},
+                     by[4] = {kNever, kNever, kNever, kNever}, dxdy[4] = {0.0, 0.0, 0.0, 0.0};
+  for (std::size_t e = 0; e < edgeCount; ++e) {
+    ax[e] = edges[e].ax;
+    ay[e] = edges[e].ay;
+    by[e] = edges[e].by;
+    dxdy[e] = edges[e].dxdy;
+  }
+  const __m128d ax01 = _mm_load_pd(ax), ax23 = _mm_load_pd(ax + 2);
+  const __m128d ay01 = _mm_load_pd(ay), ay23 = _mm_load_pd(ay + 2);
+  const __m128d by01 = _mm_load_pd(by), by23 = _mm_load_pd(by + 2);
+  const __m128d d01 = _mm_load_pd(dxdy), d23 = _mm_load_pd(dxdy + 2);
+  // Per mask of crossed edges: how many, and which, in edge order.
+  struct Lanes {
+    std::uint8_t count, at[4];
+  };
+  static constexpr Lanes kLanes[16] = {
+      {0, {0, 0, 0, 0}}, {1, {0, 0, 0, 0}}, {1, {1, 0, 0, 0}}, {2, {0, 1, 0, 0}},
+      {1, {2, 0, 0, 0}}, {2, {0, 2, 0, 0}}, {2, {1, 2, 0, 0}}, {3, {0, 1, 2, 0}},
+      {1, {3, 0, 0, 0}}, {2, {0, 3, 0, 0}}, {2, {1, 3, 0, 0}}, {3, {0, 1, 3, 0}},
+      {2, {2, 3, 0, 0}}, {3, {0, 2, 3, 0}}, {3, {1, 2, 3, 0}}, {4, {0, 1, 2, 3}}};
+  alignas(16) double xs[4];
+  for (int row = r0; row <= r1; ++row) {
+    const double y = origin_.y() + (row + 0.5) * resolution_;
+    const __m128d yy = _mm_set1_pd(y);
+    const int mask =
+        _mm_movemask_pd(_mm_xor_pd(_mm_cmple_pd(ay01, yy), _mm_cmple_pd(by01, yy))) |
+        (_mm_movemask_pd(_mm_xor_pd(_mm_cmple_pd(ay23, yy), _mm_cmple_pd(by23, yy))) << 2);
+    _mm_store_pd(xs, _mm_add_pd(ax01, _mm_mul_pd(_mm_sub_pd(yy, ay01), d01)));
+    _mm_store_pd(xs + 2, _mm_add_pd(ax23, _mm_mul_pd(_mm_sub_pd(yy, ay23), d23)));
+    const Lanes& lanes = kLanes[mask];
+    if (lanes.count == 2) {
+      const double c0 = xs[lanes.at[0]], c1 = xs[lanes.at[1]];
+      marker.mark(row, std::min(c0, c1), std::max(c0, c1));
+      continue;
+    }
+    const std::size_t k = lanes.count;
+    for (std::size_t m = 0; m < k; ++m) crossings[m] = xs[lanes.at[m]];
+    sortSmall(crossings, k);
+    for (std::size_t m = 0; m + 1 < k; m += 2) marker.mark(row, crossings[m], crossings[m + 1]);
+  }
+#else
   for (int row = r0; row <= r1; ++row) {
     const double y = origin_.y() + (row + 0.5) * resolution_;
     std::size_t k = 0;
@@ -221,12 +328,14 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
       if ((edge.ay <= y) != (edge.by <= y)) crossings[k++] = edge.ax + (y - edge.ay) * edge.dxdy;
     }
     if (k == 2) {
-      markRow(row, std::min(crossings[0], crossings[1]), std::max(crossings[0], crossings[1]));
+      marker.mark(row, std::min(crossings[0], crossings[1]), std::max(crossings[0], crossings[1]));
       continue;
     }
     sortSmall(crossings, k);
-    for (std::size_t m = 0; m + 1 < k; m += 2) markRow(row, crossings[m], crossings[m + 1]);
+    for (std::size_t m = 0; m + 1 < k; m += 2) marker.mark(row, crossings[m], crossings[m + 1]);
   }
+#endif
+  seenFree_ += marker.firstSeen;
 }
 
 double CoverageGrid::fraction() const {

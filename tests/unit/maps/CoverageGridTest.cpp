@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "TempFolderTest.hpp"
@@ -81,6 +84,169 @@ TEST(CoverageGrid, CountsMatchAPointInPolygonTestOfEveryCell) {
   EXPECT_EQ(grid.seenFreeCells(), seenFree);
   EXPECT_GT(grid.fraction(), 0.1);
   EXPECT_LE(grid.fraction(), 1.0);
+}
+
+/// The scan-line marking as it was written before it ran two edges and both span ends at a
+/// time (SSE2): scalar, one edge and one end after the other. markSeen must give exactly its
+/// counts and first sightings, boundary cells included.
+struct ScalarScan {
+  const CoverageGrid& grid;
+  std::vector<std::uint32_t> counts;
+  std::size_t seenFree = 0;
+
+  explicit ScalarScan(const CoverageGrid& g) : grid(g), counts(g.counts().size(), 0) {}
+
+  static int ceilSmall(double v) {
+    const int i = static_cast<int>(v);
+    return i + static_cast<int>(static_cast<double>(i) < v);
+  }
+  static int floorSmall(double v) {
+    const int i = static_cast<int>(v);
+    return i - static_cast<int>(static_cast<double>(i) > v);
+  }
+
+  void markRow(int row, double x0, double x1) {
+    const double inv = 1.0 / grid.resolution();
+    const double hi = static_cast<double>(grid.cols());
+    const int c0 =
+        std::max(0, ceilSmall(std::clamp((x0 - grid.origin().x()) * inv - 0.5, -1.0, hi)));
+    const int c1 = std::min(
+        grid.cols() - 1, ceilSmall(std::clamp((x1 - grid.origin().x()) * inv - 0.5, -1.0, hi)) - 1);
+    for (int col = c0; col <= c1; ++col) {
+      std::uint32_t& c = counts[static_cast<std::size_t>(row) * grid.cols() + col];
+      if (c == 0 && grid.isFree(col, row)) ++seenFree;
+      if (c != std::numeric_limits<std::uint32_t>::max()) ++c;
+    }
+  }
+
+  void mark(const Ring& p) {
+    if (p.size() < 3) return;
+    double yLo = p[0].y(), yHi = p[0].y();
+    for (const Vec2& q : p) {
+      yLo = std::min(yLo, q.y());
+      yHi = std::max(yHi, q.y());
+    }
+    if (!std::isfinite(yLo) || !std::isfinite(yHi)) return;
+    for (const Vec2& q : p)
+      if (!std::isfinite(q.x())) return;
+    struct Edge {
+      double ax, ay, by, dxdy;
+    };
+    std::vector<Edge> edges;
+    for (std::size_t i = 0, j = p.size() - 1; i < p.size(); j = i++) {
+      if (p[j].y() == p[i].y()) continue;
+      edges.push_back(
+          {p[j].x(), p[j].y(), p[i].y(), (p[i].x() - p[j].x()) / (p[i].y() - p[j].y())});
+    }
+    const double inv = 1.0 / grid.resolution();
+    const double rows = static_cast<double>(grid.rows());
+    const int r0 =
+        std::max(0, ceilSmall(std::clamp((yLo - grid.origin().y()) * inv - 0.5, -1.0, rows)));
+    const int r1 = std::min(
+        grid.rows() - 1, floorSmall(std::clamp((yHi - grid.origin().y()) * inv - 0.5, -1.0, rows)));
+    for (int row = r0; row <= r1; ++row) {
+      const double y = grid.origin().y() + (row + 0.5) * grid.resolution();
+      std::vector<double> xs;
+      for (const Edge& e : edges)
+        if ((e.ay <= y) != (e.by <= y)) xs.push_back(e.ax + (y - e.ay) * e.dxdy);
+      std::sort(xs.begin(), xs.end());
+      for (std::size_t k = 0; k + 1 < xs.size(); k += 2) markRow(row, xs[k], xs[k + 1]);
+    }
+  }
+};
+
+TEST(CoverageGrid, MarksExactlyTheCellsOfTheScalarScan) {
+  // Footprints of every kind against the scalar scan: camera trapezoids at any heading,
+  // corners on cell centres and cell edges (ties on a scan line or a column centre), horizontal
+  // and vertical edges, slivers, points and lines, concave and self-crossing quadrilaterals,
+  // footprints reaching past the grid or far outside it; with rocks (first sightings of
+  // non-free cells do not count) and two resolutions.
+  for (const double res : {0.1, 0.25}) {
+    CoverageGrid quads(square(6.0, {squareRing(Vec2(1.0, -1.5), 0.9)}), res);
+    CoverageGrid rings(quads.field(), res);
+    ScalarScan reference(quads), quadReference(quads);
+    Rng rng(res == 0.1 ? 29 : 31);
+    auto snapped = [&](double v) {
+      switch (static_cast<int>(rng.uniform(0.0, 4.0))) {
+        case 0:  // a cell centre
+          return (std::round(v / res - 0.5) + 0.5) * res;
+        case 1:  // a cell edge
+          return std::round(v / res) * res;
+        default:
+          return v;
+      }
+    };
+    for (int k = 0; k < 6000; ++k) {
+      Ring q(4);
+      const int kind = k % 6;
+      const Vec2 c(rng.uniform(-3.6, 3.6), rng.uniform(-3.6, 3.6));
+      if (kind == 0 || kind == 1) {  // a camera footprint, corners as CameraModel makes them
+        const double yaw = rng.uniform(-kPi, kPi);
+        const Vec2 f(std::cos(yaw), std::sin(yaw)), l(-f.y(), f.x());
+        const double n = 0.11, fr = rng.uniform(0.3, 1.5), t = 0.56;
+        q = {c + n * f + n * t * l, c + n * f - n * t * l, c + fr * f - fr * t * l,
+             c + fr * f + fr * t * l};
+      } else if (kind == 2) {  // snapped corners: ties everywhere
+        for (Vec2& v : q)
+          v = Vec2(snapped(c.x() + rng.uniform(-0.8, 0.8)),
+                   snapped(c.y() + rng.uniform(-0.8, 0.8)));
+      } else if (kind == 3) {  // an axis-aligned box, or a box with one corner dragged
+        const double w = rng.uniform(0.0, 1.0), h = rng.uniform(0.0, 1.0);
+        q = {c, c + Vec2(w, 0.0), c + Vec2(w, h), c + Vec2(0.0, h)};
+        if (rng.bernoulli(0.5)) q[2] += Vec2(rng.uniform(-1.0, 1.0), 0.0);
+      } else if (kind == 4) {  // degenerate: a point, a line, a sliver
+        const Vec2 d(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+        const double e = rng.bernoulli(0.5) ? 0.0 : 1e-12;
+        q = {c, c + d, c + d + Vec2(e, -e), c + Vec2(0.0, e)};
+      } else {  // anything: concave or crossing, sometimes far out
+        const double scale = rng.bernoulli(0.1) ? 40.0 : 1.2;
+        for (Vec2& v : q) v = c + Vec2(rng.uniform(-scale, scale), rng.uniform(-scale, scale));
+      }
+      quads.markSeen(q[0], q[1], q[2], q[3]);
+      rings.markSeen(q);
+      reference.mark(q);
+      quadReference.mark(q);
+    }
+    // Longer rings (markPolygon with more than four edges).
+    for (int k = 0; k < 500; ++k) {
+      Ring poly;
+      const Vec2 c(rng.uniform(-3.6, 3.6), rng.uniform(-3.6, 3.6));
+      const int n = 3 + k % 6;
+      for (int v = 0; v < n; ++v)
+        poly.push_back(
+            Vec2(snapped(c.x() + rng.uniform(-1.0, 1.0)), snapped(c.y() + rng.uniform(-1.0, 1.0))));
+      rings.markSeen(poly);
+      reference.mark(poly);
+      if (n == 4) {
+        quads.markSeen(poly[0], poly[1], poly[2], poly[3]);
+        quadReference.mark(poly);
+      }
+    }
+    EXPECT_EQ(quads.counts(), quadReference.counts) << "resolution " << res;
+    EXPECT_EQ(quads.seenFreeCells(), quadReference.seenFree);
+    EXPECT_EQ(rings.counts(), reference.counts) << "resolution " << res;
+    EXPECT_EQ(rings.seenFreeCells(), reference.seenFree);
+    EXPECT_GT(reference.seenFree, 0u);
+    EXPECT_GT(quads.maxCount(), 1u);  // the counts differ from cell to cell
+    EXPECT_NE(std::count(quads.counts().begin(), quads.counts().end(), quads.maxCount()),
+              static_cast<std::ptrdiff_t>(quads.counts().size()));
+  }
+}
+
+TEST(CoverageGrid, QuadrilateralsMatchTheScalarScan) {
+  CoverageGrid grid(square(4.0), 0.1);
+  ScalarScan reference(grid);
+  Rng rng(5);
+  for (int k = 0; k < 3000; ++k) {
+    Ring q(4);
+    for (Vec2& v : q)
+      v = Vec2(std::round(rng.uniform(-2.5, 2.5) * 20.0) / 20.0,
+               std::round(rng.uniform(-2.5, 2.5) * 20.0) / 20.0);
+    grid.markSeen(q[0], q[1], q[2], q[3]);
+    reference.mark(q);
+  }
+  EXPECT_EQ(grid.counts(), reference.counts);
+  EXPECT_EQ(grid.seenFreeCells(), reference.seenFree);
 }
 
 TEST(CoverageGrid, RocksAndThingsOutsideAreSeenButDoNotCount) {

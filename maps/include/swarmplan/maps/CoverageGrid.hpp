@@ -74,7 +74,6 @@ class CoverageGrid {
         static_cast<std::size_t>(row) * wordsPerRow_ + static_cast<std::size_t>(col >> 6);
     return (freeBits_[word] >> (col & 63)) & 1U;
   }
-  void markRow(int row, double x0, double x1);
   void markPolygon(const Vec2* points, std::size_t n);
 
   Field field_;
