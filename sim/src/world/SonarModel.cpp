@@ -24,6 +24,7 @@ SonarModel::SonarModel(const SonarParams& params, double roverRadius)
   for (std::size_t k = 0; k < arc_.size(); ++k)
     arc_[k] = {std::cos(low + k * step), std::sin(low + k * step)};
   arcPad_ = sp.maxRange * (1.0 - std::cos(0.5 * step));
+  wedgeCos_ = std::cos(sp.sideAngle + sp.halfCone);
 }
 
 double SonarModel::queryReach() const { return params_.maxRange + arcPad_ + roverRadius_ + 1e-3; }
@@ -45,18 +46,7 @@ void SonarModel::read(int self, const Vec2& position, const Vec2& heading, Stati
     cones[k].right = rotate(dirs_[k][2], dirs_[k][3]);
   }
 
-  // Bounding box of the three sectors: the apex plus points sampled along the arc, inflated by
-  // the arc's sagitta between samples and by a rover body (others are seen as discs).
-  Vec2 lo = apex, hi = apex;
-  for (const auto& off : arc_) {
-    const Vec2 q = apex + sp.maxRange * rotate(off[0], off[1]);
-    lo = lo.cwiseMin(q);
-    hi = hi.cwiseMax(q);
-  }
   const double r = roverRadius_;
-  const double pad = arcPad_ + r + 1e-6;
-  lo -= Vec2(pad, pad);
-  hi += Vec2(pad, pad);
   // A rover farther than this from the apex cannot be within range of any cone.
   const double reach2 = (sp.maxRange + r) * (sp.maxRange + r);
   const bool conesFaceForward = sp.sideAngle + sp.halfCone < 0.5 * kPi;
@@ -64,6 +54,35 @@ void SonarModel::read(int self, const Vec2& position, const Vec2& heading, Stati
   // the wedge between cone 0's left ray and cone 2's right ray (under 180 degrees).
   const bool wedge = conesFaceForward && sp.sideAngle >= 0.0 && sp.halfCone >= 0.0;
   const Vec2 wedgeLeft = cones[0].left, wedgeRight = cones[2].right;
+  // Bounding box of the three sectors, inflated by the arc's sagitta between samples and by a
+  // rover body (others are seen as discs). It only culls: every edge and rover that can read
+  // maxRange or less lies inside it, and the readings are minima over those, so any such box
+  // gives the same readings. Within the wedge, the box of the sector between its outer rays:
+  // the apex, the rays' far ends, and the arc's end in each axis direction the wedge spans
+  // (the heading within the half-angle of that direction, with a margin far above rounding).
+  // Otherwise the apex plus points sampled along the arc.
+  Vec2 lo = apex, hi = apex;
+  if (wedge) {
+    const Vec2 ends[2] = {apex + sp.maxRange * wedgeLeft, apex + sp.maxRange * wedgeRight};
+    for (const Vec2& q : ends) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    const double spans = wedgeCos_ - 1e-9;
+    if (fwd.x() >= spans) hi.x() = std::max(hi.x(), apex.x() + sp.maxRange);
+    if (-fwd.x() >= spans) lo.x() = std::min(lo.x(), apex.x() - sp.maxRange);
+    if (fwd.y() >= spans) hi.y() = std::max(hi.y(), apex.y() + sp.maxRange);
+    if (-fwd.y() >= spans) lo.y() = std::min(lo.y(), apex.y() - sp.maxRange);
+  } else {
+    for (const auto& off : arc_) {
+      const Vec2 q = apex + sp.maxRange * rotate(off[0], off[1]);
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+  }
+  const double pad = arcPad_ + r + 1e-6;
+  lo -= Vec2(pad, pad);
+  hi += Vec2(pad, pad);
   const double wedgePad = r + 1e-6;
 
   double best[3] = {kNoHit, kNoHit, kNoHit};

@@ -45,6 +45,8 @@ class SonarModel {
   std::array<std::array<double, 2>, 9> arc_{};  ///< samples along the outer arc
   double arcPad_ = 0.0;     ///< sagitta between arc samples
   double aims_[3][2] = {};  ///< per cone: aim (cos, sin)
+  /// cos(sideAngle + halfCone), of the wedge's half-angle
+  double wedgeCos_ = 1.0;
 
   // Scratch reused by every reading (grown once, then no allocation).
   struct Cell {

@@ -117,5 +117,45 @@ TEST(SonarModel, TheNearestFirstScanEqualsTheMinimumOverEverything) {
   }
 }
 
+TEST(SonarModel, TheCullingBoxHoldsEverythingInRangeAtAnyHeading) {
+  // The box that culls edges and rover cells, at the headings where its shape changes (an axis
+  // direction entering or leaving the wedge, the wedge's rays on an axis) and in between, for
+  // the usual cones and for cones too wide for the wedge (the sampled arc): every reading is the
+  // brute-force minimum over every edge and every other rover. One other rover at just under
+  // the maximum range along the heading, at the wedge's edge or off it, from readers shifted
+  // across the bins' cells, catches a box short by a sliver in any direction.
+  int hits = 0;
+  for (const double side : {-1.0, 1.2}) {  // -1: the defaults
+    SonarParams p = noiseFree();
+    if (side > 0.0) p.sideAngle = side;  // 1.2 + halfCone is past 90 degrees: no wedge
+    const double spread = p.sideAngle + p.halfCone;
+    const double aims[3] = {p.sideAngle, 0.0, -p.sideAngle};
+    for (int q = -2; q <= 2; ++q)
+      for (const double off : {0.0, 1e-12, -1e-12, 0.3, spread, -spread})
+        for (const double at : {0.0, spread - 1e-3, -(spread - 1e-3)})
+          for (int shift = 0; shift < 20; ++shift) {
+            const double yaw = q * 0.5 * kPi + off;
+            const Vec2 reader(-1.5 + 0.1 * shift, -1.5 + 0.07 * shift);
+            const Vec2 apex = reader + p.mountOffset * detail::heading(yaw);
+            const Vec2 other = apex + (p.maxRange + 0.2 - 1e-4) * detail::heading(yaw + at);
+            SonarScene s(squareField(12.0), p, {reader, other});
+            const SonarReadings r = s.read(0, yaw);
+            for (int k = 0; k < 3; ++k) {
+              const detail::SonarCone cone = detail::makeCone(apex, yaw + aims[k], p.halfCone);
+              double best = detail::kNoHit;
+              for (const detail::Edge& e : s.edges.edges())
+                best = std::min(best, detail::coneSegmentDistance(cone, e.a, e.b));
+              best = std::min(best, detail::coneDiscDistance(cone, other, s.radius));
+              const double expected =
+                  best > p.maxRange ? p.maxRange : std::clamp(best, p.minRange, p.maxRange);
+              hits += expected < p.maxRange;
+              EXPECT_NEAR(r.range[k], expected, 1e-12)
+                  << "side " << side << " yaw " << yaw << " at " << at << " cone " << k;
+            }
+          }
+  }
+  EXPECT_GT(hits, 1000);
+}
+
 }  // namespace
 }  // namespace swarmplan
