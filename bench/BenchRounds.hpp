@@ -21,8 +21,9 @@ inline void benchRounds(benchmark::State& state, const Scenario& scenario,
     benchmark::DoNotOptimize(r.collected);
   }
   state.counters["collected"] = collected;
-  state.counters["x_real_time"] = benchmark::Counter(
-      scenario.minutes * 60.0 * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["x_real_time"] =
+      benchmark::Counter(scenario.minutes * 60.0 * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
 }
 
 }  // namespace swarmplan

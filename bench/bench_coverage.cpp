@@ -84,7 +84,8 @@ void BM_CoverageCertificate1km2(benchmark::State& state) {
   options.inset = 0.3;
   const CoveragePath path = planCoverage(part, options);
   for (auto _ : state) {
-    const CoverageCertificate c = coverage::certifyCoverage(part, part, path.waypoints, options.swathWidth, path.heading, 1e-10 * 1414.0);
+    const CoverageCertificate c = coverage::certifyCoverage(
+        part, part, path.waypoints, options.swathWidth, path.heading, 1e-10 * 1414.0);
     benchmark::DoNotOptimize(c.coveredFraction);
   }
 }

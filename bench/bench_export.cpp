@@ -1,5 +1,6 @@
 // Export of a 1,000-waypoint plan (one rover's lawnmower over a 100 m x 60 m field with one
-// rock) in each format, through the datum for the geographic ones. Counter: waypoints/s. The figures are in docs/PERFORMANCE.md.
+// rock) in each format, through the datum for the geographic ones. Counter: waypoints/s. The
+// figures are in docs/PERFORMANCE.md.
 //   ./build/bench/bench_export
 #include <benchmark/benchmark.h>
 
@@ -45,9 +46,9 @@ void BM_Export(benchmark::State& state, ExportFormat format) {
     bytes = text.size();
     benchmark::DoNotOptimize(text.data());
   }
-  state.counters["waypoints/s"] = benchmark::Counter(
-      static_cast<double>(waypoints) * static_cast<double>(state.iterations()),
-      benchmark::Counter::kIsRate);
+  state.counters["waypoints/s"] =
+      benchmark::Counter(static_cast<double>(waypoints) * static_cast<double>(state.iterations()),
+                         benchmark::Counter::kIsRate);
   state.counters["bytes"] = static_cast<double>(bytes);
 }
 

@@ -18,10 +18,10 @@
 #include "swarmplan/planners/strategies/RandomWalkStrategy.hpp"
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
-#include "swarmplan/sim/Simulation.hpp"
-#include "swarmplan/scenario/WorldProfiles.hpp"
-#include "swarmplan/sim/World.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
+#include "swarmplan/sim/Simulation.hpp"
+#include "swarmplan/sim/World.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
 
 namespace swarmplan {

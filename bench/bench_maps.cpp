@@ -65,8 +65,10 @@ void BM_MapApply(benchmark::State& state) {
     SharedMap map = filledMap(200);
     for (int i = 0; i < 1000; ++i) {
       const Vec2 p(rng.uniform(-7.5, 7.5), rng.uniform(-7.5, 7.5));
-      if (i % 20 == 0) map.queueObstacle(RoverId{i % 6}, p);
-      else map.queueVisited(RoverId{i % 6}, p);
+      if (i % 20 == 0)
+        map.queueObstacle(RoverId{i % 6}, p);
+      else
+        map.queueVisited(RoverId{i % 6}, p);
     }
     state.ResumeTiming();
     applied += map.apply();
@@ -76,8 +78,8 @@ void BM_MapApply(benchmark::State& state) {
     state.ResumeTiming();
   }
   benchmark::DoNotOptimize(applied);
-  state.counters["updates_per_s"] = benchmark::Counter(static_cast<double>(updates),
-                                                       benchmark::Counter::kIsRate);
+  state.counters["updates_per_s"] =
+      benchmark::Counter(static_cast<double>(updates), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MapApply)->Unit(benchmark::kMicrosecond)->Iterations(200);
 
@@ -100,8 +102,8 @@ void BM_MapRadiusQuery(benchmark::State& state) {
   benchmark::DoNotOptimize(found);
   state.counters["points_per_query"] =
       static_cast<double>(found) / static_cast<double>(state.iterations());
-  state.counters["queries_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                       benchmark::Counter::kIsRate);
+  state.counters["queries_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_MapRadiusQuery)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
@@ -134,17 +136,16 @@ void BM_CoverageFootprint(benchmark::State& state) {
   Rng rng(2);
   std::vector<std::array<Vec2, 4>> frames;
   for (int i = 0; i < 4096; ++i)
-    frames.push_back(footprint({Vec2(rng.uniform(-49, 49), rng.uniform(-49, 49)),
-                                rng.uniform(-kPi, kPi)},
-                               camera));
+    frames.push_back(footprint(
+        {Vec2(rng.uniform(-49, 49), rng.uniform(-49, 49)), rng.uniform(-kPi, kPi)}, camera));
   std::size_t k = 0;
   for (auto _ : state) {
     const auto& q = frames[k++ & 4095];
     grid.markSeen(q[0], q[1], q[2], q[3]);
   }
   benchmark::DoNotOptimize(grid.fraction());
-  state.counters["frames_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                      benchmark::Counter::kIsRate);
+  state.counters["frames_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_CoverageFootprint)->Unit(benchmark::kNanosecond);
 

@@ -44,15 +44,23 @@ void run(benchmark::State& state, PartitionMethod method, bool fixedHeading) {
     error = plan.certificate.unionRelativeError;
     benchmark::DoNotOptimize(plan.parts.data());
   }
-  state.counters["parts/s"] = benchmark::Counter(static_cast<double>(n) * state.iterations(),
-                                                 benchmark::Counter::kIsRate);
+  state.counters["parts/s"] =
+      benchmark::Counter(static_cast<double>(n) * state.iterations(), benchmark::Counter::kIsRate);
   state.counters["unionRelErr"] = error;
 }
 
-void BM_StripsFixedHeading(benchmark::State& s) { run(s, PartitionMethod::Strips, true); }
-void BM_StripsFewestTurns(benchmark::State& s) { run(s, PartitionMethod::Strips, false); }
-void BM_Sectors(benchmark::State& s) { run(s, PartitionMethod::Sectors, false); }
-void BM_Balanced(benchmark::State& s) { run(s, PartitionMethod::Balanced, false); }
+void BM_StripsFixedHeading(benchmark::State& s) {
+  run(s, PartitionMethod::Strips, true);
+}
+void BM_StripsFewestTurns(benchmark::State& s) {
+  run(s, PartitionMethod::Strips, false);
+}
+void BM_Sectors(benchmark::State& s) {
+  run(s, PartitionMethod::Sectors, false);
+}
+void BM_Balanced(benchmark::State& s) {
+  run(s, PartitionMethod::Balanced, false);
+}
 
 BENCHMARK(BM_StripsFixedHeading)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StripsFewestTurns)->Arg(10)->Arg(1000)->Unit(benchmark::kMillisecond);

@@ -76,9 +76,7 @@ void BM_PlanInRocksArena(benchmark::State& state, const std::string& planner) {
   state.counters["length"] = exact > 0 ? length / static_cast<double>(exact) : 0.0;
 }
 
-namespace {
-
-}  // namespace
+namespace {}  // namespace
 }  // namespace swarmplan
 
 // One benchmark per planner name, registered here rather than by static initialisers.

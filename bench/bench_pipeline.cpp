@@ -1,7 +1,7 @@
-// What users run: `swarmplan sim` end to end, in-process through the CLI itself (docs/PERFORMANCE.md):
-// load the scenario, build the world and the controllers, run the round with the shared map,
-// the map's writer, the coverage grid, path planning and the trace, then write summary.json,
-// trace.csv, map.bt and coverage.json (no pictures: --picture is off by default).
+// What users run: `swarmplan sim` end to end, in-process through the CLI itself
+// (docs/PERFORMANCE.md): load the scenario, build the world and the controllers, run the round with
+// the shared map, the map's writer, the coverage grid, path planning and the trace, then write
+// summary.json, trace.csv, map.bt and coverage.json (no pictures: --picture is off by default).
 //
 //   BM_SimPipeline/N: N rovers of random-walk, the swarmathon noise, power-law cubes:
 //     N = 3, 6, 20: the final arena (23.1 m), 10 minutes;
@@ -43,10 +43,12 @@ PipelineCase pipelineCase(int rovers) {
   if (rovers <= 20)
     return {rovers, 10.0, {"--scenario", "swarmathon-final", "--distribution", "power-law"}};
   if (rovers <= 100)
-    return {rovers, 5.0,
+    return {rovers,
+            5.0,
             {"--scenario", "swarmathon-final", "--distribution", "uniform", "--param",
              "arena.side=50", "--param", "cubes.count=1000"}};
-  return {rovers, 3.0,
+  return {rovers,
+          3.0,
           {"--scenario", "swarmathon-final", "--distribution", "uniform", "--param",
            "arena.side=100", "--param", "cubes.count=4000"}};
 }
@@ -70,8 +72,8 @@ void runCli(const std::vector<std::string>& args) {
 
 void BM_SimPipeline(benchmark::State& state) {
   const PipelineCase c = pipelineCase(static_cast<int>(state.range(0)));
-  const fs::path out = fs::temp_directory_path() / ("swarmplan-bench-pipeline-" +
-                                                    std::to_string(c.rovers));
+  const fs::path out =
+      fs::temp_directory_path() / ("swarmplan-bench-pipeline-" + std::to_string(c.rovers));
   std::vector<std::string> args{"sim"};
   args.insert(args.end(), c.world.begin(), c.world.end());
   for (const std::string& a :
@@ -90,8 +92,8 @@ void BM_SimPipeline(benchmark::State& state) {
       benchmark::Counter(simSeconds / tick * c.rovers, benchmark::Counter::kIsRate);
   state.counters["x_real_time"] = benchmark::Counter(simSeconds, benchmark::Counter::kIsRate);
   state.counters["collected"] = summary.at("collected").get<double>();
-  if (summary.contains("map")) state.counters["obstacle_cells"] =
-      summary.at("map").value("obstacle_cells", 0.0);
+  if (summary.contains("map"))
+    state.counters["obstacle_cells"] = summary.at("map").value("obstacle_cells", 0.0);
   fs::remove_all(out);
 }
 BENCHMARK(BM_SimPipeline)

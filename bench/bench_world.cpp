@@ -80,8 +80,10 @@ class WanderController final : public Controller {
  public:
   void step(SimTime, RoverIO& io) override {
     const auto& s = io.sonar().range;
-    if (s[0] < 0.8 || s[1] < 0.8 || s[2] < 0.8) io.drive({0.0, s[0] < s[2] ? -1.0 : 1.0});
-    else io.drive({0.35, 0.0});
+    if (s[0] < 0.8 || s[1] < 0.8 || s[2] < 0.8)
+      io.drive({0.0, s[0] < s[2] ? -1.0 : 1.0});
+    else
+      io.drive({0.35, 0.0});
     if (!io.camera().tags.empty() && io.gripper() == GripperState::Open)
       io.grip(GripperCommand::Close);
     if (io.gripper() == GripperState::Holding || io.gripper() == GripperState::Empty)
@@ -114,15 +116,29 @@ void constantDensity(benchmark::State& state) {
   state.counters["rover_steps_per_s"] =
       benchmark::Counter(static_cast<double>(ticks) * n, benchmark::Counter::kIsRate);
   state.counters["ns_per_rover_step"] = benchmark::Counter(
-      static_cast<double>(ticks) * n,
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert, benchmark::Counter::OneK::kIs1000);
+      static_cast<double>(ticks) * n, benchmark::Counter::kIsRate | benchmark::Counter::kInvert,
+      benchmark::Counter::OneK::kIs1000);
   state.counters["collected"] = world.collected();
 }
 
-void BM_WorldConstantDensity(benchmark::State& state) { constantDensity<true>(state); }
-void BM_WorldConstantDensityWander(benchmark::State& state) { constantDensity<false>(state); }
-BENCHMARK(BM_WorldConstantDensity)->Arg(3)->Arg(30)->Arg(300)->Arg(3000)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_WorldConstantDensityWander)->Arg(3)->Arg(30)->Arg(300)->Arg(3000)->Unit(benchmark::kMicrosecond);
+void BM_WorldConstantDensity(benchmark::State& state) {
+  constantDensity<true>(state);
+}
+void BM_WorldConstantDensityWander(benchmark::State& state) {
+  constantDensity<false>(state);
+}
+BENCHMARK(BM_WorldConstantDensity)
+    ->Arg(3)
+    ->Arg(30)
+    ->Arg(300)
+    ->Arg(3000)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_WorldConstantDensityWander)
+    ->Arg(3)
+    ->Arg(30)
+    ->Arg(300)
+    ->Arg(3000)
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_PreliminaryRound(benchmark::State& state) {
   const StrategyRegistry registry = builtinStrategies();
@@ -154,12 +170,16 @@ void thousand100m(benchmark::State& state, double simSeconds) {
 }
 
 // The first 3 minutes: three iterations of 60 s each.
-void BM_Thousand100m(benchmark::State& state) { thousand100m(state, 60.0); }
+void BM_Thousand100m(benchmark::State& state) {
+  thousand100m(state, 60.0);
+}
 BENCHMARK(BM_Thousand100m)->Unit(benchmark::kMillisecond)->Iterations(3);
 // The first 10 s alone (the densest crowd), short enough for callgrind's instruction counts:
 //   valgrind --tool=callgrind --toggle-collect='*World::runUntil*'
 //     ./build/bench/bench_world --benchmark_filter=BM_Thousand100mFirst10s (one line)
-void BM_Thousand100mFirst10s(benchmark::State& state) { thousand100m(state, 10.0); }
+void BM_Thousand100mFirst10s(benchmark::State& state) {
+  thousand100m(state, 10.0);
+}
 BENCHMARK(BM_Thousand100mFirst10s)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace

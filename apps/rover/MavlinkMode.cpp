@@ -7,13 +7,13 @@
 #include <iostream>
 #include <optional>
 
+#include "swarmplan/formats/LocalTangentPlane.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/mavlink/MissionItems.hpp"
 #include "swarmplan/mavlink/MissionUploader.hpp"
 #include "swarmplan/mavlink/UdpLink.hpp"
-#include "swarmplan/formats/LocalTangentPlane.hpp"
-#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::rover {
 
@@ -44,8 +44,9 @@ void addMavlinkOptions(CLI::App& app, MavlinkArgs& args) {
   app.add_option("--mavlink", args.endpoint,
                  "MAVLink mode: upload the rover's route as a mission to the vehicle at "
                  "udp:HOST:PORT (needs --plan, --rover I, and --datum unless the plan has one)");
-  args.speedOpt = app.add_option("--speed", args.speed,
-                 "MAVLink: ground speed in m/s, sent as a DO_CHANGE_SPEED item (default: none)");
+  args.speedOpt = app.add_option(
+      "--speed", args.speed,
+      "MAVLink: ground speed in m/s, sent as a DO_CHANGE_SPEED item (default: none)");
   app.add_option("--timeout", args.timeoutSeconds,
                  "MAVLink: seconds to wait for each request or the final ACK")
       ->capture_default_str();
@@ -83,8 +84,9 @@ int runMavlinkMode(const RoverArgs& common, const MavlinkArgs& args) {
   // A plan of a geographic field carries its datum (docs/EXPORT.md); --datum overrides it.
   if (!datum) datum = plan.datum;
   if (!datum)
-    throw InputError("--mavlink needs --datum LAT,LON[,ALT] (the WGS84 position of the field "
-                     "origin; plans of geographic fields carry their own)");
+    throw InputError(
+        "--mavlink needs --datum LAT,LON[,ALT] (the WGS84 position of the field "
+        "origin; plans of geographic fields carry their own)");
   const RoverRoute* route = nullptr;
   for (const RoverRoute& r : plan.routes)
     if (r.rover == rover) route = &r;

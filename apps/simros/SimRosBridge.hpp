@@ -5,8 +5,8 @@
 // commands heard on its command topics back to the rover: the last velocity command is held
 // until another arrives (as a motor controller holds its set point), a gripper command is
 // applied once. A rover's odometry can be cut some time after its first command (a fault, for
-// testing the driver's watchdog). Every change of the velocity command is logged with its time. Needs a
-// running RosNode; callbacks run in its wait calls. Not thread-safe.
+// testing the driver's watchdog). Every change of the velocity command is logged with its time.
+// Needs a running RosNode; callbacks run in its wait calls. Not thread-safe.
 
 #include <memory>
 #include <optional>

@@ -271,7 +271,9 @@ int main(int argc, char** argv) {
   app.add_option("--profile", o.profile, "topic profile: generic or swarmie")
       ->type_name("NAME")
       ->capture_default_str();
-  app.add_option("--noise", o.noise, "world profile: swarmathon, ideal, gazebo or physical (`swarmplan scenarios --profiles`; --profile here is the topic profile)")
+  app.add_option("--noise", o.noise,
+                 "world profile: swarmathon, ideal, gazebo or physical (`swarmplan scenarios "
+                 "--profiles`; --profile here is the topic profile)")
       ->type_name("NAME");
   app.add_option("--param", o.params, "NAME=VALUE, repeatable: a scenario or swarmie.* parameter")
       ->type_name("NAME=VALUE");

@@ -16,11 +16,11 @@
 
 #include "Commands.hpp"
 #include "StagedFiles.hpp"
+#include "swarmplan/formats/Export.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
-#include "swarmplan/formats/Export.hpp"
 #include "swarmplan/swarm/BehaviourParams.hpp"
-#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::cli {
 
@@ -56,8 +56,8 @@ std::optional<int> parseRover(const std::string& text) {
 // PATH with "-rover<I>" before its extension: mission.plan -> mission-rover2.plan.
 std::string perRoverPath(const std::string& out, int rover) {
   const fs::path p(out);
-  return (p.parent_path() / (p.stem().string() + "-rover" + std::to_string(rover) +
-                             p.extension().string()))
+  return (p.parent_path() /
+          (p.stem().string() + "-rover" + std::to_string(rover) + p.extension().string()))
       .string();
 }
 
@@ -93,7 +93,8 @@ void runExport(const ExportArgs& a) {
   if (holdsManyRovers(format) || rover) {
     outputs.emplace_back(a.out, exportPlan(plan, format, selected, options));
   } else {
-    for (int r : selected) outputs.emplace_back(perRoverPath(a.out, r), exportPlan(plan, format, {r}, options));
+    for (int r : selected)
+      outputs.emplace_back(perRoverPath(a.out, r), exportPlan(plan, format, {r}, options));
   }
   StagedFiles files;
   for (const auto& [path, content] : outputs) files.write(path, content);
@@ -108,8 +109,7 @@ void runExport(const ExportArgs& a) {
 void addExportCommand(CLI::App& app) {
   auto args = std::make_shared<ExportArgs>();
   std::string formats;
-  for (ExportFormat f : exportFormats())
-    formats += (formats.empty() ? "" : ", ") + toString(f);
+  for (ExportFormat f : exportFormats()) formats += (formats.empty() ? "" : ", ") + toString(f);
   CLI::App* cmd = app.add_subcommand(
       "export",
       "Write a plan's routes in a format rovers and ground stations load (docs/EXPORT.md).\n"

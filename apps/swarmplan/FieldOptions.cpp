@@ -36,10 +36,10 @@ LoadedField loadFieldArgs(const FieldArgs& args, std::uint64_t seed) {
 void printDatum(const LoadedField& field, std::ostream& out) {
   if (!field.datum) return;
   std::ostringstream s;
-  s << std::fixed << std::setprecision(9) << field.datum->latitude << ", "
-    << field.datum->longitude << std::setprecision(3) << ", " << field.datum->altitude << " m";
-  out << "datum: " << s.str()
-      << (field.datumFromCentroid ? " (the field's centroid)" : " (given)") << "\n";
+  s << std::fixed << std::setprecision(9) << field.datum->latitude << ", " << field.datum->longitude
+    << std::setprecision(3) << ", " << field.datum->altitude << " m";
+  out << "datum: " << s.str() << (field.datumFromCentroid ? " (the field's centroid)" : " (given)")
+      << "\n";
 }
 
 }  // namespace swarmplan::cli

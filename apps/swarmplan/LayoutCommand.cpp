@@ -47,8 +47,8 @@ std::string pileSummary(const std::vector<std::vector<int>>& clusters) {
   const std::map<int, int> counts = clusterSizeCounts(clusters);
   std::string out;
   for (auto it = counts.rbegin(); it != counts.rend(); ++it)
-    out += (out.empty() ? "" : ", ") + std::to_string(it->second) + " of " +
-           std::to_string(it->first);
+    out +=
+        (out.empty() ? "" : ", ") + std::to_string(it->second) + " of " + std::to_string(it->first);
   return out.empty() ? "none" : out;
 }
 
@@ -82,8 +82,9 @@ void runLayoutCommand(const LayoutOptions& o) {
       try {
         const auto [name, value] = splitAssignment(assignment);
         if (!table.has(name))
-          throw UnknownNameError("not a layout parameter (layout.rock_width, layout.rock_length, "
-                                 "layout.same_spot; others need --scenario)");
+          throw UnknownNameError(
+              "not a layout parameter (layout.rock_width, layout.rock_length, "
+              "layout.same_spot; others need --scenario)");
         table.set(name, value);
       } catch (const InputError& e) {
         throw InputError("--param '" + assignment + "': " + e.what());
@@ -99,7 +100,8 @@ void runLayoutCommand(const LayoutOptions& o) {
   if (!o.picture.empty()) {
     LayoutPictureOptions pictureOptions;
     pictureOptions.cubeSide = cubeSide;
-    LayoutPicture(pictureOptions).save(scene, staged.reserve(o.picture, fs::path(o.picture).extension().string()));
+    LayoutPicture(pictureOptions)
+        .save(scene, staged.reserve(o.picture, fs::path(o.picture).extension().string()));
   }
   const std::vector<std::string> written = staged.commit();
 

@@ -88,8 +88,8 @@ void writeOutputs(const MapOptions& o, const SharedMap& map, const CoveragePictu
   files.commit();
   if (!o.out.empty()) printDone(picture, scene, o.out);
   if (!o.cells.empty())
-    std::cout << "swarmplan map: wrote " << o.cells << " (" << map.visitedCells()
-              << " visited, " << map.obstacleCells() << " occupied cells)\n";
+    std::cout << "swarmplan map: wrote " << o.cells << " (" << map.visitedCells() << " visited, "
+              << map.obstacleCells() << " occupied cells)\n";
 }
 
 void runMapCommand(const MapOptions& o) {
@@ -111,8 +111,7 @@ void runMapCommand(const MapOptions& o) {
   const CoveragePicture picture(pictureOptions);
 
   if (!o.run.empty()) {
-    if (!fs::is_directory(o.run))
-      throw InputError("--run '" + o.run + "': not a directory");
+    if (!fs::is_directory(o.run)) throw InputError("--run '" + o.run + "': not a directory");
     const std::string coveragePath = (fs::path(o.run) / "coverage.json").string();
     const std::string mapPath = (fs::path(o.run) / "map.bt").string();
     for (const std::string& p : {coveragePath, mapPath})
@@ -158,8 +157,8 @@ void addMapCommand(CLI::App& app) {
   CLI::Option* run =
       cmd->add_option("--run", o.run, "a sim output directory (coverage.json, map.bt)")
           ->type_name("DIR");
-  CLI::Option* map = cmd->add_option("--map", o.map, "a shared map file: OctoMap .bt or .ot")
-                         ->type_name("FILE");
+  CLI::Option* map =
+      cmd->add_option("--map", o.map, "a shared map file: OctoMap .bt or .ot")->type_name("FILE");
   run->excludes(map);
   cmd->add_option("--field", o.field,
                   "with --map: field preset (see `swarmplan scenarios`) or GeoJSON/YAML file to "
@@ -173,8 +172,7 @@ void addMapCommand(CLI::App& app) {
                       ", " + std::to_string(limits::kMaxPictureWidth) + "]")
       ->type_name("PX")
       ->capture_default_str();
-  cmd->add_option("--out", o.out, "the picture to write: FILE.png or FILE.svg")
-      ->type_name("FILE");
+  cmd->add_option("--out", o.out, "the picture to write: FILE.png or FILE.svg")->type_name("FILE");
   cmd->add_option("--cells", o.cells, "write the map's cells as x,y,state rows: FILE.csv")
       ->type_name("FILE.csv");
   cmd->callback([options] { runMapCommand(*options); });

@@ -17,10 +17,10 @@
 #include <utility>
 #include <vector>
 
-
 #include "Commands.hpp"
 #include "FieldOptions.hpp"
 #include "StagedFiles.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
@@ -29,7 +29,6 @@
 #include "swarmplan/render/NumberText.hpp"
 #include "swarmplan/render/PlanPicture.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
-#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::cli {
 
@@ -53,8 +52,6 @@ struct PartitionArgs {
   const CLI::Option* headingOpt = nullptr;
   const CLI::Option* insetOpt = nullptr;
 };
-
-
 
 const char* yesNo(bool b) {
   return b ? "yes" : "no";
@@ -83,9 +80,10 @@ void printSummary(const Plan& plan, const Field& field, std::ostream& out) {
       << fixedText(plan.coverage.swathWidth, 3) << " m, inset " << fixedText(plan.coverage.inset, 3)
       << " m\n";
   out << "certificate: disjoint " << yesNo(c.disjoint) << ", union error "
-      << shortText(c.unionRelativeError) << ", area imbalance " << fixedText(c.areaImbalancePercent, 2)
-      << " %, work imbalance " << fixedText(c.workImbalancePercent, 2) << " %, all connected "
-      << yesNo(c.allConnected) << ", all convex " << yesNo(c.allConvex) << "\n";
+      << shortText(c.unionRelativeError) << ", area imbalance "
+      << fixedText(c.areaImbalancePercent, 2) << " %, work imbalance "
+      << fixedText(c.workImbalancePercent, 2) << " %, all connected " << yesNo(c.allConnected)
+      << ", all convex " << yesNo(c.allConvex) << "\n";
   for (std::size_t i = 0; i < plan.partition.parts.size(); ++i) {
     const Part& p = plan.partition.parts[i];
     out << "  part " << i << ": rover " << p.rover << ", " << fixedText(p.area, 2) << " m2, work "

@@ -27,11 +27,11 @@
 #include "Commands.hpp"
 #include "FieldOptions.hpp"
 #include "StagedFiles.hpp"
+#include "swarmplan/formats/GeoJsonPosition.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/maps/SeedOption.hpp"
 #include "swarmplan/planners/path/PathPlanner.hpp"
-#include "swarmplan/formats/GeoJsonPosition.hpp"
 #include "swarmplan/render/Canvas.hpp"
 #include "swarmplan/render/NumberText.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
@@ -193,8 +193,8 @@ void runPath(const PathArgs& a) {
                                     [&] { return std::chrono::steady_clock::now() > deadline; });
 
   std::cout << "path " << toString(r.outcome) << ": " << field.name() << ", " << options.planner
-            << ", clearance " << fixedText(options.clearance, 3) << " m, seed " << seed
-            << ", work " << r.work << "\n";
+            << ", clearance " << fixedText(options.clearance, 3) << " m, seed " << seed << ", work "
+            << r.work << "\n";
   if (!r.found()) {
     switch (r.outcome) {
       case PathOutcome::InvalidStart:
@@ -220,8 +220,8 @@ void runPath(const PathArgs& a) {
   const std::string geo = pathGeoJson(r, field, options, seed, loaded.datum);
   StagedFiles files;
   if (!a.picture.empty())  // the temporary keeps the extension: the picture's format follows it
-    drawPath(files.reserve(a.picture, fs::path(a.picture).extension().string()), field, r,
-             options, from, to);
+    drawPath(files.reserve(a.picture, fs::path(a.picture).extension().string()), field, r, options,
+             from, to);
   files.write(a.out, geo);
   const std::vector<std::string> written = files.commit();
   std::cout << "wrote";

@@ -55,16 +55,18 @@ void printProfiles() {
   // source, D derived, U unconfirmed, F fitted: ../shared/spec/COMPETITION_SIM.md).
   for (const WorldProfile& p : worldProfiles()) {
     std::size_t width = 0;
-    for (const ProfileValue& v : p.values) width = std::max(width, v.name.size() + v.value.size() + 3);
+    for (const ProfileValue& v : p.values)
+      width = std::max(width, v.name.size() + v.value.size() + 3);
     std::cout << p.name << "\n  " << p.description << "\n  source: " << p.source << "\n";
     for (const ProfileValue& v : p.values)
       std::cout << "    " << std::left << std::setw(static_cast<int>(width))
                 << (v.name + " = " + v.value) << "  " << v.status << "  " << v.source << "\n";
     std::cout << "\n";
   }
-  std::cout << "Status: C read in the source, D derived, U unconfirmed, F fitted (scripts/calibrate).\n"
-               "Choose one with `swarmplan sim --profile NAME` or `profile: NAME` in a scenario\n"
-               "file; parameters set afterwards (the file's params:, --param) override it.\n";
+  std::cout
+      << "Status: C read in the source, D derived, U unconfirmed, F fitted (scripts/calibrate).\n"
+         "Choose one with `swarmplan sim --profile NAME` or `profile: NAME` in a scenario\n"
+         "file; parameters set afterwards (the file's params:, --param) override it.\n";
 }
 
 }  // namespace

@@ -20,10 +20,10 @@
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/render/CoveragePicture.hpp"
 #include "swarmplan/render/RunPicture.hpp"
-#include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 #include "swarmplan/scenario/ScenarioResolver.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/sim/ReplayRecorder.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 #include "swarmplan/viewer/ReplayFile.hpp"
@@ -126,7 +126,8 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
   j["collected_over_time"] = over;
   j["coverage"] = run.coverage;
   nlohmann::ordered_json coverage = nlohmann::ordered_json::array();
-  for (const auto& [seconds, fraction] : run.coverageOverTime) coverage.push_back({seconds, fraction});
+  for (const auto& [seconds, fraction] : run.coverageOverTime)
+    coverage.push_back({seconds, fraction});
   j["coverage_over_time"] = coverage;
   if (run.map)
     j["map"] = {{"visited_cells", run.map->visitedCells()},
@@ -187,7 +188,8 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
                          {"mean_visit_seconds", st.episodes > 0 ? st.seconds / st.episodes : 0.0}};
   j["time_use"] = timeUse;
   nlohmann::ordered_json failures = nlohmann::ordered_json::array();
-  for (const RoverFailure& f : scenario.failures) failures.push_back({{"rover", f.rover}, {"at", f.at}});
+  for (const RoverFailure& f : scenario.failures)
+    failures.push_back({{"rover", f.rover}, {"at", f.at}});
   j["failures"] = failures;
   j["contacts"] = {{"wall", run.contacts.wall},
                    {"rover", run.contacts.rover},
@@ -307,11 +309,12 @@ void addSimCommand(CLI::App& app) {
   o.seedOpt = sim->add_option("--seed", o.seed,
                               "run seed, an integer >= 0; the same seed gives the same trace")
                   ->type_name("S");
-  o.profileOpt = sim->add_option("--profile,--noise", o.profile,
-                                 "world profile: swarmathon (the default), ideal, gazebo or physical; "
-                                 "`swarmplan scenarios --profiles` lists them (--noise is its "
-                                 "older name)")
-                     ->type_name("NAME");
+  o.profileOpt =
+      sim->add_option("--profile,--noise", o.profile,
+                      "world profile: swarmathon (the default), ideal, gazebo or physical; "
+                      "`swarmplan scenarios --profiles` lists them (--noise is its "
+                      "older name)")
+          ->type_name("NAME");
   o.behaviourOpt = sim->add_option("--behaviour", o.behaviour,
                                    "the rovers' controller: swarmplan (default) or base-code "
                                    "(the competition's base code, basecode.* parameters)")
@@ -333,9 +336,8 @@ void addSimCommand(CLI::App& app) {
                   "good at that time; added to the scenario's failures")
       ->type_name("ROVER@SECONDS");
   // A repeated option takes its last value, so that a script can append overrides.
-  for (CLI::Option* opt :
-       {o.strategyOpt, o.distributionOpt, o.layoutOpt, o.roversOpt, o.minutesOpt, o.seedOpt, o.profileOpt,
-        o.behaviourOpt})
+  for (CLI::Option* opt : {o.strategyOpt, o.distributionOpt, o.layoutOpt, o.roversOpt, o.minutesOpt,
+                           o.seedOpt, o.profileOpt, o.behaviourOpt})
     opt->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
   sim->callback([options] { runSimCommand(*options); });
 }

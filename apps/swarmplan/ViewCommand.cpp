@@ -14,6 +14,7 @@
 #include "Commands.hpp"
 #include "RunReplayPage.hpp"
 #include "StagedFiles.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 #include "swarmplan/maps/CoverageGrid.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
@@ -22,7 +23,6 @@
 #include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/viewer/ReplayFile.hpp"
 #include "swarmplan/viewer/ViewerPages.hpp"
-#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::cli {
 

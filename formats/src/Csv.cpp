@@ -1,7 +1,7 @@
 // CSV: x,y,rover,part,index rows in field-frame metres, and the reader.
-#include <map>
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "FormatDetail.hpp"
 #include "swarmplan/maps/Errors.hpp"
@@ -38,8 +38,9 @@ ExportedPlan readCsv(const std::string& text, const std::string& source) {
     if (lines[i].empty()) continue;
     const std::vector<std::string> f = splitComma(lines[i]);
     if (f.size() != header.size())
-      failLine(source, i + 1, "expected " + std::to_string(header.size()) + " fields, got " +
-                                  std::to_string(f.size()));
+      failLine(
+          source, i + 1,
+          "expected " + std::to_string(header.size()) + " fields, got " + std::to_string(f.size()));
     const int rover = lineInteger(f[column["rover"]], source, i + 1, "rover");
     auto [it, added] = routeOfRover.emplace(rover, out.routes.size());
     if (added) {

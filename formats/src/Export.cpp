@@ -90,12 +90,18 @@ std::string exportPlan(const Plan& plan, ExportFormat format, const std::vector<
     throw InputError("--speed: must be a finite number > 0 m/s, got " +
                      shortestText(*options.speed));
   switch (format) {
-    case ExportFormat::GeoJson: return writeGeoJson(plan, rovers, options);
-    case ExportFormat::QgcPlan: return writeQgcPlan(plan, rovers.front(), options);
-    case ExportFormat::QgcWpl: return writeQgcWpl(plan, rovers.front(), options);
-    case ExportFormat::Kml: return writeKml(plan, rovers, options);
-    case ExportFormat::Csv: return writeCsv(plan, rovers);
-    case ExportFormat::RosPath: return writeRosPath(plan, rovers.front());
+    case ExportFormat::GeoJson:
+      return writeGeoJson(plan, rovers, options);
+    case ExportFormat::QgcPlan:
+      return writeQgcPlan(plan, rovers.front(), options);
+    case ExportFormat::QgcWpl:
+      return writeQgcWpl(plan, rovers.front(), options);
+    case ExportFormat::Kml:
+      return writeKml(plan, rovers, options);
+    case ExportFormat::Csv:
+      return writeCsv(plan, rovers);
+    case ExportFormat::RosPath:
+      return writeRosPath(plan, rovers.front());
   }
   throw InputError("unknown export format");
 }
@@ -104,12 +110,18 @@ ExportedPlan readExport(const std::string& text, ExportFormat format,
                         const std::optional<Datum>& datum, const std::string& source) {
   using namespace formatdetail;
   switch (format) {
-    case ExportFormat::GeoJson: return readGeoJson(text, datum, source);
-    case ExportFormat::QgcPlan: return readQgcPlan(text, datum, source);
-    case ExportFormat::QgcWpl: return readQgcWpl(text, datum, source);
-    case ExportFormat::Kml: return readKml(text, datum, source);
-    case ExportFormat::Csv: return readCsv(text, source);
-    case ExportFormat::RosPath: return readRosPath(text, source);
+    case ExportFormat::GeoJson:
+      return readGeoJson(text, datum, source);
+    case ExportFormat::QgcPlan:
+      return readQgcPlan(text, datum, source);
+    case ExportFormat::QgcWpl:
+      return readQgcWpl(text, datum, source);
+    case ExportFormat::Kml:
+      return readKml(text, datum, source);
+    case ExportFormat::Csv:
+      return readCsv(text, source);
+    case ExportFormat::RosPath:
+      return readRosPath(text, source);
   }
   throw InputError(source + ": unknown export format");
 }

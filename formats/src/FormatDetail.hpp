@@ -52,7 +52,8 @@ std::string writeGeoJson(const Plan& plan, const std::vector<int>& rovers,
                          const ExportOptions& options);
 std::string writeQgcPlan(const Plan& plan, int rover, const ExportOptions& options);
 std::string writeQgcWpl(const Plan& plan, int rover, const ExportOptions& options);
-std::string writeKml(const Plan& plan, const std::vector<int>& rovers, const ExportOptions& options);
+std::string writeKml(const Plan& plan, const std::vector<int>& rovers,
+                     const ExportOptions& options);
 std::string writeCsv(const Plan& plan, const std::vector<int>& rovers);
 std::string writeRosPath(const Plan& plan, int rover);
 

@@ -35,7 +35,8 @@ const json& jsonMember(const json& object, const std::string& name, const std::s
 }
 
 int jsonInteger(const json& v, const std::string& source, const std::string& key) {
-  if (!v.is_number_integer()) fail(source, "key '" + key + "': expected an integer, got " + v.dump());
+  if (!v.is_number_integer())
+    fail(source, "key '" + key + "': expected an integer, got " + v.dump());
   return v.get<int>();
 }
 

@@ -32,7 +32,8 @@ class Positions {
     if (datum) plane_.emplace(*datum);
   }
   [[nodiscard]] json operator()(const Vec2& p) const {
-    if (!plane_) return json::array({roundTo(p.x(), kGeoJsonDecimals), roundTo(p.y(), kGeoJsonDecimals)});
+    if (!plane_)
+      return json::array({roundTo(p.x(), kGeoJsonDecimals), roundTo(p.y(), kGeoJsonDecimals)});
     const std::array<double, 2> g = geoJsonPosition(*plane_, p);
     return json::array({g[0], g[1]});
   }
@@ -61,7 +62,9 @@ class Positions {
 };
 
 json feature(json geometry, json properties) {
-  return {{"type", "Feature"}, {"geometry", std::move(geometry)}, {"properties", std::move(properties)}};
+  return {{"type", "Feature"},
+          {"geometry", std::move(geometry)},
+          {"properties", std::move(properties)}};
 }
 
 std::string joinFeatures(const std::vector<json>& features) {
@@ -81,8 +84,8 @@ std::string writeGeoJson(const Plan& plan, const std::vector<int>& rovers,
   std::vector<json> features;
   json fieldProps = {{"kind", "field"}, {"name", plan.fieldName}, {"frame", frame}};
   if (options.datum)
-    fieldProps["datum"] = json::array(
-        {options.datum->latitude, options.datum->longitude, options.datum->altitude});
+    fieldProps["datum"] =
+        json::array({options.datum->latitude, options.datum->longitude, options.datum->altitude});
   features.push_back(
       feature({{"type", "Polygon"}, {"coordinates", pos.polygon(plan.fieldRegion)}}, fieldProps));
   for (int rover : rovers) {
@@ -140,9 +143,12 @@ ExportedPlan readGeoJson(const std::string& text, const std::optional<Datum>& da
       const json& type = jsonMember(geometry, "type", source, key + ".geometry");
       const json& coords = jsonMember(geometry, "coordinates", source, key + ".geometry");
       json positions = json::array();
-      if (type == "Point") positions.push_back(coords);
-      else if (type == "LineString") positions = coords;
-      else fail(source, "key '" + key + ".geometry.type': expected Point or LineString");
+      if (type == "Point")
+        positions.push_back(coords);
+      else if (type == "LineString")
+        positions = coords;
+      else
+        fail(source, "key '" + key + ".geometry.type': expected Point or LineString");
       for (std::size_t k = 0; k < positions.size(); ++k) {
         const std::string pk = key + ".geometry.coordinates[" + std::to_string(k) + "]";
         const json& p = positions[k];

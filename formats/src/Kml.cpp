@@ -14,12 +14,23 @@ std::string xmlEscape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -30,7 +41,8 @@ std::string kmlCoordinates(const LocalTangentPlane& plane, const std::vector<Vec
   for (const Vec2& p : points) {
     const GeoPoint g = plane.toGeographic(p);
     if (!out.empty()) out += ' ';
-    out += fixedText(g.longitude, kDegreeDecimals) + "," + fixedText(g.latitude, kDegreeDecimals) + ",0";
+    out += fixedText(g.longitude, kDegreeDecimals) + "," + fixedText(g.latitude, kDegreeDecimals) +
+           ",0";
   }
   return out;
 }
@@ -42,7 +54,8 @@ std::string kmlRing(const LocalTangentPlane& plane, Ring ring, bool counterClock
 }
 
 std::string kmlPolygon(const LocalTangentPlane& plane, const PolygonWithHoles& p) {
-  std::string out = "<Polygon><outerBoundaryIs>" + kmlRing(plane, p.outer, true) + "</outerBoundaryIs>";
+  std::string out =
+      "<Polygon><outerBoundaryIs>" + kmlRing(plane, p.outer, true) + "</outerBoundaryIs>";
   for (const Ring& h : p.holes)
     out += "<innerBoundaryIs>" + kmlRing(plane, h, false) + "</innerBoundaryIs>";
   return out + "</Polygon>";
@@ -72,7 +85,8 @@ std::optional<std::string> xmlElement(const std::string& text, const std::string
 }
 
 std::string lineOf(const std::string& text, std::size_t offset) {
-  return std::to_string(1 + std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
+  return std::to_string(1 +
+                        std::count(text.begin(), text.begin() + static_cast<long>(offset), '\n'));
 }
 
 }  // namespace
@@ -80,7 +94,8 @@ std::string lineOf(const std::string& text, std::size_t offset) {
 // ---------------------------------------------------------------------------------------------
 // KML 2.2
 
-std::string writeKml(const Plan& plan, const std::vector<int>& rovers, const ExportOptions& options) {
+std::string writeKml(const Plan& plan, const std::vector<int>& rovers,
+                     const ExportOptions& options) {
   const LocalTangentPlane plane = requireDatum(options.datum, "kml");
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
@@ -103,10 +118,13 @@ std::string writeKml(const Plan& plan, const std::vector<int>& rovers, const Exp
            kmlData("part", std::to_string(route.part)) + "</ExtendedData>";
     // KML has no empty LineString; a route of one waypoint is a Point.
     if (route.waypoints.size() == 1)
-      out += "<Point><coordinates>" + kmlCoordinates(plane, route.waypoints) + "</coordinates></Point>";
+      out += "<Point><coordinates>" + kmlCoordinates(plane, route.waypoints) +
+             "</coordinates></Point>";
     else if (route.waypoints.size() > 1)
-      out += "<LineString><tessellate>1</tessellate><altitudeMode>clampToGround</altitudeMode>"
-             "<coordinates>" + kmlCoordinates(plane, route.waypoints) + "</coordinates></LineString>";
+      out +=
+          "<LineString><tessellate>1</tessellate><altitudeMode>clampToGround</altitudeMode>"
+          "<coordinates>" +
+          kmlCoordinates(plane, route.waypoints) + "</coordinates></LineString>";
     out += "</Placemark>\n";
   }
   out += "</Document>\n</kml>\n";

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/formats/GeoJsonPosition.hpp"
+#include "swarmplan/maps/Errors.hpp"
 
 namespace swarmplan {
 
@@ -244,8 +244,8 @@ std::string planToJson(const Plan& plan) {
               {"version", 1},
               {"field", field},
               {"frame", plan.datum && !plan.zone ? "field ENU metres, origin at the datum"
-                        : plan.zone          ? "field ENU metres, origin at the zone centre"
-                                             : "field ENU metres, origin as in the field file"},
+                        : plan.zone              ? "field ENU metres, origin at the zone centre"
+                                                 : "field ENU metres, origin as in the field file"},
               {"method", toString(plan.partition.method)},
               {"rovers", static_cast<int>(plan.routes.size())},
               {"coverage", coverage},
@@ -443,9 +443,10 @@ std::string planToGeoJson(const Plan& plan) {
   // side always in metres, as FieldIO reads it.
   if (plan.zone)
     fieldProperties["zone"] = {{"centre", position(plan.zone->centre)}, {"side", plan.zone->side}};
-  features.push_back({{"type", "Feature"},
-                      {"geometry", {{"type", "Polygon"}, {"coordinates", polygon(plan.fieldRegion)}}},
-                      {"properties", fieldProperties}});
+  features.push_back(
+      {{"type", "Feature"},
+       {"geometry", {{"type", "Polygon"}, {"coordinates", polygon(plan.fieldRegion)}}},
+       {"properties", fieldProperties}});
 
   for (std::size_t i = 0; i < plan.partition.parts.size(); ++i) {
     const Part& part = plan.partition.parts[i];

@@ -1,9 +1,9 @@
 // QGroundControl's .plan (JSON): one rover's mission, and its reader.
 #include <nlohmann/json.hpp>
 
-#include "FormatJson.hpp"
 #include <algorithm>
 #include <cmath>
+#include "FormatJson.hpp"
 
 #include "FormatDetail.hpp"
 #include "swarmplan/maps/Errors.hpp"
@@ -92,8 +92,8 @@ ExportedPlan readQgcPlan(const std::string& text, const std::optional<Datum>& da
   ExportedRoute route;
   for (std::size_t i = 0; i < items.size(); ++i) {
     const std::string key = "mission.items[" + std::to_string(i) + "]";
-    const int command = jsonInteger(jsonMember(items[i], "command", source, key), source,
-                                    key + ".command");
+    const int command =
+        jsonInteger(jsonMember(items[i], "command", source, key), source, key + ".command");
     const json& params = jsonMember(items[i], "params", source, key);
     if (!params.is_array() || params.size() != 7)
       fail(source, "key '" + key + ".params': expected 7 parameters");

@@ -55,7 +55,8 @@ ExportedPlan readQgcWpl(const std::string& text, const std::optional<Datum>& dat
     if (f.size() != 12) failLine(source, n, "expected 12 fields, got " + std::to_string(f.size()));
     const int index = lineInteger(f[0], source, n, "index");
     if (index != expected)
-      failLine(source, n, "index " + f[0] + " out of order (expected " + std::to_string(expected) + ")");
+      failLine(source, n,
+               "index " + f[0] + " out of order (expected " + std::to_string(expected) + ")");
     ++expected;
     const int command = lineInteger(f[3], source, n, "command");
     const double lat = lineNumber(f[8], source, n, "latitude");

@@ -36,11 +36,10 @@ std::string writeRosPath(const Plan& plan, int rover) {
     const double yaw = headingAt(route.waypoints, i);
     out += "  - header:\n      seq: " + std::to_string(i) +
            "\n      stamp:\n        secs: 0\n        nsecs: 0\n      frame_id: \"map\"\n"
-           "    pose:\n      position:\n        x: " + yamlFloat(w.x()) +
-           "\n        y: " + yamlFloat(w.y()) +
+           "    pose:\n      position:\n        x: " +
+           yamlFloat(w.x()) + "\n        y: " + yamlFloat(w.y()) +
            "\n        z: 0.0\n      orientation:\n        x: 0.0\n        y: 0.0\n        z: " +
-           yamlFloat(std::sin(yaw / 2.0)) + "\n        w: " + yamlFloat(std::cos(yaw / 2.0)) +
-           "\n";
+           yamlFloat(std::sin(yaw / 2.0)) + "\n        w: " + yamlFloat(std::cos(yaw / 2.0)) + "\n";
   }
   return out;
 }

@@ -83,13 +83,14 @@ struct CrsPlan {
     if (srs.importFromWkt(wkt.c_str()) != OGRERR_NONE) {
       const std::string why = lastGdalError();
       if (wkt.find("PROJCS") != std::string::npos && why.find("UNIT") != std::string::npos)
-        throw InputError(where + ": projected CRS without linear units in " + prj.string() +
-                         " (" + why + "); give the CRS in full (ogr2ogr -a_srs EPSG:...)");
+        throw InputError(where + ": projected CRS without linear units in " + prj.string() + " (" +
+                         why + "); give the CRS in full (ogr2ogr -a_srs EPSG:...)");
       throw InputError(where + ": unknown CRS in " + prj.string() + " (" + why + ")");
     }
   }
-  throw InputError(where + ": unknown CRS (the layer has none; a Shapefile needs its .prj, "
-                           "or assign one with ogr2ogr -a_srs)");
+  throw InputError(where +
+                   ": unknown CRS (the layer has none; a Shapefile needs its .prj, "
+                   "or assign one with ogr2ogr -a_srs)");
 }
 
 CrsPlan planCrs(const OGRSpatialReference* layerSrs, const std::string& path,
@@ -113,8 +114,8 @@ CrsPlan planCrs(const OGRSpatialReference* layerSrs, const std::string& path,
     const OGR_SRSNode* unitNode = src.GetAttrNode("PROJCS|UNIT");
     const char* unit = nullptr;
     const double toMetre = src.GetLinearUnits(&unit);
-    if (unitNode == nullptr || unit == nullptr || *unit == '\0' ||
-        std::string(unit) == "unknown" || !(toMetre > 0.0))
+    if (unitNode == nullptr || unit == nullptr || *unit == '\0' || std::string(unit) == "unknown" ||
+        !(toMetre > 0.0))
       throw InputError(where + ": projected CRS '" + crsName +
                        "' without linear units; give the CRS in full (ogr2ogr -a_srs EPSG:...)");
   } else if (!src.IsGeographic()) {
@@ -126,8 +127,8 @@ CrsPlan planCrs(const OGRSpatialReference* layerSrs, const std::string& path,
   wgs84.SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
   plan.toWgs84.reset(OGRCreateCoordinateTransformation(&src, &wgs84));
   if (!plan.toWgs84)
-    throw InputError(where + ": cannot transform CRS '" + crsName + "' to WGS84: " +
-                     lastGdalError());
+    throw InputError(where + ": cannot transform CRS '" + crsName +
+                     "' to WGS84: " + lastGdalError());
   return plan;
 }
 
@@ -185,13 +186,15 @@ FieldGeometry readGdalFieldGeometry(const std::string& path, const std::string& 
        f.reset(chosenLayer->GetNextFeature()), ++position) {
     const bool polygonal = isPolygonal(f->GetGeometryRef());
     bool match = false;
-    if (feature.empty()) match = polygonal;
-    else if (allDigits(feature)) match = std::to_string(position) == feature;
-    else match = featureName(*f) == feature;
+    if (feature.empty())
+      match = polygonal;
+    else if (allDigits(feature))
+      match = std::to_string(position) == feature;
+    else
+      match = featureName(*f) == feature;
     if (polygonal && !match) names += (names.empty() ? "'" : ", '") + featureName(*f) + "'";
     if (!match) continue;
-    if (!polygonal)
-      throw InputError(where + ": feature " + feature + " is not a polygon");
+    if (!polygonal) throw InputError(where + ": feature " + feature + " is not a polygon");
     chosen = std::move(f);
     break;
   }
@@ -210,8 +213,7 @@ FieldGeometry readGdalFieldGeometry(const std::string& path, const std::string& 
   if (wkbFlatten(geometry->getGeometryType()) == wkbMultiPolygon) {
     const auto* multi = geometry->toMultiPolygon();
     if (multi->getNumGeometries() != 1)
-      throw InputError(where + ": a MultiPolygon of " +
-                       std::to_string(multi->getNumGeometries()) +
+      throw InputError(where + ": a MultiPolygon of " + std::to_string(multi->getNumGeometries()) +
                        " polygons; a field is one polygon (choose or split it in a GIS tool)");
     polygon = multi->getGeometryRef(0);
   } else {

@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <sstream>
 
+#include "swarmplan/formats/LocalTangentPlane.hpp"
 #include "swarmplan/gis/GdalFieldReader.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
-#include "swarmplan/formats/LocalTangentPlane.hpp"
 
 namespace swarmplan {
 
@@ -50,7 +50,8 @@ void checkRing(const Ring& ring, const std::string& what, const std::string& sou
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
     turn += std::remainder(ring[i].x() - ring[j].x(), 360.0);
   if (std::abs(turn) > 180.0)
-    throw InputError(source + ": " + what + " encloses the " + (ring.front().y() > 0 ? "north" : "south") +
+    throw InputError(source + ": " + what + " encloses the " +
+                     (ring.front().y() > 0 ? "north" : "south") +
                      " pole; a field must not reach or enclose a pole");
   for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++)
     if (std::abs(ring[i].x() - ring[j].x()) > 180.0)
@@ -141,12 +142,11 @@ LoadedField loadPlanningField(const std::string& presetOrPath, const FieldLoadOp
   }
   if (!fs::exists(path)) (void)loadField(path, options.seed);  // its error names the presets
   if (ext == ".geojson" || ext == ".json")
-    return fromGeometry(parseGeoJsonGeometry(readTextFile(path), path, options.feature,
-                                             FieldCrs::Wgs84),
-                        options, path);
+    return fromGeometry(
+        parseGeoJsonGeometry(readTextFile(path), path, options.feature, FieldCrs::Wgs84), options,
+        path);
   if (ext == ".kml")
-    return fromGeometry(parseKmlGeometry(readTextFile(path), path, options.feature), options,
-                        path);
+    return fromGeometry(parseKmlGeometry(readTextFile(path), path, options.feature), options, path);
   return fromGeometry(readGdalFieldGeometry(path, options.layer, options.feature), options, path);
 }
 

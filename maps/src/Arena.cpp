@@ -13,23 +13,22 @@ void StartPoseParams::describe(ParameterTable& t, const std::string& p) {
         0.0, 1e6);
   t.add(p + "diagonal_offset", &diagonalOffset, "m", "|x| = |y| of the diagonal start poses", 0.0,
         1e6);
-  t.add(p + "ring_spacing", &ringSpacing, "m", "spacing of extra start rings beyond 8 rovers",
-        0.05, 1e6);
+  t.add(p + "ring_spacing", &ringSpacing, "m", "spacing of extra start rings beyond 8 rovers", 0.05,
+        1e6);
 }
 
 void ArenaParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "side", &side, "m", "wall-to-wall side of the square arena", 1e-3, 1e6);
   t.add(p + "zone_side", &zoneSide, "m", "side of the square collection zone", 1e-3, 1e6);
-  t.add(p + "rocks", &rocks, "", "number of rocks placed by seed", 0,
-        limits::kMaxRocks);
+  t.add(p + "rocks", &rocks, "", "number of rocks placed by seed", 0, limits::kMaxRocks);
   t.add(p + "rock_min_diameter", &rockMinDiameter, "m", "smallest rock diameter", 1e-3, 1e6);
   t.add(p + "rock_max_diameter", &rockMaxDiameter, "m", "largest rock diameter", 1e-3, 1e6);
   t.add(p + "rock_sides", &rockSides, "", "vertices of a rock polygon", 3, 256);
   t.add(p + "rock_wall_clearance", &rockWallClearance, "m", "gap between rocks and walls", 0, 1e6);
   t.add(p + "rock_zone_clearance", &rockZoneClearance, "m", "gap between rocks and the zone", 0,
         1e6);
-  t.add(p + "rock_start_clearance", &rockStartClearance, "m",
-        "gap between rocks and start poses", 0, 1e6);
+  t.add(p + "rock_start_clearance", &rockStartClearance, "m", "gap between rocks and start poses",
+        0, 1e6);
   t.add(p + "rock_rock_clearance", &rockRockClearance, "m", "gap between two rocks", 0, 1e6);
   start.describe(t, p + "start.");
 }
@@ -82,8 +81,8 @@ std::vector<Pose2> swarmathonStartPoses(int n, const StartPoseParams& params) {
   double radius = std::max(r, std::hypot(d, d));
   while (static_cast<int>(poses.size()) < n) {
     radius += params.ringSpacing;
-    const int count = std::max(8, static_cast<int>(std::floor(2.0 * kPi * radius /
-                                                                 params.ringSpacing)));
+    const int count =
+        std::max(8, static_cast<int>(std::floor(2.0 * kPi * radius / params.ringSpacing)));
     for (int k = 0; k < count && static_cast<int>(poses.size()) < n; ++k) {
       const double a = kPi + 2.0 * kPi * k / count;
       poses.push_back(facing(Vec2(radius * std::cos(a), radius * std::sin(a))));
@@ -137,9 +136,9 @@ Field buildArena(const ArenaParams& params, std::uint64_t seed, const std::strin
       throw InputError(name + ": cannot place rock " + std::to_string(k + 1) + " of " +
                        std::to_string(params.rocks) + " with the clearances asked for");
   }
-  for (const Disc& d : placed)
-    region.holes.push_back(regularPolygon(d.c, d.r, params.rockSides));
-  return Field::create(name, std::move(region), CollectionZone{Vec2::Zero(), params.zoneSide}, name);
+  for (const Disc& d : placed) region.holes.push_back(regularPolygon(d.c, d.r, params.rockSides));
+  return Field::create(name, std::move(region), CollectionZone{Vec2::Zero(), params.zoneSide},
+                       name);
 }
 
 }  // namespace swarmplan

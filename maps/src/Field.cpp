@@ -146,8 +146,7 @@ Field Field::createWithOptionalZone(std::string name, PolygonWithHoles region,
     if (!std::isfinite(zone.centre.x()) || !std::isfinite(zone.centre.y()))
       throw InputError(where(source) + ": collection zone centre is not finite");
     const Ring zoneRing = zone.ring();
-    if (!ringInside(zoneRing, region.outer))
-    {
+    if (!ringInside(zoneRing, region.outer)) {
       std::ostringstream s;
       s << where(source) << ": collection zone is not inside the field (side " << zone.side
         << " m at " << zone.centre.x() << ", " << zone.centre.y() << ")";

@@ -176,8 +176,8 @@ FieldGeometry parseGeoJsonGeometry(const std::string& text, const std::string& s
   const Json* geometry = nullptr;
   const Json* properties = nullptr;
   auto isPolygonal = [](const Json& g) {
-    return g.is_object() && (g.value("type", Json()) == "Polygon" ||
-                             g.value("type", Json()) == "MultiPolygon");
+    return g.is_object() &&
+           (g.value("type", Json()) == "Polygon" || g.value("type", Json()) == "MultiPolygon");
   };
   auto isPolygonFeature = [&](const Json& f) {
     return f.is_object() && f.value("type", Json()) == "Feature" && f.contains("geometry") &&
@@ -271,9 +271,12 @@ FieldGeometry parseGeoJsonGeometry(const std::string& text, const std::string& s
     if (c.is_object() && c.contains("properties") && c["properties"].is_object() &&
         c["properties"].contains("name") && c["properties"]["name"].is_string())
       name = c["properties"]["name"].get<std::string>();
-    static const std::set<std::string> wgs84 = {
-        "urn:ogc:def:crs:OGC:1.3:CRS84", "urn:ogc:def:crs:OGC::CRS84", "urn:ogc:def:crs:EPSG::4326",
-        "EPSG:4326", "CRS84", "OGC:CRS84"};
+    static const std::set<std::string> wgs84 = {"urn:ogc:def:crs:OGC:1.3:CRS84",
+                                                "urn:ogc:def:crs:OGC::CRS84",
+                                                "urn:ogc:def:crs:EPSG::4326",
+                                                "EPSG:4326",
+                                                "CRS84",
+                                                "OGC:CRS84"};
     if (!wgs84.count(name))
       throw InputError(where(source) + ": unknown CRS '" + (name.empty() ? c.dump() : name) +
                        "' (this reader takes WGS84 longitude, latitude as RFC 7946 says, or "
@@ -415,8 +418,7 @@ Field parseYamlFieldNode(const std::string& text, const std::string& source,
     } catch (const InputError& e) {
       throw InputError(where(source) + ": geojson: " + e.what());
     }
-    const FieldGeometry geometry =
-        parseGeoJsonGeometry(text, path.string(), "", FieldCrs::Wgs84);
+    const FieldGeometry geometry = parseGeoJsonGeometry(text, path.string(), "", FieldCrs::Wgs84);
     Field inner = localField(geometry, path.string());
     CollectionZone zone = inner.hasZone() ? inner.zone() : CollectionZone{};
     if (root["zone"].IsDefined()) {

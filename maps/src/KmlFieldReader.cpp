@@ -18,9 +18,9 @@ namespace swarmplan {
 namespace {
 
 struct Element {
-  std::string name;        // local name, without a namespace prefix
-  std::size_t begin = 0;   // just after the start tag
-  std::size_t end = 0;     // at the start of the end tag
+  std::string name;       // local name, without a namespace prefix
+  std::size_t begin = 0;  // just after the start tag
+  std::size_t end = 0;    // at the start of the end tag
 };
 
 std::string localName(std::string_view tag) {
@@ -77,8 +77,7 @@ std::vector<Element> elements(const std::string& xml, std::size_t from, std::siz
       std::size_t n0 = next + (closing ? 2 : 1), n1 = n0;
       while (n1 < nextGt && !std::isspace(static_cast<unsigned char>(xml[n1])) && xml[n1] != '/')
         ++n1;
-      if (localName(std::string_view(xml).substr(n0, n1 - n0)) == name &&
-          xml[nextGt - 1] != '/') {
+      if (localName(std::string_view(xml).substr(n0, n1 - n0)) == name && xml[nextGt - 1] != '/') {
         depth += closing ? -1 : 1;
         if (depth == 0) closeAt = next;
       }
@@ -187,7 +186,8 @@ FieldGeometry parseKmlGeometry(const std::string& text, const std::string& sourc
       throw InputError(source + ": placemark " + std::to_string(i) + " holds " +
                        std::to_string(polygons.size()) +
                        " polygons; a field is one polygon (split it in a GIS tool)");
-    if (polygons.size() == 1) candidates.push_back({i, name, polygons.front()});
+    if (polygons.size() == 1)
+      candidates.push_back({i, name, polygons.front()});
     else if (!feature.empty() && (feature == std::to_string(i) || feature == name))
       throw InputError(source + ": placemark " + feature + " is not a Polygon");
   }
@@ -236,8 +236,8 @@ FieldGeometry parseKmlGeometry(const std::string& text, const std::string& sourc
         elements(text, inner[i].begin, inner[i].end, "LinearRing", source);
     if (rings.empty()) throw InputError(source + ": innerBoundaryIs without a LinearRing");
     for (const Element& r : rings)
-      out.region.holes.push_back(boundaryRing(
-          text, r, "hole " + std::to_string(out.region.holes.size() + 1), source));
+      out.region.holes.push_back(
+          boundaryRing(text, r, "hole " + std::to_string(out.region.holes.size() + 1), source));
   }
   return out;
 }

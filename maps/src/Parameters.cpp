@@ -29,7 +29,9 @@ const ParameterTable::Entry* ParameterTable::find(const std::string& name) const
   return nullptr;
 }
 
-bool ParameterTable::has(const std::string& name) const { return find(name) != nullptr; }
+bool ParameterTable::has(const std::string& name) const {
+  return find(name) != nullptr;
+}
 
 namespace {
 template <class T>
@@ -79,9 +81,12 @@ void ParameterTable::set(const std::string& name, const std::string& text) {
 void ParameterTable::requireInRange() const {
   for (const Entry& e : entries_) {
     double v = 0.0;
-    if (auto* d = std::get_if<double*>(&e.value)) v = **d;
-    else if (auto* i = std::get_if<int*>(&e.value)) v = **i;
-    else continue;
+    if (auto* d = std::get_if<double*>(&e.value))
+      v = **d;
+    else if (auto* i = std::get_if<int*>(&e.value))
+      v = **i;
+    else
+      continue;
     if (v >= e.min && v <= e.max) continue;
     std::ostringstream os;
     os << e.name << ": must be in [" << e.min << ", " << e.max << "], got " << v;

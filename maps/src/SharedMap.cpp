@@ -18,8 +18,8 @@
 #include <utility>
 
 #include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/maps/WorkLimits.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/maps/WorkLimits.hpp"
 
 namespace swarmplan {
 
@@ -197,8 +197,8 @@ std::string treeShapeProblem(const std::string& content, FileKind kind) {
   // "size N", "res R" and "data", one a line. OctoMap itself reads the header token by token
   // and would take other layouts (a second "id", keys split over lines), where this walk
   // could not tell where the nodes start; those are refused.
-  const char* first = kind == FileKind::Binary ? "# Octomap OcTree binary file"
-                                               : "# Octomap OcTree file";
+  const char* first =
+      kind == FileKind::Binary ? "# Octomap OcTree binary file" : "# Octomap OcTree file";
   const std::string usual = std::string("its header is not OctoMap's (") + first +
                             ", comments, id OcTree, size, res, data)";
   std::size_t at = 0;
@@ -349,8 +349,8 @@ struct SharedMap::Impl {
       if (it == confirmed.end() || it->second != when) continue;  // confirmed again since
       const int kx = static_cast<int>(id >> 16), ky = static_cast<int>(id & 0xffff);
       unmark(kx, ky);
-      applied.push_back(MapUpdate{RoverId{-1}, MapUpdate::Kind::Expired, centre(kx, ky), 0.0,
-                                  batches});
+      applied.push_back(
+          MapUpdate{RoverId{-1}, MapUpdate::Kind::Expired, centre(kx, ky), 0.0, batches});
       any = true;
     }
     return any;
@@ -387,7 +387,8 @@ struct SharedMap::Impl {
 
 SharedMap::SharedMap(double resolution) {
   if (!(resolution >= 0.001 && resolution <= 100.0))
-    throw InputError("map.resolution: must be in [0.001, 100] m, got " + std::to_string(resolution));
+    throw InputError("map.resolution: must be in [0.001, 100] m, got " +
+                     std::to_string(resolution));
   impl_ = std::make_unique<Impl>(resolution);
 }
 SharedMap::~SharedMap() = default;
@@ -402,7 +403,8 @@ void SharedMap::queueObstacle(RoverId from, const Vec2& point) {
 }
 void SharedMap::queueFree(RoverId from, const Vec2& point, double radius) {
   if (!(radius >= 0.0) || !std::isfinite(radius))
-    throw InputError("shared map: a free disc's radius must be >= 0, got " + std::to_string(radius));
+    throw InputError("shared map: a free disc's radius must be >= 0, got " +
+                     std::to_string(radius));
   impl_->queue.push_back(MapUpdate{from, MapUpdate::Kind::Free, point, radius, 0});
 }
 
@@ -412,7 +414,9 @@ void SharedMap::setObstacleLifetime(double seconds) {
   impl_->lifetime = seconds;
 }
 
-std::size_t SharedMap::apply() { return apply(impl_->now); }
+std::size_t SharedMap::apply() {
+  return apply(impl_->now);
+}
 
 std::size_t SharedMap::apply(double now) {
   Impl& d = *impl_;
@@ -453,10 +457,18 @@ std::size_t SharedMap::apply(double now) {
   return count;
 }
 
-const std::vector<MapUpdate>& SharedMap::lastApplied() const { return impl_->applied; }
-std::size_t SharedMap::pending() const { return impl_->queue.size(); }
-std::size_t SharedMap::dropped() const { return impl_->dropped; }
-std::uint64_t SharedMap::batches() const { return impl_->batches; }
+const std::vector<MapUpdate>& SharedMap::lastApplied() const {
+  return impl_->applied;
+}
+std::size_t SharedMap::pending() const {
+  return impl_->queue.size();
+}
+std::size_t SharedMap::dropped() const {
+  return impl_->dropped;
+}
+std::uint64_t SharedMap::batches() const {
+  return impl_->batches;
+}
 
 void SharedMap::visitedWithin(const Vec2& c, double radius, std::vector<Vec2>& out) const {
   const Impl& d = *impl_;
@@ -500,10 +512,9 @@ bool SharedMap::obstacleAlong(const Vec2& a, const Vec2& b, double clearance) co
   if (d.obstacles.empty()) return false;
   const double pad = std::max(0.0, clearance);
   const Vec2 lo = a.cwiseMin(b) - Vec2(pad, pad), hi = a.cwiseMax(b) + Vec2(pad, pad);
-  return d.obstacles.anyInKeyBox(d.key(lo.x()), d.key(lo.y()), d.key(hi.x()), d.key(hi.y()),
-                                 [&](int kx, int ky) {
-                                   return distanceToSegment(d.centre(kx, ky), a, b) <= pad;
-                                 });
+  return d.obstacles.anyInKeyBox(
+      d.key(lo.x()), d.key(lo.y()), d.key(hi.x()), d.key(hi.y()),
+      [&](int kx, int ky) { return distanceToSegment(d.centre(kx, ky), a, b) <= pad; });
 }
 
 void SharedMap::obstacles(std::vector<Vec2>& out) const {
@@ -512,10 +523,18 @@ void SharedMap::obstacles(std::vector<Vec2>& out) const {
 void SharedMap::visited(std::vector<Vec2>& out) const {
   for (const auto& [kx, ky] : impl_->visited.sortedKeys()) out.push_back(impl_->centre(kx, ky));
 }
-std::uint64_t SharedMap::obstacleVersion() const { return impl_->obstacleVersion; }
-double SharedMap::resolution() const { return impl_->resolution; }
-std::size_t SharedMap::visitedCells() const { return impl_->visited.size(); }
-std::size_t SharedMap::obstacleCells() const { return impl_->obstacles.size(); }
+std::uint64_t SharedMap::obstacleVersion() const {
+  return impl_->obstacleVersion;
+}
+double SharedMap::resolution() const {
+  return impl_->resolution;
+}
+std::size_t SharedMap::visitedCells() const {
+  return impl_->visited.size();
+}
+std::size_t SharedMap::obstacleCells() const {
+  return impl_->obstacles.size();
+}
 Vec2 SharedMap::cellCentre(const Vec2& p) const {
   return impl_->centre(impl_->key(p.x()), impl_->key(p.y()));
 }
@@ -542,8 +561,8 @@ SharedMap SharedMap::load(const std::string& path) {
 
 SharedMap SharedMap::parse(std::string content, const std::string& path) {
   const FileKind kind = fileKind(path);
-  const char* what = kind == FileKind::Binary ? "an OctoMap binary (.bt) file"
-                                              : "an OctoMap full (.ot) file";
+  const char* what =
+      kind == FileKind::Binary ? "an OctoMap binary (.bt) file" : "an OctoMap full (.ot) file";
   if (const std::string problem = treeShapeProblem(content, kind); !problem.empty())
     throw InputError("map file '" + path + "': not " + what + ": " + problem);
   std::istringstream in(std::move(content), std::ios::binary);

@@ -22,8 +22,8 @@ void LayoutParams::describe(ParameterTable& t, const std::string& p) {
         "a layout rock's footprint across the model's x axis (rock_barrier mesh)", 1e-3, 1e3);
   t.add(p + "rock_length", &rockLength, "m",
         "a layout rock's footprint along the model's y axis, its long side", 1e-3, 1e3);
-  t.add(p + "same_spot", &sameSpot, "m", "two layout cubes closer than this are on one spot",
-        0.0, 10.0);
+  t.add(p + "same_spot", &sameSpot, "m", "two layout cubes closer than this are on one spot", 0.0,
+        10.0);
 }
 
 namespace {

@@ -13,9 +13,10 @@ Field knownFieldOf(const Field& field, bool obstaclesKnown) {
                        field.name());
 }
 
-std::vector<std::unique_ptr<Controller>> buildControllers(
-    const Scenario& scenario, const StrategyRegistry& strategies,
-    const std::vector<Pose2>& starts, const SwarmEnvironment& environment) {
+std::vector<std::unique_ptr<Controller>> buildControllers(const Scenario& scenario,
+                                                          const StrategyRegistry& strategies,
+                                                          const std::vector<Pose2>& starts,
+                                                          const SwarmEnvironment& environment) {
   requireBehaviour(scenario.controller, "behaviour");
   const bool baseCode = scenario.controller == "base-code";
   const StrategyEntry& entry = strategies.get(scenario.strategy);

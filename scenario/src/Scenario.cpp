@@ -42,7 +42,8 @@ void Scenario::describe(ParameterTable& table) {
 }
 
 Field Scenario::buildField() const {
-  if (customField) return layout ? withLayoutRocks(*customField, *layout, layoutParams) : *customField;
+  if (customField)
+    return layout ? withLayoutRocks(*customField, *layout, layoutParams) : *customField;
   ArenaParams a = arena;
   a.startPoseCount = rovers;  // keep rocks clear of every rover that will start here
   if (!layout) return buildArena(a, seed, name);
@@ -158,9 +159,8 @@ class ScenarioReader {
     if (!root.IsMap()) fail("a scenario must be a YAML mapping");
 
     static const std::set<std::string> known = {
-        "preset", "name",  "rovers", "minutes", "seed",        "strategy", "distribution",
-        "noise",  "profile", "arena", "field",   "params",      "start_poses", "failures",
-        "layout"};
+        "preset",  "name",  "rovers", "minutes", "seed",        "strategy", "distribution", "noise",
+        "profile", "arena", "field",  "params",  "start_poses", "failures", "layout"};
     for (const auto& kv : root) {
       const std::string key = kv.first.as<std::string>();
       if (!known.count(key)) fail("unknown key '" + key + "'");

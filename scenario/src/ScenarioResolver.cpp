@@ -74,8 +74,7 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
   // 3. The file's parameters, then the file on its own must make sense.
   RotationGiven fileRotation;
   for (const ScenarioSource::Assignment& a : source.parameters) {
-    if (!table.has(a.name))
-      throw UnknownNameError(source.origin + ": unknown key '" + a.key + "'");
+    if (!table.has(a.name)) throw UnknownNameError(source.origin + ": unknown key '" + a.key + "'");
     inFile(source, a.key, [&] { table.set(a.name, a.value); });
     fileRotation.note(a.name);
   }
@@ -141,8 +140,7 @@ Scenario resolveScenario(const ScenarioSource& source, const ScenarioOverrides& 
     const auto& [name, value] = split;
     try {
       if (startsWith(name, kStrategyPrefix)) {
-        if (entry == nullptr)
-          throw InputError("strategy parameters need a strategy (--strategy)");
+        if (entry == nullptr) throw InputError("strategy parameters need a strategy (--strategy)");
         if (o.skipOtherStrategiesParams && !hasParameter(name)) continue;
         (void)entry->parameters({{name, value}});  // names this option if it is wrong
         s.strategyParams.emplace_back(name, value);

@@ -31,12 +31,12 @@ void RoverBodyParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "pile_stuck_probability", &pileStuckProbability, "",
         "probability that a contact with a pile leaves the rover stuck on it until it reverses",
         0.0, 1.0);
-  t.add(p + "pile_min_cubes", &pileMinCubes, "", "cubes under the body at once that make a pile",
-        2, 1000);
+  t.add(p + "pile_min_cubes", &pileMinCubes, "", "cubes under the body at once that make a pile", 2,
+        1000);
   t.add(p + "relocate_after", &relocateAfter, "s",
         "stuck on a pile this long, the rover is moved back and freed (0: never)", 0.0, kBig);
-  t.add(p + "relocate_distance", &relocateDistance, "m", "how far a stuck rover is moved back",
-        0.0, 100.0);
+  t.add(p + "relocate_distance", &relocateDistance, "m", "how far a stuck rover is moved back", 0.0,
+        100.0);
 }
 
 void SonarParams::describe(ParameterTable& t, const std::string& p) {
@@ -70,7 +70,8 @@ void CameraParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "zone_tag_rows", &zoneTagRows, "",
         "rows of nest tags inside the zone's edge (0: one tag per spacing on the edge itself)", 0,
         1000);
-  t.add(p + "pinhole", &pinhole, "pinhole camera: tags seen only whole and large enough in the image");
+  t.add(p + "pinhole", &pinhole,
+        "pinhole camera: tags seen only whole and large enough in the image");
   t.add(p + "mount_x", &mountX, "m", "camera ahead of the rover centre (pinhole)", -10.0, 10.0);
   t.add(p + "mount_y", &mountY, "m", "camera left of the axis (pinhole)", -10.0, 10.0);
   t.add(p + "height", &height, "m", "camera above the ground (pinhole)", 1e-3, 10.0);
@@ -86,8 +87,7 @@ void CameraParams::describe(ParameterTable& t, const std::string& p) {
         "probability that a tag in view is detected in a frame", 0.0, 1.0);
   t.add(p + "blackout_rate", &blackoutRate, "1/s",
         "hazard of a camera blackout starting (no frames during it)", 0.0, 100.0);
-  t.add(p + "blackout_duration", &blackoutDuration, "s", "length of a camera blackout", 0.0,
-        kBig);
+  t.add(p + "blackout_duration", &blackoutDuration, "s", "length of a camera blackout", 0.0, kBig);
 }
 
 void GripperParams::describe(ParameterTable& t, const std::string& p) {
@@ -118,8 +118,8 @@ void ImuParams::describe(ParameterTable& t, const std::string& p) {
         kPi);
   t.add(p + "yaw_rate_noise_sigma", &yawRateNoiseSigma, "rad/s",
         "white noise of the yaw rate per reading", 0.0, kPi);
-  t.add(p + "yaw_rate_bias_rate", &yawRateBiasRate, "rad/s^1.5",
-        "random-walk bias of the yaw rate", 0.0, kPi);
+  t.add(p + "yaw_rate_bias_rate", &yawRateBiasRate, "rad/s^1.5", "random-walk bias of the yaw rate",
+        0.0, kPi);
   t.add(p + "yaw_offset_sigma", &yawOffsetSigma, "rad",
         "std. deviation of a constant heading offset per rover (calibration error)", 0.0, kPi);
 }

@@ -33,8 +33,10 @@ class LinkedBins {
   void remove(int i) {
     const int c = cell_[i];
     if (c < 0) return;
-    if (prev_[i] >= 0) next_[prev_[i]] = next_[i];
-    else head_[c] = next_[i];
+    if (prev_[i] >= 0)
+      next_[prev_[i]] = next_[i];
+    else
+      head_[c] = next_[i];
     if (next_[i] >= 0) prev_[next_[i]] = prev_[i];
     cell_[i] = next_[i] = prev_[i] = -1;
   }

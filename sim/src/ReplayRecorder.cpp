@@ -1,10 +1,10 @@
 #include "swarmplan/sim/ReplayRecorder.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <bit>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <utility>
 
 namespace swarmplan {

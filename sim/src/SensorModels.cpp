@@ -5,7 +5,9 @@
 namespace swarmplan::detail {
 
 namespace {
-Vec2 unit(double yaw) { return Vec2(std::cos(yaw), std::sin(yaw)); }
+Vec2 unit(double yaw) {
+  return Vec2(std::cos(yaw), std::sin(yaw));
+}
 }  // namespace
 
 SonarCone makeCone(const Vec2& apex, double aimYaw, double halfCone) {
@@ -25,8 +27,10 @@ double coneSegmentDistance(const SonarCone& cone, const Vec2& a, const Vec2& b) 
       return;
     }
     const double t = -f0 / slope;
-    if (slope > 0.0) t0 = std::max(t0, t);
-    else t1 = std::min(t1, t);
+    if (slope > 0.0)
+      t0 = std::max(t0, t);
+    else
+      t1 = std::min(t1, t);
   };
   clip(cross(cone.right, qa), cross(cone.right, ab));
   clip(cross(qa, cone.left), cross(ab, cone.left));

@@ -32,7 +32,8 @@ struct SonarCone {
 
 /// Distance from the apex to the nearest point of the disc (centre, radius) inside the cone;
 /// kNoHit when the disc does not reach into the cone.
-[[nodiscard]] inline double coneDiscDistance(const SonarCone& cone, const Vec2& centre, double radius) {
+[[nodiscard]] inline double coneDiscDistance(const SonarCone& cone, const Vec2& centre,
+                                             double radius) {
   const Vec2 q = centre - cone.apex;
   const double d2 = q.squaredNorm();
   if (d2 <= radius * radius) return 0.0;
@@ -62,7 +63,9 @@ struct SonarCone {
 struct GpsDrift {
   Vec2 value{0.0, 0.0};
   /// Starts in the stationary distribution so that statistics do not depend on run time.
-  void start(Rng& rng, double sigma) { value = Vec2(rng.normal(0.0, sigma), rng.normal(0.0, sigma)); }
+  void start(Rng& rng, double sigma) {
+    value = Vec2(rng.normal(0.0, sigma), rng.normal(0.0, sigma));
+  }
   void advance(Rng& rng, double dt, double sigma, double tau) {
     const Step s = step(dt, sigma, tau);
     advance(rng, s);

@@ -51,7 +51,9 @@ void SimBus::collect(RoverId to, SimTime now, std::vector<Envelope>& out) {
   collect(to, now, out, UINT64_MAX);
 }
 
-void SimBus::discard(RoverId to, SimTime now) { discard(to, now, UINT64_MAX); }
+void SimBus::discard(RoverId to, SimTime now) {
+  discard(to, now, UINT64_MAX);
+}
 
 void SimBus::collect(RoverId to, SimTime now, std::vector<Envelope>& out,
                      std::uint64_t sequenceLimit) {
@@ -62,8 +64,7 @@ void SimBus::collect(RoverId to, SimTime now, std::vector<Envelope>& out,
   const double loss = params_.lossProbability;
   // A small tolerance so that "sent + latency" computed in floating point arrives on its tick.
   const double horizon = now.seconds + 1e-9;
-  for (; i < log_.size() && log_[i].deliverAt <= horizon && log_[i].sequence < sequenceLimit;
-       ++i) {
+  for (; i < log_.size() && log_[i].deliverAt <= horizon && log_[i].sequence < sequenceLimit; ++i) {
     const Record& r = log_[i];
     if (r.envelope.from == to) continue;
     if (loss > 0.0 && rng.bernoulli(loss)) continue;

@@ -54,7 +54,7 @@ class StaticEdgeGrid {
   void forEach(const Vec2& lo, const Vec2& hi, F&& f) {
     const CellRange r = grid_.cells(lo, hi);
     if (entriesIn(r) == 0) return;  // most queries, away from walls and rocks
-    if (++stamp_ == 0) {  // wrapped: reset the marks
+    if (++stamp_ == 0) {            // wrapped: reset the marks
       std::fill(mark_.begin(), mark_.end(), 0u);
       stamp_ = 1;
     }
@@ -82,8 +82,8 @@ class StaticEdgeGrid {
            summed_[(r.y1 + 1) * w + r.x0] + summed_[r.y0 * w + r.x0];
   }
 
-  std::vector<int> summed_;  ///< (nx + 1) x (ny + 1): entries in the cells below and left
-  std::vector<std::uint8_t> near_;  ///< per cell: entries in the 3 x 3 cells around it
+  std::vector<int> summed_;           ///< (nx + 1) x (ny + 1): entries in the cells below and left
+  std::vector<std::uint8_t> near_;    ///< per cell: entries in the 3 x 3 cells around it
   std::vector<std::uint8_t> within_;  ///< per cell: entries within the prepared reach
   std::vector<std::uint32_t> mark_;
   std::uint32_t stamp_ = 0;

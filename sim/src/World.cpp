@@ -101,7 +101,7 @@ struct World::Impl {
   detail::CubePusher pusher;
   detail::GripperModel grippers;
   detail::GpsDrift::Step gpsStep;  ///< the drift's factors over one GPS period
-  double sensorRotation = 0.0;  ///< rad, field.rotation: the sensors' frame from the field's
+  double sensorRotation = 0.0;     ///< rad, field.rotation: the sensors' frame from the field's
 
   long ticks = 0;
   std::vector<CameraCapture> captures;  ///< this tick's camera footprints
@@ -138,7 +138,8 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   // and the per-tick rebuild stays cheap at low density.
   const detail::UniformGrid staticGrid(box, 1.0);
   sonar = detail::SonarModel(params.sonar, params.body.contactRadius);
-  if (params.sonar.rays > 0) raySonar = detail::RaySonarModel(params.sonar, params.body.contactRadius);
+  if (params.sonar.rays > 0)
+    raySonar = detail::RaySonarModel(params.sonar, params.body.contactRadius);
   camera = detail::CameraModel(params.camera, field.zone(), n, params.cubes.size);
   sensorRotation = fieldRotation(params.field, seed);
   gpsStep = detail::GpsDrift::step(detail::SensorSchedule(params.gps.rate).period,
@@ -146,12 +147,12 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   statics = detail::StaticObstacles(field, staticGrid);
   // The sonar's box reaches maxRange plus its pad from the apex (SonarModel::read).
   statics.edges().prepareReach(sonar.queryReach());
-  roverBins = detail::PointBins(
-      detail::UniformGrid(box, std::max(2.0, 4.0 * params.body.contactRadius)));
+  roverBins =
+      detail::PointBins(detail::UniformGrid(box, std::max(2.0, 4.0 * params.body.contactRadius)));
   contacts = detail::ContactSolver(box, params.body.contactRadius, n);
   pusher = detail::CubePusher(params.body, params.cubes.size);
-  grippers = detail::GripperModel(params.gripper, params.body.graspRadius, params.cubes.size,
-                                  seed, n);
+  grippers =
+      detail::GripperModel(params.gripper, params.body.graspRadius, params.cubes.size, seed, n);
 
   truth.resize(static_cast<std::size_t>(n));
   sim.reserve(static_cast<std::size_t>(n));
@@ -242,9 +243,9 @@ void World::Impl::sense(double t) {
       if (t > 0.0) r.imuBias.advance(r.sensorRng, r.imu.period, params.imu.yawDriftRate);
       ImuReading& imu = rio.imuReading();
       imu.yaw = wrapAngleFast(rt.pose.yaw + r.imuBias.value +
-                        (params.imu.yawNoiseSigma > 0.0
-                             ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma)
-                             : 0.0));
+                              (params.imu.yawNoiseSigma > 0.0
+                                   ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma)
+                                   : 0.0));
       if (sensorRotation != 0.0) imu.yaw = wrapAngleFast(imu.yaw + sensorRotation);
       imu.yawRate = rt.angularVelocity;
       if (params.imu.yawRateBiasRate > 0.0) {
@@ -332,18 +333,20 @@ void World::Impl::integrate(double dt) {
     prevFwd[i] = h0;
     const VelocityCommand& cmd = io[i].command();
     double v = std::clamp(std::isfinite(cmd.linear) ? cmd.linear : 0.0, -b.maxSpeed, b.maxSpeed);
-    double w = std::clamp(std::isfinite(cmd.angular) ? cmd.angular : 0.0, -b.maxTurnRate,
-                          b.maxTurnRate);
+    double w =
+        std::clamp(std::isfinite(cmd.angular) ? cmd.angular : 0.0, -b.maxTurnRate, b.maxTurnRate);
     if (now() + detail::kTimeEps < params.startDelay) v = w = 0.0;
     if (b.turnTimeConstant > 0.0)  // first-order lag behind the command, exact over the tick
-      w = rt.angularVelocity + (w - rt.angularVelocity) * (1.0 - std::exp(-dt / b.turnTimeConstant));
+      w = rt.angularVelocity +
+          (w - rt.angularVelocity) * (1.0 - std::exp(-dt / b.turnTimeConstant));
     if (rt.stuck) {
       if (v < 0.0) {
         rt.stuck = false;  // backing off the pile frees the rover
       } else {
         rt.stuckSeconds += dt;
         v = w = 0.0;
-        if (b.relocateAfter > 0.0 && (sim[i].stuckSince += dt) >= b.relocateAfter - detail::kTimeEps) {
+        if (b.relocateAfter > 0.0 &&
+            (sim[i].stuckSince += dt) >= b.relocateAfter - detail::kTimeEps) {
           // The rules' intervention: moved back off the pile (where the rover came from), freed.
           const Vec2 back = rt.pose.position - b.relocateDistance * h0;
           if (statics.contains(back) && statics.clearOf(back, b.contactRadius))
@@ -406,7 +409,8 @@ void World::Impl::updateOdometryAndCarried() {
     RoverSim& r = sim[i];
     // The motion that happened, in the frame of the rover at the tick's start, with
     // multiplicative slip noise; odometry integrates it from the true start pose.
-    const Vec2 local = detail::RoverFrame(previous[i].position, prevFwd[i]).toLocal(rt.pose.position);
+    const Vec2 local =
+        detail::RoverFrame(previous[i].position, prevFwd[i]).toLocal(rt.pose.position);
     const double turn = wrapAngleFast(rt.pose.yaw - previous[i].yaw);
     rt.distance += local.norm();
     const double ls = op.linearNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.linearNoise) : 1.0;
@@ -414,8 +418,8 @@ void World::Impl::updateOdometryAndCarried() {
     const Vec2 measured = ls * local;
     const double measuredTurn = as * turn;
     const double c = std::cos(r.odometryPose.yaw), s = std::sin(r.odometryPose.yaw);
-    r.odometryPose.position += Vec2(c * measured.x() - s * measured.y(),
-                                    s * measured.x() + c * measured.y());
+    r.odometryPose.position +=
+        Vec2(c * measured.x() - s * measured.y(), s * measured.x() + c * measured.y());
     r.odometryPose.yaw = wrapAngleFast(r.odometryPose.yaw + measuredTurn);
     OdometryReading& odo = io[i].odometryReading();
     odo.linearVelocity = measured.x() / dt;
@@ -450,8 +454,8 @@ void World::setFailures(std::vector<RoverFailure> failures) {
                        std::to_string(roverCount()) + " rovers (0.." +
                        std::to_string(roverCount() - 1) + ")");
     if (!(f.at >= 0.0) || !std::isfinite(f.at))
-      throw InputError("world: failure of rover " + std::to_string(f.rover) + " at " +
-                       fmt(f.at) + " s: the time must be a finite number >= 0");
+      throw InputError("world: failure of rover " + std::to_string(f.rover) + " at " + fmt(f.at) +
+                       " s: the time must be a finite number >= 0");
   }
   std::stable_sort(failures.begin(), failures.end(),
                    [](const RoverFailure& a, const RoverFailure& b) { return a.at < b.at; });
@@ -472,28 +476,54 @@ void World::runUntil(SimTime until) {
   while (impl_->now() < until.seconds - detail::kTimeEps) tick();
 }
 
-SimTime World::now() const { return SimTime{impl_->now()}; }
-long World::tickCount() const { return impl_->ticks; }
-const Field& World::field() const { return impl_->field; }
-const WorldParams& World::params() const { return impl_->params; }
-int World::roverCount() const { return static_cast<int>(impl_->truth.size()); }
-const std::vector<RoverTruth>& World::rovers() const { return impl_->truth; }
-const std::vector<CubeTruth>& World::cubes() const { return impl_->cubes.cubes(); }
+SimTime World::now() const {
+  return SimTime{impl_->now()};
+}
+long World::tickCount() const {
+  return impl_->ticks;
+}
+const Field& World::field() const {
+  return impl_->field;
+}
+const WorldParams& World::params() const {
+  return impl_->params;
+}
+int World::roverCount() const {
+  return static_cast<int>(impl_->truth.size());
+}
+const std::vector<RoverTruth>& World::rovers() const {
+  return impl_->truth;
+}
+const std::vector<CubeTruth>& World::cubes() const {
+  return impl_->cubes.cubes();
+}
 const Controller& World::controller(RoverId id) const {
   if (id.value < 0 || id.index() >= impl_->controllers.size())
     throw InputError("world: no controller for rover " + std::to_string(id.value));
   return *impl_->controllers[id.index()];
 }
-int World::collected() const { return impl_->cubes.collected(); }
-int World::carried() const { return impl_->cubes.carried(); }
+int World::collected() const {
+  return impl_->cubes.collected();
+}
+int World::carried() const {
+  return impl_->cubes.carried();
+}
 int World::inField() const {
   return static_cast<int>(impl_->cubes.cubes().size()) - impl_->cubes.collected() -
          impl_->cubes.carried();
 }
-const ContactCounts& World::contacts() const { return impl_->contacts.counts(); }
-const std::vector<CameraCapture>& World::captures() const { return impl_->captures; }
-SimBus& World::bus() { return impl_->bus; }
-double World::sensorRotation() const { return impl_->sensorRotation; }
+const ContactCounts& World::contacts() const {
+  return impl_->contacts.counts();
+}
+const std::vector<CameraCapture>& World::captures() const {
+  return impl_->captures;
+}
+SimBus& World::bus() {
+  return impl_->bus;
+}
+double World::sensorRotation() const {
+  return impl_->sensorRotation;
+}
 double World::compassError(RoverId id) const {
   return impl_->sim.at(static_cast<std::size_t>(id.value)).imuBias.value;
 }

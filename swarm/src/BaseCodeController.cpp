@@ -28,7 +28,9 @@ DriveParams driveParams(const BaseCodeParams& p) {
   return d;
 }
 
-Vec2 unit(double yaw) { return Vec2(std::cos(yaw), std::sin(yaw)); }
+Vec2 unit(double yaw) {
+  return Vec2(std::cos(yaw), std::sin(yaw));
+}
 
 }  // namespace
 
@@ -176,11 +178,14 @@ struct BaseCodeController::Impl {
           closestCube = tag.relative;
         }
         const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
-        events.onCubeSeen(context(), pose.position + Vec2(c * tag.relative.x() - s * tag.relative.y(),
-                                                             s * tag.relative.x() + c * tag.relative.y()));
+        events.onCubeSeen(context(),
+                          pose.position + Vec2(c * tag.relative.x() - s * tag.relative.y(),
+                                               s * tag.relative.x() + c * tag.relative.y()));
       } else if (tag.kind == TagKind::Zone) {
-        if (camRight + p.dropCameraOffset > 0.0) ++zoneRight;
-        else ++zoneLeft;
+        if (camRight + p.dropCameraOffset > 0.0)
+          ++zoneRight;
+        else
+          ++zoneLeft;
       }
     }
   }
@@ -319,8 +324,8 @@ struct BaseCodeController::Impl {
       targetTimer = now;
       camRange = closestCamRange;
       const double h = p.assumedCameraHeight;
-      blockDistance = camRange * camRange - h * h > 0.0 ? std::sqrt(camRange * camRange - h * h)
-                                                        : 1e-5;
+      blockDistance =
+          camRange * camRange - h * h > 0.0 ? std::sqrt(camRange * camRange - h * h) : 1e-5;
       const double camRight = -(closestCube.y() - p.cameraY);
       blockYaw = std::atan((camRight + p.cameraOffsetCorrection) / blockDistance) * 1.05;
     }
@@ -480,8 +485,10 @@ struct BaseCodeController::Impl {
       centreSeen = true;
       precision = true;
       if (seenEnough) {
-        if (countLeft - 5 > countRight) right = false;
-        else if (countRight - 5 > countLeft) left = false;
+        if (countLeft - 5 > countRight)
+          right = false;
+        else if (countRight - 5 > countLeft)
+          left = false;
       }
       const double turnDirection = seenEnough ? -3.0 : 1.0;
       double v = p.centreSpeed, err = 0.0;
@@ -540,10 +547,18 @@ void BaseCodeController::step(SimTime now, RoverIO& io) {
   m.localise(io);
   m.readFrame(io);
   switch (m.mode) {
-    case Mode::Search: m.search(io); break;
-    case Mode::Pickup: m.pickup(io); break;
-    case Mode::Return: m.returnStep(io); break;
-    case Mode::Avoid: m.avoid(io); break;
+    case Mode::Search:
+      m.search(io);
+      break;
+    case Mode::Pickup:
+      m.pickup(io);
+      break;
+    case Mode::Return:
+      m.returnStep(io);
+      break;
+    case Mode::Avoid:
+      m.avoid(io);
+      break;
   }
   m.dropped.clear();
   m.team.takeAnnouncements(m.dropped);
@@ -552,16 +567,23 @@ void BaseCodeController::step(SimTime now, RoverIO& io) {
 std::string_view BaseCodeController::stateName() const {
   const Impl& m = *impl_;
   switch (m.mode) {
-    case Mode::Search: return "search";
-    case Mode::Pickup: return m.lock ? "pickup" : "approach";
+    case Mode::Search:
+      return "search";
+    case Mode::Pickup:
+      return m.lock ? "pickup" : "approach";
     case Mode::Return:
       return m.reached || m.circular || m.precision ? "dropoff" : "return";
-    case Mode::Avoid: return "avoid";
+    case Mode::Avoid:
+      return "avoid";
   }
   return "search";
 }
 
-Vec2 BaseCodeController::nestEstimate() const { return impl_->nestOdom; }
-const SearchStrategy& BaseCodeController::strategy() const { return *impl_->strategy; }
+Vec2 BaseCodeController::nestEstimate() const {
+  return impl_->nestOdom;
+}
+const SearchStrategy& BaseCodeController::strategy() const {
+  return *impl_->strategy;
+}
 
 }  // namespace swarmplan

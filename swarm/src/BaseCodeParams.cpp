@@ -59,8 +59,8 @@ void BaseCodeParams::describe(ParameterTable& t, const std::string& p) {
   speed("centring_back_speed", &centringBackSpeed, "backing while centring");
   t.add(p + "drop_camera_offset", &dropCameraOffset, "m", "tag x correction, left/right split",
         -1.0, 1.0);
-  t.add(p + "enter_tag_count", &enterTagCount, "", "more nest tags than this in a frame: inside",
-        0, 100000);
+  t.add(p + "enter_tag_count", &enterTagCount, "", "more nest tags than this in a frame: inside", 0,
+        100000);
   seconds("drop_delay", &dropDelay, "without tags once inside before the drop");
   seconds("lost_nest_time", &lostNestTime, "without tags before driving to the estimate again");
   seconds("release_delay", &releaseDelay, "after the drop decision: open and reverse");

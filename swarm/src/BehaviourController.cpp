@@ -167,7 +167,7 @@ struct BehaviourController::Impl {
   PoseEstimator pose;
   HomeEstimator home;
   WaypointDriver driver;
-  PathNavigator navigator;  ///< around known obstacles in search, return and resume
+  PathNavigator navigator;     ///< around known obstacles in search, return and resume
   FrameCalibrator calibrator;  ///< the field's frame in the sensors' frames
   BehaviourState state = BehaviourState::Search;
 
@@ -231,8 +231,8 @@ struct BehaviourController::Impl {
   BehaviourState interrupted = BehaviourState::Search;
   double turnSign = 1.0;
   double clearSince = -1.0;
-  double avoidSince = 0.0;     ///< when the rover entered the avoid state
-  bool crowdEscape = false;    ///< escaping a crowd toward the widest sonar, not a clear view
+  double avoidSince = 0.0;   ///< when the rover entered the avoid state
+  bool crowdEscape = false;  ///< escaping a crowd toward the widest sonar, not a clear view
   Vec2 escapeTarget{0.0, 0.0};
 
   [[nodiscard]] SearchContext context() const {
@@ -688,7 +688,7 @@ struct BehaviourController::Impl {
             now.seconds - phaseStart >= params.pickup.releaseTimeout) {
           if (delivery) {
             events.onCubeLeft(context(),
-                                 toField(pose.pose(), Vec2(params.pickup.gripperOffset, 0.0)));
+                              toField(pose.pose(), Vec2(params.pickup.gripperOffset, 0.0)));
             delivery.reset();
           } else {
             events.onDropoff(context());
@@ -746,9 +746,8 @@ struct BehaviourController::Impl {
     }
     // A crowd escape stops only for what is nearer than the crowd range straight ahead.
     const double ahead = sonar.range[1];
-    const bool crowdBlocked =
-        ahead < params.avoidance.crowdRange &&
-        !(ignoreNearCentre && ahead < params.avoidance.cubeIgnoreRange);
+    const bool crowdBlocked = ahead < params.avoidance.crowdRange &&
+                              !(ignoreNearCentre && ahead < params.avoidance.cubeIgnoreRange);
     const bool stop = crowdEscape ? (zoneBlocks() || crowdBlocked) : blocked;
     if (stop) {
       if (obstacle) {
@@ -874,8 +873,12 @@ Vec2 BehaviourController::homeEstimate() const {
 const SearchStrategy& BehaviourController::strategy() const {
   return *impl_->strategy;
 }
-int BehaviourController::pathPlans() const { return impl_->navigator.plansMade(); }
-long BehaviourController::pathWork() const { return impl_->navigator.workSpent(); }
+int BehaviourController::pathPlans() const {
+  return impl_->navigator.plansMade();
+}
+long BehaviourController::pathWork() const {
+  return impl_->navigator.workSpent();
+}
 
 const BehaviourEnvironment& BehaviourController::environment() const {
   return impl_->environment;

@@ -57,8 +57,8 @@ void DropoffParams::describe(ParameterTable& t, const std::string& p) {
         "driving in, a later zone sighting re-aims only when it turns the aim by less than this",
         0.0, kPi);
   t.add(p + "drive_in_timeout", &driveInTimeout, "s",
-        "driving in for longer than this (rovers blocking each other), release the cube there",
-        0.1, 600.0);
+        "driving in for longer than this (rovers blocking each other), release the cube there", 0.1,
+        600.0);
 }
 
 void AvoidanceParams::describe(ParameterTable& t, const std::string& p) {
@@ -110,10 +110,10 @@ void PathParams::describe(ParameterTable& t, const std::string& p) {
   t.add(p + "enabled", &enabled,
         "plan paths around known rocks and mapped obstacles (off: straight lines and sonar only)");
   t.add(p + "planner", &planner, "path planner: RRTConnect, PRMstar, RRTstar, ... (docs/PATHS.md)");
-  t.add(p + "clearance", &clearance, "m",
-        "kept from known obstacles: the rover's footprint radius", 0.0, 10.0);
-  t.add(p + "margin", &margin, "m",
-        "added to the clearance for the error of the pose estimate", 0.0, 10.0);
+  t.add(p + "clearance", &clearance, "m", "kept from known obstacles: the rover's footprint radius",
+        0.0, 10.0);
+  t.add(p + "margin", &margin, "m", "added to the clearance for the error of the pose estimate",
+        0.0, 10.0);
   t.add(p + "work_budget", &workBudget, "",
         "validity checks, motion checks and termination polls per plan", 1, 10000000);
   t.add(p + "retry_period", &retryPeriod, "s",

@@ -66,7 +66,8 @@ std::optional<double> FrameCalibrator::takeAnnouncement(SimTime now, RoverId sel
 
 void FrameCalibrator::hear(RoverId from, double compassOffset) {
   if (!estimating_ || !std::isfinite(compassOffset)) return;
-  auto it = std::find_if(team_.begin(), team_.end(), [&](const Heard& h) { return h.from == from; });
+  auto it =
+      std::find_if(team_.begin(), team_.end(), [&](const Heard& h) { return h.from == from; });
   if (it == team_.end())
     team_.push_back(Heard{from, compassOffset});
   else

@@ -18,14 +18,14 @@ void MapWriterParams::describe(ParameterTable& t, const std::string& p) {
         "how fast a rover may have moved between its broadcast pose and an echo", 0.0, 100.0);
   t.add(p + "peer_max_age", &peerMaxAge, "s",
         "a broadcast pose further in time from an echo than this explains nothing", 0.0, 3600.0);
-  t.add(p + "hold", &hold, "s",
-        "an echo waits this long for the poses other rovers sent after it", 0.0, 3600.0);
+  t.add(p + "hold", &hold, "s", "an echo waits this long for the poses other rovers sent after it",
+        0.0, 3600.0);
   t.add(p + "clear_radius", &clearRadius, "m",
         "a broadcast pose clears the obstacle cells within this radius (the rover stands there)",
         0.0, 100.0);
   t.add(p + "wall_margin", &wallMargin, "m",
-        "an echo outside the known field or this close to its walls and known rocks is them",
-        0.0, 100.0);
+        "an echo outside the known field or this close to its walls and known rocks is them", 0.0,
+        100.0);
   t.add(p + "obstacle_lifetime", &obstacleLifetime, "s",
         "an obstacle cell no echo confirms for this long is forgotten (0: never)", 0.0, 1e9);
 }
@@ -35,8 +35,9 @@ MapWriter::MapWriter(SharedMap& map, const MapWriterParams& params, const Field*
   for (const double v : {params.peerRadius, params.peerSpeed, params.peerMaxAge, params.hold,
                          params.clearRadius, params.wallMargin})
     if (!(v >= 0.0) || !std::isfinite(v))
-      throw InputError("map writer: peer_radius, peer_speed, peer_max_age, hold, clear_radius "
-                       "and wall_margin must be finite and >= 0");
+      throw InputError(
+          "map writer: peer_radius, peer_speed, peer_max_age, hold, clear_radius "
+          "and wall_margin must be finite and >= 0");
   map_.setObstacleLifetime(params.obstacleLifetime);
   cell_ = std::max(1e-3, params.peerRadius + params.peerSpeed * params.peerMaxAge);
 }
@@ -75,9 +76,8 @@ void MapWriter::indexSamples() {
     for (const PoseSample& s : peers_[id].samples)
       if (std::isfinite(s.position.x()) && std::isfinite(s.position.y()))
         index_.push_back(IndexedSample{cellOf(s.position), id, s});
-  std::sort(index_.begin(), index_.end(), [](const IndexedSample& a, const IndexedSample& b) {
-    return a.cell < b.cell;
-  });
+  std::sort(index_.begin(), index_.end(),
+            [](const IndexedSample& a, const IndexedSample& b) { return a.cell < b.cell; });
   indexStale_ = false;
 }
 

@@ -73,8 +73,10 @@ bool PathNavigator::retarget(const Vec2& target) {
   if (rocks_ && rocks_->obstacleAlong(from, target)) return false;
   if (environment_.map != nullptr && environment_.map->obstacleAlong(from, target, pathClearance_))
     return false;
-  if (keep == last) bent.back() = target;
-  else bent.push_back(target);
+  if (keep == last)
+    bent.back() = target;
+  else
+    bent.push_back(target);
   follower_.setPath(bent);
   goal_ = target;
   return true;
@@ -108,8 +110,8 @@ void PathNavigator::plan(double now, const Pose2& pose, const Vec2& target) {
   options.workBudget = params_.workBudget;
   options.clearance = params_.clearance + params_.margin;
   if (!planner_)
-    planner_ = std::make_unique<PathPlanner>(*environment_.knownField, options,
-                                             environment_.plannerSeed);
+    planner_ =
+        std::make_unique<PathPlanner>(*environment_.knownField, options, environment_.plannerSeed);
   syncMap(*planner_, environment_.map, plannerHasMap_, plannerMapVersion_);
   PathResult r = planner_->plan(pose, target, attempt_);
   bucket_ -= static_cast<double>(r.work);
@@ -144,8 +146,7 @@ void PathNavigator::plan(double now, const Pose2& pose, const Vec2& target) {
 }
 
 WaypointDriveResult PathNavigator::step(double now, const Pose2& pose, const Vec2& target,
-                                        double speed, double tolerance,
-                                        WaypointDriver& straight) {
+                                        double speed, double tolerance, WaypointDriver& straight) {
   if (!anyObstacleKnown()) {
     return straight.step(pose, target, speed, tolerance);
   }
@@ -153,8 +154,10 @@ WaypointDriveResult PathNavigator::step(double now, const Pose2& pose, const Vec
       environment_.map != nullptr ? environment_.map->obstacleVersion() : 0;
   bool moved = (target - goal_).norm() > params_.retargetDistance;
   if (mode_ == Mode::Path && moved) {
-    if (retarget(target)) moved = false;
-    else reset();
+    if (retarget(target))
+      moved = false;
+    else
+      reset();
   }
   if (mode_ == Mode::Fallback && (moved || now >= retryAt_)) reset();
   if (mode_ == Mode::Path && version != mapVersion_) {
@@ -170,7 +173,7 @@ WaypointDriveResult PathNavigator::step(double now, const Pose2& pose, const Vec
       if (!lineBlocked(pose.position, target, askMap)) {
         if (mode_ != Mode::Straight) straight.reset();
         mode_ = Mode::Straight;
-            goal_ = target;
+        goal_ = target;
         mapVersion_ = version;
         return straight.step(pose, target, speed, tolerance);
       }
@@ -185,7 +188,7 @@ WaypointDriveResult PathNavigator::step(double now, const Pose2& pose, const Vec
       }
     }
     if (mode_ == Mode::Fallback) {
-        return straight.step(pose, target, speed, tolerance);
+      return straight.step(pose, target, speed, tolerance);
     }
     const PathFollowResult r = follower_.step(pose, speed, tolerance);
     if (!r.finished) {

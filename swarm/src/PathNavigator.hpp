@@ -64,8 +64,8 @@ class PathNavigator {
 
   PathParams params_;
   BehaviourEnvironment environment_;
-  std::optional<FreeSpace> rocks_;           ///< the known field, grown by clearance + margin
-  std::unique_ptr<PathPlanner> planner_;     ///< clearance + margin, built on first need
+  std::optional<FreeSpace> rocks_;             ///< the known field, grown by clearance + margin
+  std::unique_ptr<PathPlanner> planner_;       ///< clearance + margin, built on first need
   std::unique_ptr<PathPlanner> tightPlanner_;  ///< the clearance alone, for a second try
   PathFollower follower_;
   Mode mode_ = Mode::Idle;
@@ -79,8 +79,8 @@ class PathNavigator {
   double retryAt_ = 0.0;
   std::uint64_t attempt_ = 0;
   int plans_ = 0;
-  double bucket_ = 0.0;           ///< planning work the rover may still spend
-  double bucketTime_ = 0.0;       ///< when bucket_ was last refilled
+  double bucket_ = 0.0;      ///< planning work the rover may still spend
+  double bucketTime_ = 0.0;  ///< when bucket_ was last refilled
   long workSpent_ = 0;
 };
 

@@ -49,15 +49,13 @@ void PoseEstimator::update(SimTime now, const OdometryReading& odometry, const I
     pose_.yaw = wrapAngleFast(pose_.yaw + dYawOdo);
     if (imu.stamp.seconds > lastImuStamp_) {
       lastImuStamp_ = imu.stamp.seconds;
-      pose_.yaw =
-          wrapAngleFast(pose_.yaw + params_.imuWeight * wrapAngleFast(imu.yaw - pose_.yaw));
+      pose_.yaw = wrapAngleFast(pose_.yaw + params_.imuWeight * wrapAngleFast(imu.yaw - pose_.yaw));
     }
     const double midYaw = oldYaw + 0.5 * wrapAngleFast(pose_.yaw - oldYaw);
     pose_.position += rotate(body, midYaw);
   } else if (imu.stamp.seconds > lastImuStamp_) {
     lastImuStamp_ = imu.stamp.seconds;
-    pose_.yaw =
-        wrapAngleFast(pose_.yaw + params_.imuWeight * wrapAngleFast(imu.yaw - pose_.yaw));
+    pose_.yaw = wrapAngleFast(pose_.yaw + params_.imuWeight * wrapAngleFast(imu.yaw - pose_.yaw));
   }
   haveOdometry_ = true;
   lastOdometry_ = odometry.pose;

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "FuzzInput.hpp"
-#include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/formats/LocalTangentPlane.hpp"
+#include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/scenario/RoverFailure.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
 

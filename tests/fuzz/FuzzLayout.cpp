@@ -18,9 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     Layout back;
     fuzz::require(fuzz::readsOrRefuses([&] { back = parseCsvLayout(layoutCsv(layout), "back"); }),
                   "a layout's CSV reads back");
-    fuzz::require(back.cubes.size() == layout.cubes.size() &&
-                      back.rocks.size() == layout.rocks.size(),
-                  "the CSV keeps every cube and rock");
+    fuzz::require(
+        back.cubes.size() == layout.cubes.size() && back.rocks.size() == layout.rocks.size(),
+        "the CSV keeps every cube and rock");
     (void)fuzz::readsOrRefuses([&] {
       const Scenario arena;
       const Field field = withLayoutRocks(arena.buildField(), layout, LayoutParams{});

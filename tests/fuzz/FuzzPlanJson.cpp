@@ -1,8 +1,8 @@
 // Fuzz harness: plan.json (planners/plan/Plan.hpp planFromJson), as `export`, `view` and the
 // rover driver read it. A plan that is read must write and read again to the same text.
 #include "FuzzInput.hpp"
-#include "swarmplan/planners/plan/Plan.hpp"
 #include "swarmplan/formats/PlanFile.hpp"
+#include "swarmplan/planners/plan/Plan.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace swarmplan;

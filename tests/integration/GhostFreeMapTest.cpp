@@ -49,8 +49,8 @@ TEST_P(GhostFree, NoObstacleCellLiesInsideARockFreeArena) {
   r.map->obstacles(cells);
   for (const Vec2& c : cells)
     if (r.field->contains(c)) {
-      EXPECT_LE(r.field->clearance(c), 0.5) << GetParam() << ": obstacle cell at (" << c.x()
-                                           << ", " << c.y() << ") inside the arena";
+      EXPECT_LE(r.field->clearance(c), 0.5)
+          << GetParam() << ": obstacle cell at (" << c.x() << ", " << c.y() << ") inside the arena";
     }
 }
 

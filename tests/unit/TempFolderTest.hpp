@@ -16,8 +16,8 @@ class TempFolderTest : public ::testing::Test {
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = std::filesystem::path(::testing::TempDir()) /
-           ("swarmplan-" + std::string(info->test_suite_name()) + "-" +
-            std::to_string(::getpid()) + "-" + info->name());
+           ("swarmplan-" + std::string(info->test_suite_name()) + "-" + std::to_string(::getpid()) +
+            "-" + info->name());
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }

@@ -217,8 +217,7 @@ RunsCsvContents parseRunsCsv(const std::string& text, const std::string& source)
     if (lineNo == 1) {
       if (line != runsCsvHeader())
         throw InputError(
-            source +
-            ": the header is not that of this swarmplan's runs.csv; use another --out");
+            source + ": the header is not that of this swarmplan's runs.csv; use another --out");
       continue;
     }
     RunRecord r = parseRow(line, source + " line " + std::to_string(lineNo));

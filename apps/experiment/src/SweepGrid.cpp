@@ -124,7 +124,8 @@ SweepPlan SweepPlan::create(const SweepSpec& spec) {
     if (runs > static_cast<double>(limits::kMaxSweepRuns))
       throw InputError("the sweep's grid has " + formatNumber(runs) +
                        " runs (scenarios x strategies x distributions x rovers x seeds); a "
-                       "sweep has at most " + std::to_string(limits::kMaxSweepRuns));
+                       "sweep has at most " +
+                       std::to_string(limits::kMaxSweepRuns));
   }
 
   SweepPlan plan;

@@ -13,11 +13,11 @@
 namespace swarmplan {
 
 Colour distinctColour(int index, double alpha) {
-  static const Colour palette[] = {
-      {0.122, 0.467, 0.706, 1}, {1.000, 0.498, 0.055, 1}, {0.173, 0.627, 0.173, 1},
-      {0.839, 0.153, 0.157, 1}, {0.580, 0.404, 0.741, 1}, {0.549, 0.337, 0.294, 1},
-      {0.890, 0.467, 0.761, 1}, {0.498, 0.498, 0.498, 1}, {0.737, 0.741, 0.133, 1},
-      {0.090, 0.745, 0.812, 1}};
+  static const Colour palette[] = {{0.122, 0.467, 0.706, 1}, {1.000, 0.498, 0.055, 1},
+                                   {0.173, 0.627, 0.173, 1}, {0.839, 0.153, 0.157, 1},
+                                   {0.580, 0.404, 0.741, 1}, {0.549, 0.337, 0.294, 1},
+                                   {0.890, 0.467, 0.761, 1}, {0.498, 0.498, 0.498, 1},
+                                   {0.737, 0.741, 0.133, 1}, {0.090, 0.745, 0.812, 1}};
   const int n = static_cast<int>(sizeof palette / sizeof palette[0]);
   Colour c = palette[((index % n) + n) % n];
   // Darken on each cycle so that more than ten parts stay distinguishable.
@@ -28,8 +28,10 @@ Colour distinctColour(int index, double alpha) {
 Colour heatColour(double t) {
   t = std::clamp(t, 0.0, 1.0);
   // A short viridis-like ramp, linearly interpolated.
-  static const Colour stops[] = {{0.267, 0.005, 0.329, 1}, {0.230, 0.322, 0.546, 1},
-                                 {0.128, 0.567, 0.551, 1}, {0.369, 0.789, 0.383, 1},
+  static const Colour stops[] = {{0.267, 0.005, 0.329, 1},
+                                 {0.230, 0.322, 0.546, 1},
+                                 {0.128, 0.567, 0.551, 1},
+                                 {0.369, 0.789, 0.383, 1},
                                  {0.993, 0.906, 0.144, 1}};
   const double x = t * 4.0;
   const int i = std::min(3, static_cast<int>(x));
@@ -61,7 +63,8 @@ struct Canvas::Impl {
   void pathRing(const Ring& ring) const {
     if (ring.empty()) return;
     cairo_move_to(cr, px(ring[0].x()), py(ring[0].y()));
-    for (std::size_t i = 1; i < ring.size(); ++i) cairo_line_to(cr, px(ring[i].x()), py(ring[i].y()));
+    for (std::size_t i = 1; i < ring.size(); ++i)
+      cairo_line_to(cr, px(ring[i].x()), py(ring[i].y()));
     cairo_close_path(cr);
   }
 };
@@ -107,7 +110,9 @@ Canvas::~Canvas() {
   }
 }
 
-double Canvas::metresToPx(double metres) const { return metres * impl_->scale; }
+double Canvas::metresToPx(double metres) const {
+  return metres * impl_->scale;
+}
 
 void Canvas::fillBackground(const Colour& c) {
   impl_->setColour(c);

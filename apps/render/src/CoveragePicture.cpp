@@ -130,8 +130,8 @@ std::vector<std::string> CoveragePicture::captionLines(const CoverageScene& s) c
     lines.push_back("camera coverage " + fixedText(100.0 * s.grid->fraction(), 1) +
                     "% of the free area (" + std::to_string(s.grid->seenFreeCells()) + " of " +
                     std::to_string(s.grid->freeCells()) + " cells of " +
-                    fixedText(s.grid->resolution(), 2) + " m; the most seen cell: " +
-                    std::to_string(s.grid->maxCount()) + " frames)");
+                    fixedText(s.grid->resolution(), 2) +
+                    " m; the most seen cell: " + std::to_string(s.grid->maxCount()) + " frames)");
   lines.push_back("shared map: " + std::to_string(s.visited.size()) + " visited, " +
                   std::to_string(s.obstacles.size()) + " obstacle cells of " +
                   fixedText(s.mapResolution, 2) + " m");
@@ -175,8 +175,9 @@ void CoveragePicture::save(const CoverageScene& s, const std::string& path) cons
   if (s.grid != nullptr) {
     const CoverageGrid& g = *s.grid;
     const std::uint32_t maxCount = g.maxCount();
-    std::vector<Colour> pixels(static_cast<std::size_t>(g.cols()) * static_cast<std::size_t>(g.rows()),
-                               Colour{0, 0, 0, 0});
+    std::vector<Colour> pixels(
+        static_cast<std::size_t>(g.cols()) * static_cast<std::size_t>(g.rows()),
+        Colour{0, 0, 0, 0});
     for (int row = 0; row < g.rows(); ++row)
       for (int col = 0; col < g.cols(); ++col) {
         if (!g.isFree(col, row)) continue;  // walls and rocks are drawn as such
@@ -192,7 +193,8 @@ void CoveragePicture::save(const CoverageScene& s, const std::string& path) cons
     const double x0 = content.max.x() + kBarGap * w, x1 = x0 + kBarWidth * w;
     const double y0 = content.min.y() + 0.15 * h, y1 = content.max.y() - 0.15 * h;
     for (int k = 0; k < kBarSteps; ++k) {
-      const double a = static_cast<double>(k) / kBarSteps, b = static_cast<double>(k + 1) / kBarSteps;
+      const double a = static_cast<double>(k) / kBarSteps,
+                   b = static_cast<double>(k + 1) / kBarSteps;
       canvas.rect({x0, y0 + a * (y1 - y0)}, {x1, y0 + b * (y1 - y0)}, heatColour((a + b) / 2));
     }
     canvas.strokeRing({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, kText, 1.0);

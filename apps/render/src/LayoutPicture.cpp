@@ -83,7 +83,7 @@ void LayoutPicture::save(const LayoutScene& s, const std::string& path) const {
   canvas.fillBackground(kBackground);
 
   const Ring zone = s.field && s.field->hasZone() ? s.field->zone().ring()
-                                                   : squareRing(Vec2::Zero(), options_.zoneSide);
+                                                  : squareRing(Vec2::Zero(), options_.zoneSide);
   if (s.field) canvas.fillPolygon(s.field->region(), kGround);
   for (const LayoutObject& r : s.layout.rocks) {
     const Ring footprint = rockFootprint(r, s.params);

@@ -13,8 +13,6 @@ namespace swarmplan {
 
 namespace {
 
-
-
 Colour darker(Colour c, double f) {
   return {c.r * f, c.g * f, c.b * f, c.a};
 }
@@ -164,8 +162,9 @@ void savePlanPicture(const Plan& plan, const std::string& path, const PlanPictur
                    [](const Part* a, const Part* b) { return a->rover < b->rover; });
   for (std::size_t k = 0; k < byRover.size(); ++k) {
     const Part& part = *byRover[k];
-    canvas.legendItem(kLegendFirstSlot + static_cast<int>(k), distinctColour(part.rover),
-                      "rover " + std::to_string(part.rover) + ": " + fixedText(part.area, 1) + " m2");
+    canvas.legendItem(
+        kLegendFirstSlot + static_cast<int>(k), distinctColour(part.rover),
+        "rover " + std::to_string(part.rover) + ": " + fixedText(part.area, 1) + " m2");
   }
   canvas.save();
 }

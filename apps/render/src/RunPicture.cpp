@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <limits>
 
-#include "swarmplan/maps/Errors.hpp"
 #include "FieldPalette.hpp"
+#include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/render/Canvas.hpp"
 #include "swarmplan/render/NumberText.hpp"
 
@@ -21,7 +21,6 @@ const Colour kCubeCollected{0.10, 0.60, 0.20, 1};
 constexpr int kLegendColumns = 6;
 // Canvas::legendItem puts its first row right under caption line 0.
 constexpr int kLegendFirstLine = 1;
-
 
 }  // namespace
 

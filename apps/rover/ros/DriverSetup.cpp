@@ -8,8 +8,7 @@
 
 namespace swarmplan::ros1 {
 
-DriverSettings resolveDriverSettings(const std::string& presetOrFile,
-                                     ScenarioOverrides overrides,
+DriverSettings resolveDriverSettings(const std::string& presetOrFile, ScenarioOverrides overrides,
                                      const StrategyRegistry* strategies) {
   DriverSettings settings;
   ParameterTable driverTable;

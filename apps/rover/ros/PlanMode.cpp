@@ -9,12 +9,12 @@
 #include "DriverSetup.hpp"
 #include "RosModes.hpp"
 #include "WaypointQueue.hpp"
+#include "swarmplan/formats/PlanFile.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
 #include "swarmplan/swarm/PathFollower.hpp"
 #include "swarmplan/swarm/PoseEstimator.hpp"
-#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::ros1 {
 

@@ -9,8 +9,8 @@
 #include "ReplayColumns.hpp"
 #include "TraceTable.hpp"
 #include "ViewerAssets.hpp"
-#include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/formats/PlanFile.hpp"
+#include "swarmplan/maps/Errors.hpp"
 
 namespace swarmplan::viewer {
 

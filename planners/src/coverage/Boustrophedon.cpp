@@ -75,8 +75,8 @@ void decompose(const CoverageRegion& piece, double swath, double edge, std::vect
 /// Length of `a` not covered by the intervals of `b` (both sorted and disjoint).
 double uncoveredLength(const Interval& a, const std::vector<Interval>& b) {
   double left = a.second - a.first;
-  for (const Interval& i : b) left -= std::max(0.0, std::min(a.second, i.second) -
-                                                        std::max(a.first, i.first));
+  for (const Interval& i : b)
+    left -= std::max(0.0, std::min(a.second, i.second) - std::max(a.first, i.first));
   return left;
 }
 
@@ -193,12 +193,10 @@ std::vector<Vec2> planBoustrophedon(const std::vector<PolygonWithHoles>& inset,
       Cell& cell = pieceCells[c];
       const std::size_t top = cellLines[c].back(), bottom = cellLines[c].front();
       const bool hasAbove = top + 1 < lineY.size(), hasBelow = bottom > 0;
-      const std::vector<Swath> above = gapSwaths(region, cell.back(),
-                                                 hasAbove ? lineY[top + 1] : 0.0, hasAbove, +1,
-                                                 swathWidth, edge);
-      const std::vector<Swath> below = gapSwaths(region, cell.front(),
-                                                 hasBelow ? lineY[bottom - 1] : 0.0, hasBelow, -1,
-                                                 swathWidth, edge);
+      const std::vector<Swath> above = gapSwaths(
+          region, cell.back(), hasAbove ? lineY[top + 1] : 0.0, hasAbove, +1, swathWidth, edge);
+      const std::vector<Swath> below = gapSwaths(
+          region, cell.front(), hasBelow ? lineY[bottom - 1] : 0.0, hasBelow, -1, swathWidth, edge);
       cell.insert(cell.end(), above.begin(), above.end());
       cell.insert(cell.begin(), below.rbegin(), below.rend());
     }

@@ -3,12 +3,13 @@
 // region: per piece, sweep lines parallel to the heading, the first and last so that their swath
 // reaches the part's edge (half a swath less the inset from the inset region's boundary) and at
 // most a swath apart (the last pass overlaps its neighbour when the width is not a multiple of
-// the swath); the inside intervals of consecutive lines are grouped into boustrophedon cells (an interval continues a cell when it overlaps exactly one
-// interval below and that one overlaps only it above); where a cell's region goes on beyond the
-// reach of its end swath and the next line does not cover it (beside a hole, in the inner
-// corner of an L), one more pass closes the gap. Cells are visited greedily by nearest
-// entry (4 per cell: bottom or top, left or right), every link is straight when it stays inside
-// and routed through the visibility graph otherwise. Metres, radians, field frame. Pure.
+// the swath); the inside intervals of consecutive lines are grouped into boustrophedon cells (an
+// interval continues a cell when it overlaps exactly one interval below and that one overlaps only
+// it above); where a cell's region goes on beyond the reach of its end swath and the next line does
+// not cover it (beside a hole, in the inner corner of an L), one more pass closes the gap. Cells
+// are visited greedily by nearest entry (4 per cell: bottom or top, left or right), every link is
+// straight when it stays inside and routed through the visibility graph otherwise. Metres, radians,
+// field frame. Pure.
 
 #include <cmath>
 #include <optional>

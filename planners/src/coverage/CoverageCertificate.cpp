@@ -154,7 +154,8 @@ double reachableFraction(const CoverageRegion& part, const CoverageRegion& reach
     for (int k = 0; k < kOffsets; ++k) {
       const double dy = -r + 2.0 * r * k / (kOffsets - 1);
       const double h = std::sqrt(std::max(0.0, r * r - dy * dy));
-      for (const Interval& in : reach.scanline(y + dy)) chords.emplace_back(in.first - h, in.second + h);
+      for (const Interval& in : reach.scanline(y + dy))
+        chords.emplace_back(in.first - h, in.second + h);
     }
     const std::vector<Interval> merged = mergeIntervals(chords);
     for (const Interval& in : inside) {
@@ -188,7 +189,8 @@ CoverageCertificate certifyCoverage(const std::vector<PolygonWithHoles>& part,
       sweptReach.empty() ? 0.0 : reachableFraction(sweptPart, sweptReach, swathWidth);
   // Sampling puts both estimates within a row's error of each other; covered never exceeds
   // what can be reached.
-  certificate.reachableFraction = std::max(certificate.reachableFraction, certificate.coveredFraction);
+  certificate.reachableFraction =
+      std::max(certificate.reachableFraction, certificate.coveredFraction);
   return certificate;
 }
 

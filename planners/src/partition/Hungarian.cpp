@@ -16,8 +16,8 @@ std::vector<int> hungarianAssignment(const std::vector<std::vector<double>>& cos
   for (std::size_t r = 0; r < n; ++r) {
     if (cost[r].size() != n)
       throw InputError("hungarianAssignment: cost row " + std::to_string(r) + " has " +
-                       std::to_string(cost[r].size()) + " entries, expected " +
-                       std::to_string(n) + " (the matrix must be square)");
+                       std::to_string(cost[r].size()) + " entries, expected " + std::to_string(n) +
+                       " (the matrix must be square)");
     for (std::size_t c = 0; c < n; ++c)
       if (!std::isfinite(cost[r][c]))
         throw InputError("hungarianAssignment: cost[" + std::to_string(r) + "][" +

@@ -55,16 +55,14 @@ void checkOptions(const PartitionOptions& options, const std::string& where) {
 }
 
 void checkCount(int n, double freeArea, double swath, const std::string& fieldName) {
-  if (n < 1)
-    throw InputError("--rovers " + std::to_string(n) + ": at least one rover is needed");
+  if (n < 1) throw InputError("--rovers " + std::to_string(n) + ": at least one rover is needed");
   const double swath2 = swath * swath;
   if (freeArea / n < swath2) {
     const double most = std::floor(freeArea / swath2);
     throw InputError("--rovers " + std::to_string(n) + " is too many for a field of " +
                      formatNumber(freeArea) + " m^2 (" + fieldName + "): each part would be " +
                      formatNumber(freeArea / n) + " m^2, less than a swath squared (" +
-                     formatNumber(swath2) + " m^2); use at most " + formatNumber(most) +
-                     " rovers");
+                     formatNumber(swath2) + " m^2); use at most " + formatNumber(most) + " rovers");
   }
 }
 

@@ -94,12 +94,14 @@ void buildArrangement(const RingSet& rings, const std::vector<std::pair<Vec2, Ve
     if (f->has_outer_ccb()) {
       auto c = f->outer_ccb();
       const auto start = c;
-      do visit(c, inside); while (++c != start);
+      do visit(c, inside);
+      while (++c != start);
     }
     for (auto inner = f->inner_ccbs_begin(); inner != f->inner_ccbs_end(); ++inner) {
       auto c = *inner;
       const auto start = c;
-      do visit(c, inside); while (++c != start);
+      do visit(c, inside);
+      while (++c != start);
     }
   }
 }
@@ -109,12 +111,14 @@ void forEachBoundaryHalfedge(Face f, Fn&& fn) {
   if (f->has_outer_ccb()) {
     auto c = f->outer_ccb();
     const auto start = c;
-    do fn(Halfedge(c)); while (++c != start);
+    do fn(Halfedge(c));
+    while (++c != start);
   }
   for (auto inner = f->inner_ccbs_begin(); inner != f->inner_ccbs_end(); ++inner) {
     auto c = *inner;
     const auto start = c;
-    do fn(Halfedge(c)); while (++c != start);
+    do fn(Halfedge(c));
+    while (++c != start);
   }
 }
 
@@ -196,7 +200,8 @@ std::vector<std::vector<PolygonWithHoles>> assemble(const Arrangement& arr, int 
   for (std::size_t l = 0; l < cycles.size(); ++l) {
     std::vector<const Cycle*> outers;
     std::vector<const Cycle*> holes;
-    for (const Cycle& c : cycles[l]) (CGAL::is_positive(c.twiceArea) ? outers : holes).push_back(&c);
+    for (const Cycle& c : cycles[l])
+      (CGAL::is_positive(c.twiceArea) ? outers : holes).push_back(&c);
     std::vector<Polygon> outerPolygons;
     for (const Cycle* c : outers) {
       outerPolygons.emplace_back(c->points.begin(), c->points.end());
@@ -237,8 +242,7 @@ double regionRadius(const RingSet& rings, const Vec2& centre) {
 }  // namespace
 
 // Slab k (k = 0..cuts.size()) is normal . p in [cuts[k-1], cuts[k]].
-std::vector<std::vector<PolygonWithHoles>> cutIntoSlabs(const RingSet& rings,
-                                                        const Vec2& normal,
+std::vector<std::vector<PolygonWithHoles>> cutIntoSlabs(const RingSet& rings, const Vec2& normal,
                                                         const std::vector<double>& cuts) {
   const Vec2 tangent(-normal.y(), normal.x());
   const partition_detail::Extent along = partition_detail::projectionExtent(rings, tangent);
@@ -277,8 +281,8 @@ std::vector<std::vector<PolygonWithHoles>> cutIntoSlabs(const RingSet& rings,
 
 // Wedge k lies between the rays at start + sweeps[k-1] and start + sweeps[k] (sweeps[-1] = 0,
 // sweeps[n-1] = 2 pi), counter-clockwise about the centre.
-std::vector<std::vector<PolygonWithHoles>> cutIntoWedges(const RingSet& rings,
-                                                         const Vec2& centre, double start,
+std::vector<std::vector<PolygonWithHoles>> cutIntoWedges(const RingSet& rings, const Vec2& centre,
+                                                         double start,
                                                          const std::vector<double>& sweeps) {
   const int n = static_cast<int>(sweeps.size()) + 1;
   std::vector<std::pair<Vec2, Vec2>> segments;
@@ -301,7 +305,8 @@ std::vector<std::vector<PolygonWithHoles>> cutIntoWedges(const RingSet& rings,
       const Vec2 d = mid - centre;
       double psi = std::fmod(std::atan2(d.y(), d.x()) - start, 2.0 * kPi);
       if (psi < 0.0) psi += 2.0 * kPi;
-      wedge = static_cast<int>(std::upper_bound(sweeps.begin(), sweeps.end(), psi) - sweeps.begin());
+      wedge =
+          static_cast<int>(std::upper_bound(sweeps.begin(), sweeps.end(), psi) - sweeps.begin());
     }
     f->set_data(wedge);
   }
@@ -309,8 +314,8 @@ std::vector<std::vector<PolygonWithHoles>> cutIntoWedges(const RingSet& rings,
 }
 
 // `balanced`: grid cells clipped exactly to the region, grown and rebalanced as a graph.
-std::vector<std::vector<PolygonWithHoles>> balancedParts(const RingSet& rings, int n,
-                                                         double swath, const Vec2& home) {
+std::vector<std::vector<PolygonWithHoles>> balancedParts(const RingSet& rings, int n, double swath,
+                                                         const Vec2& home) {
   const double freeArea = partition_detail::totalSignedArea(rings);
   const int target = std::clamp(kCellsPerPart * n, kMinCells, std::max(kMaxCells, 16 * n));
   const double side = std::sqrt(freeArea / target);
@@ -349,7 +354,8 @@ std::vector<std::vector<PolygonWithHoles>> balancedParts(const RingSet& rings, i
     Ring* ring = &poly.outer;
     auto collect = [&](Arrangement::Ccb_halfedge_const_circulator circ) {
       const auto start = circ;
-      do ring->push_back(toVec(circ->source()->point())); while (++circ != start);
+      do ring->push_back(toVec(circ->source()->point()));
+      while (++circ != start);
     };
     collect(cells[c]->outer_ccb());
     for (auto inner = cells[c]->inner_ccbs_begin(); inner != cells[c]->inner_ccbs_end(); ++inner) {
@@ -411,10 +417,9 @@ std::vector<Part> partitionRings(const RingSet& rings, int n, PartitionMethod me
   std::vector<std::vector<PolygonWithHoles>> pieces;
   switch (method) {
     case PartitionMethod::Strips: {
-      const double heading =
-          options.heading ? *options.heading
-                          : partition_detail::fewestTurnsHeading(rings, n, options.swathWidth,
-                                                                 kHeadingSteps);
+      const double heading = options.heading ? *options.heading
+                                             : partition_detail::fewestTurnsHeading(
+                                                   rings, n, options.swathWidth, kHeadingSteps);
       const Vec2 normal = partition_detail::stripNormal(heading);
       pieces = cutIntoSlabs(rings, normal, partition_detail::equalAreaCuts(rings, normal, n));
       break;

@@ -51,8 +51,10 @@ PolygonSet toPolygonSet(const RingSet& pieces) {
   std::vector<PolygonWithHoles> polys;
   std::vector<const Ring*> holes;
   for (const Ring& r : pieces) {
-    if (signedArea(r) > 0.0) polys.push_back({r, {}});
-    else holes.push_back(&r);
+    if (signedArea(r) > 0.0)
+      polys.push_back({r, {}});
+    else
+      holes.push_back(&r);
   }
   for (const Ring* h : holes) {
     std::size_t owner = polys.size();
@@ -100,13 +102,15 @@ RingSet ExactRegion::rings(double negligibleTwiceArea) const {
     ExactFT twice = exactTwiceArea(p.outer_boundary());
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h) twice += exactTwiceArea(*h);
     if (twice <= negligible) continue;
-    std::vector<Point> outer(p.outer_boundary().vertices_begin(), p.outer_boundary().vertices_end());
+    std::vector<Point> outer(p.outer_boundary().vertices_begin(),
+                             p.outer_boundary().vertices_end());
     rings.push_back(toRing(outer));
     for (auto h = p.holes_begin(); h != p.holes_end(); ++h)
       rings.push_back(toRing(std::vector<Point>(h->vertices_begin(), h->vertices_end())));
   }
-  rings.erase(std::remove_if(rings.begin(), rings.end(), [](const Ring& r) { return r.size() < 3; }),
-              rings.end());
+  rings.erase(
+      std::remove_if(rings.begin(), rings.end(), [](const Ring& r) { return r.size() < 3; }),
+      rings.end());
   return rings;
 }
 
@@ -133,10 +137,9 @@ PartitionCertificate certify(const std::vector<Part>& parts, const ExactRegion& 
   PolygonSet difference(unionSet);
   difference.symmetric_difference(region);
   const ExactFT regionArea = exactTwiceArea(region);
-  cert.unionRelativeError =
-      CGAL::is_positive(regionArea)
-          ? CGAL::to_double(ExactFT(exactTwiceArea(difference) / regionArea))
-          : (difference.is_empty() ? 0.0 : 1.0);
+  cert.unionRelativeError = CGAL::is_positive(regionArea)
+                                ? CGAL::to_double(ExactFT(exactTwiceArea(difference) / regionArea))
+                                : (difference.is_empty() ? 0.0 : 1.0);
   if (!parts.empty()) {
     double amin = std::numeric_limits<double>::infinity(), amax = 0.0, asum = 0.0;
     double wmin = amin, wmax = 0.0, wsum = 0.0;
@@ -152,7 +155,8 @@ PartitionCertificate certify(const std::vector<Part>& parts, const ExactRegion& 
     cert.areaImbalancePercent = asum > 0.0 ? 100.0 * (amax - amin) / (asum / count) : 0.0;
     cert.workImbalancePercent = wsum > 0.0 ? 100.0 * (wmax - wmin) / (wsum / count) : 0.0;
   }
-  cert.allConnected = std::all_of(parts.begin(), parts.end(), [](const Part& p) { return p.connected; });
+  cert.allConnected =
+      std::all_of(parts.begin(), parts.end(), [](const Part& p) { return p.connected; });
   cert.allConvex = std::all_of(parts.begin(), parts.end(), [](const Part& p) { return p.convex; });
   return cert;
 }

@@ -37,8 +37,12 @@ using Polygon = CGAL::Polygon_2<Kernel>;
 using PolygonHoles = CGAL::Polygon_with_holes_2<Kernel>;
 using PolygonSet = CGAL::Polygon_set_2<Kernel>;
 
-inline Point toPoint(const Vec2& p) { return {p.x(), p.y()}; }
-inline Vec2 toVec(const Point& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
+inline Point toPoint(const Vec2& p) {
+  return {p.x(), p.y()};
+}
+inline Vec2 toVec(const Point& p) {
+  return {CGAL::to_double(p.x()), CGAL::to_double(p.y())};
+}
 
 /// The double ring of exact points: consecutive repeats and a closing repeat dropped.
 inline Ring toRing(const std::vector<Point>& points) {

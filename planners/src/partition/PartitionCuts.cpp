@@ -33,7 +33,9 @@ double totalSignedArea(const RingSet& rings) {
   return total;
 }
 
-Vec2 stripNormal(double heading) { return {-std::sin(heading), std::cos(heading)}; }
+Vec2 stripNormal(double heading) {
+  return {-std::sin(heading), std::cos(heading)};
+}
 
 double areaBelow(const RingSet& rings, const Vec2& normal, double c) {
   const Vec2 tangent(-normal.y(), normal.x());
@@ -87,7 +89,10 @@ std::vector<double> equalAreaCuts(const RingSet& rings, const Vec2& normal, int 
     std::size_t b = m;
     while (b - a > 1) {
       const std::size_t mid = a + (b - a) / 2;
-      if (areaAt(mid) <= target) a = mid; else b = mid;
+      if (areaAt(mid) <= target)
+        a = mid;
+      else
+        b = mid;
     }
     lo = a;
     const double left = breaks[a];
@@ -246,8 +251,7 @@ double wedgeArea(const RingSet& rings, const Vec2& centre, double start, double 
   return fanArea(fanEdges(rings, centre, start), start, sweep);
 }
 
-std::vector<double> equalAreaSweeps(const RingSet& rings, const Vec2& centre, double start,
-                                    int n) {
+std::vector<double> equalAreaSweeps(const RingSet& rings, const Vec2& centre, double start, int n) {
   std::vector<double> sweeps;
   if (n <= 1) return sweeps;
   const std::vector<FanEdge> edges = fanEdges(rings, centre, start);
@@ -264,7 +268,10 @@ std::vector<double> equalAreaSweeps(const RingSet& rings, const Vec2& centre, do
     for (int it = 0; it < 200; ++it) {
       f = fanArea(edges, start, s) - target;
       if (std::abs(f) <= tolerance) break;
-      if (f < 0.0) lo = s; else hi = s;
+      if (f < 0.0)
+        lo = s;
+      else
+        hi = s;
       if (hi - lo <= 4.0 * std::numeric_limits<double>::epsilon() * kTwoPi) break;
       const double d = fanDensity(edges, start, s);
       const double newton = d > 0.0 ? s - f / d : lo - 1.0;
@@ -299,7 +306,11 @@ struct PartState {
 class Balancer {
  public:
   Balancer(const CellGraph& g, int n, double swath)
-      : g_(g), n_(n), swath_(swath), label_(g.area.size(), -1), position_(g.area.size(), 0),
+      : g_(g),
+        n_(n),
+        swath_(swath),
+        label_(g.area.size(), -1),
+        position_(g.area.size(), 0),
         parts_(static_cast<std::size_t>(n)) {}
 
   BalanceResult run() {
@@ -351,7 +362,8 @@ class Balancer {
     s.area -= g_.area[c];
     s.weighted -= g_.area[c] * g_.centroid[c];
     s.minTravel = std::numeric_limits<double>::infinity();
-    for (int m : s.members) s.minTravel = std::min(s.minTravel, g_.travel[static_cast<std::size_t>(m)]);
+    for (int m : s.members)
+      s.minTravel = std::min(s.minTravel, g_.travel[static_cast<std::size_t>(m)]);
     label_[c] = -1;
   }
 
@@ -492,7 +504,9 @@ class Balancer {
     std::vector<int> low(members.size(), 0);
     std::vector<int> parent(members.size(), -1);
     std::vector<std::size_t> next(members.size(), 0);
-    auto local = [&](int cell) { return static_cast<std::size_t>(position_[static_cast<std::size_t>(cell)]); };
+    auto local = [&](int cell) {
+      return static_cast<std::size_t>(position_[static_cast<std::size_t>(cell)]);
+    };
     int time = 0;
     for (std::size_t root = 0; root < members.size(); ++root) {
       if (disc[root] >= 0) continue;
@@ -565,7 +579,8 @@ class Balancer {
           if (cut[i]) continue;
           const int cell = ps.members[i];
           const auto c = static_cast<std::size_t>(cell);
-          const double wpAfter = (ps.area - g_.area[c]) / swath_ + 2.0 * (cell == argmin ? min2 : min1);
+          const double wpAfter =
+              (ps.area - g_.area[c]) / swath_ + 2.0 * (cell == argmin ? min2 : min1);
           for (int nb : g_.neighbours[c]) {
             const int q = label_[static_cast<std::size_t>(nb)];
             if (q == p) continue;

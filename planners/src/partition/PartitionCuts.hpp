@@ -60,9 +60,9 @@ struct Extent {
 
 /// The cells of a decomposed region: a graph to grow connected parts on.
 struct CellGraph {
-  std::vector<double> area;     ///< m^2
-  std::vector<double> travel;   ///< m, straight-line distance from home to the cell
-  std::vector<Vec2> centroid;   ///< m
+  std::vector<double> area;                  ///< m^2
+  std::vector<double> travel;                ///< m, straight-line distance from home to the cell
+  std::vector<Vec2> centroid;                ///< m
   std::vector<std::vector<int>> neighbours;  ///< cells sharing an edge of positive length
 };
 
@@ -79,7 +79,6 @@ struct BalanceResult {
 [[nodiscard]] BalanceResult balanceCells(const CellGraph& graph, int n, double swath);
 
 /// Work of one set of cells as balanceCells counts it.
-[[nodiscard]] double cellWork(const CellGraph& graph, const std::vector<int>& cells,
-                              double swath);
+[[nodiscard]] double cellWork(const CellGraph& graph, const std::vector<int>& cells, double swath);
 
 }  // namespace swarmplan::partition_detail

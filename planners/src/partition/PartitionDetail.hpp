@@ -31,15 +31,14 @@ namespace swarmplan::partition_detail {
 [[nodiscard]] std::vector<std::vector<PolygonWithHoles>> cutIntoWedges(
     const RingSet& rings, const Vec2& centre, double start, const std::vector<double>& sweeps);
 /// `balanced`: grid cells clipped exactly to the region, grown and rebalanced as a graph.
-[[nodiscard]] std::vector<std::vector<PolygonWithHoles>> balancedParts(const RingSet& rings,
-                                                                       int n, double swath,
+[[nodiscard]] std::vector<std::vector<PolygonWithHoles>> balancedParts(const RingSet& rings, int n,
+                                                                       double swath,
                                                                        const Vec2& home);
 /// Parts k = 0.. of the pieces (rover k), with area, work, connectivity and exact convexity.
 [[nodiscard]] std::vector<Part> makeParts(std::vector<std::vector<PolygonWithHoles>> pieces,
                                           double swath, const Vec2& home);
 /// The three methods on any set of rings.
-[[nodiscard]] std::vector<Part> partitionRings(const RingSet& rings, int n,
-                                               PartitionMethod method,
+[[nodiscard]] std::vector<Part> partitionRings(const RingSet& rings, int n, PartitionMethod method,
                                                const PartitionOptions& options, const Vec2& home);
 
 // ---- PartitionCertificate.cpp

@@ -51,8 +51,8 @@ RelayLayout relayLayout(const Field& field, int n, const RelayOptions& options) 
       std::max(0.5 * options.bandFraction * field.bounds().size().x(), 0.5 * field.zone().side);
 
   RelayLayout layout;
-  layout.dropoffRovers = n == 1 ? 0 : (options.dropoffRovers > 0 ? options.dropoffRovers
-                                                                  : std::max(1, (n + 1) / 3));
+  layout.dropoffRovers =
+      n == 1 ? 0 : (options.dropoffRovers > 0 ? options.dropoffRovers : std::max(1, (n + 1) / 3));
   layout.searchRovers = n - layout.dropoffRovers;
   // slabs: 0 west of the band, 1 the band, 2 east of it
   auto slabs = cutIntoSlabs(rings, Vec2(1.0, 0.0), {home.x() - halfBand, home.x() + halfBand});

@@ -47,8 +47,7 @@ PartitionPlan repartition(const Field& field, const SweptArea& swept,
   // Paths are buffered a hair wider than half the width: neighbouring swaths of a lawnmower
   // (spacing = width) abut exactly only in exact arithmetic; from rotated doubles they leave
   // hairline gaps (~1e-15 m) that would become slivers and spikes of the remainder.
-  const double half =
-      0.5 * swept.pathWidth * (1.0 + 1e-9) + 1e-12 * std::sqrt(field.area());
+  const double half = 0.5 * swept.pathWidth * (1.0 + 1e-9) + 1e-12 * std::sqrt(field.area());
   // The polygon about each vertex circumscribes the disc (so it covers the rectangles' end
   // edges and the outside of every turn, leaving no notches), with a vertex on the normal of
   // the incoming segment (so no polygon edge runs along a rectangle side).
@@ -92,8 +91,8 @@ PartitionPlan repartition(const Field& field, const SweptArea& swept,
     return plan;
   }
   const double swath2 = options.swathWidth * options.swathWidth;
-  const int n = static_cast<int>(std::clamp(std::floor(left / swath2), 1.0,
-                                            static_cast<double>(freeRovers.size())));
+  const int n = static_cast<int>(
+      std::clamp(std::floor(left / swath2), 1.0, static_cast<double>(freeRovers.size())));
   const Vec2 home = field.home();
   PartitionMethod method = options.method;
   if (method == PartitionMethod::Sectors) {

@@ -17,10 +17,10 @@
 #include "swarmplan/planners/path/PathPlanner.hpp"
 
 #include <ompl/base/MotionValidator.h>
-#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/Planner.h>
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
@@ -292,12 +292,10 @@ struct PlannerKind {
 
 const std::vector<PlannerKind>& plannerKinds() {
   static const std::vector<PlannerKind> kinds = {
-      {"RRTConnect", [](const ob::SpaceInformationPtr& si, std::uint_fast32_t s) {
-         return makeSeeded<og::RRTConnect>(si, s, false);
-       }},
-      {"RRT", [](const ob::SpaceInformationPtr& si, std::uint_fast32_t s) {
-         return makeSeeded<og::RRT>(si, s, false);
-       }},
+      {"RRTConnect", [](const ob::SpaceInformationPtr& si,
+                        std::uint_fast32_t s) { return makeSeeded<og::RRTConnect>(si, s, false); }},
+      {"RRT", [](const ob::SpaceInformationPtr& si,
+                 std::uint_fast32_t s) { return makeSeeded<og::RRT>(si, s, false); }},
       {"RRTstar", &makeSeeded<og::RRTstar>},
       {"RRTsharp", &makeSeeded<og::RRTsharp>},
       {"RRTXstatic", &makeSeeded<og::RRTXstatic>},
@@ -312,10 +310,12 @@ const std::vector<PlannerKind>& plannerKinds() {
       {"PDST", &makeSeeded<og::PDST>},
       {"RLRT", &makeSeeded<og::RLRT>},
       {"BiRLRT", &makeSeeded<og::BiRLRT>},
-      {"PRM", [](const ob::SpaceInformationPtr& si, std::uint_fast32_t s) -> ob::PlannerPtr {
+      {"PRM",
+       [](const ob::SpaceInformationPtr& si, std::uint_fast32_t s) -> ob::PlannerPtr {
          return std::make_shared<SingleThreadPRM>(si, false, s);
        }},
-      {"PRMstar", [](const ob::SpaceInformationPtr& si, std::uint_fast32_t s) -> ob::PlannerPtr {
+      {"PRMstar",
+       [](const ob::SpaceInformationPtr& si, std::uint_fast32_t s) -> ob::PlannerPtr {
          auto p = std::make_shared<SingleThreadPRM>(si, true, s);
          p->setName("PRMstar");
          return p;
@@ -407,8 +407,12 @@ void PathPlanner::setObstacles(const SharedMapView& map) {
   impl_->space.setObstaclePoints(points);
 }
 
-const PathPlannerOptions& PathPlanner::options() const { return impl_->options; }
-const FreeSpace& PathPlanner::freeSpace() const { return impl_->space; }
+const PathPlannerOptions& PathPlanner::options() const {
+  return impl_->options;
+}
+const FreeSpace& PathPlanner::freeSpace() const {
+  return impl_->space;
+}
 
 const std::vector<std::string>& PathPlanner::plannerNames() {
   static const std::vector<std::string> names = [] {
@@ -468,8 +472,8 @@ PathResult PathPlanner::plan(const Pose2& from, const Vec2& to, std::uint64_t at
   si->setMotionValidator(std::make_shared<FreeSpaceMotionValidator>(si, m.space, meter));
   si->setup();
   // After setup(), which registers OMPL's own default projection for the space.
-  space->registerDefaultProjection(
-      std::make_shared<PositionProjection>(space.get(), std::max(box.size().maxCoeff(), 1e-3) / 20));
+  space->registerDefaultProjection(std::make_shared<PositionProjection>(
+      space.get(), std::max(box.size().maxCoeff(), 1e-3) / 20));
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   {

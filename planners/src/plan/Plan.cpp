@@ -40,8 +40,8 @@ void checkPlanRequest(const Field& field, int rovers, const PartitionOptions& pa
   if (lines > limits::kMaxSweepLines)
     throw InputError(where + ": a " + formatNumber(coverage.swathWidth) + " m swath over " +
                      formatNumber(field.area()) + " m^2 in " + std::to_string(rovers) +
-                     " parts is about " + formatNumber(lines) + " swath lines; a plan has at most " +
-                     formatNumber(limits::kMaxSweepLines));
+                     " parts is about " + formatNumber(lines) +
+                     " swath lines; a plan has at most " + formatNumber(limits::kMaxSweepLines));
 }
 
 Plan makePlan(const Field& field, int rovers, const PartitionOptions& partition,

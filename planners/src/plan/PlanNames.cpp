@@ -39,9 +39,12 @@ PartitionMethod parsePartitionMethod(const std::string& name) {
 
 std::string toString(PartitionMethod method) {
   switch (method) {
-    case PartitionMethod::Strips: return "strips";
-    case PartitionMethod::Sectors: return "sectors";
-    case PartitionMethod::Balanced: return "balanced";
+    case PartitionMethod::Strips:
+      return "strips";
+    case PartitionMethod::Sectors:
+      return "sectors";
+    case PartitionMethod::Balanced:
+      return "balanced";
   }
   return "sectors";
 }

@@ -91,8 +91,7 @@ struct PartitionedStrategy::Impl {
       throw UnknownNameError(std::string("partitioned: strategy.method: ") + e.what());
     }
     if (!(p.legs.swath > 0.0) || !(p.legs.maxLeg > 0.0) || !(p.minPartArea > 0.0) ||
-        p.legs.inset < 0.0 ||
-        p.zoneClearance < 0.0)
+        p.legs.inset < 0.0 || p.zoneClearance < 0.0)
       throw InputError(
           "partitioned: swath, max_leg and min_part_area must be > 0, inset and "
           "zone_clearance >= 0");
@@ -211,8 +210,8 @@ struct PartitionedStrategy::Impl {
     const auto& mine = epoch.parts[static_cast<std::size_t>(self)];
     if (!mine.empty()) {
       try {
-        epoch.path = sweep::sweepPath(mine, params.legs.swath, params.legs.maxLeg,
-                                       positionAt(self, t));
+        epoch.path =
+            sweep::sweepPath(mine, params.legs.swath, params.legs.maxLeg, positionAt(self, t));
       } catch (const InputError&) {
         // A degenerate piece: nothing to sweep in this epoch.
       }

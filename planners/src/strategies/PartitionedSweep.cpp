@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "swarmplan/planners/strategies/SweepLegParams.hpp"
 #include "swarmplan/planners/coverage/Coverage.hpp"
+#include "swarmplan/planners/strategies/SweepLegParams.hpp"
 
 namespace swarmplan {
 

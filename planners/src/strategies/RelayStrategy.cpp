@@ -80,8 +80,7 @@ struct RelayStrategy::Impl {
       : params(p),
         field(requireField(setup)),
         rng(setup.seed, RngCategory::Strategy, static_cast<std::uint64_t>(setup.id.value)) {
-    if (!(p.legs.swath > 0.0) || !(p.legs.maxLeg > 0.0) || p.legs.inset < 0.0 ||
-        p.edgeOffset < 0.0)
+    if (!(p.legs.swath > 0.0) || !(p.legs.maxLeg > 0.0) || p.legs.inset < 0.0 || p.edgeOffset < 0.0)
       throw InputError("relay: swath and max_leg must be > 0, inset and edge_offset >= 0");
     n = std::max(1, setup.swarmSize);
     self = std::clamp(setup.id.value, 0, n - 1);

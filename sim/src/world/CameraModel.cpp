@@ -80,7 +80,8 @@ CameraCapture CameraModel::capture(int rover, double t, const Vec2& position, co
     const Vec2 left(-fwd.y(), fwd.x());
     CameraCapture capture{rover, {}};
     for (std::size_t k = 0; k < 4; ++k)
-      capture.footprint[k] = position + pinholeFootprint_[k].x() * fwd + pinholeFootprint_[k].y() * left;
+      capture.footprint[k] =
+          position + pinholeFootprint_[k].x() * fwd + pinholeFootprint_[k].y() * left;
     return capture;
   }
   const bool thin = detection != nullptr && params_.detectionProbability < 1.0;

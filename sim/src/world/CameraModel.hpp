@@ -63,8 +63,8 @@ class CameraModel {
   Vec2 pinholeLo_{0.0, 0.0}, pinholeHi_{0.0, 0.0};
   double cubeSize_ = 0.05;
 
-  void capturePinhole(CameraFrame& f, const Vec2& position, const Vec2& fwd,
-                      const CubeStore& cubes, Rng* detection) const;
+  void capturePinhole(CameraFrame& f, const Vec2& position, const Vec2& fwd, const CubeStore& cubes,
+                      Rng* detection) const;
 };
 
 }  // namespace swarmplan::detail

@@ -34,11 +34,12 @@ void CubePusher::push(const std::vector<RoverTruth>& truth, const std::vector<Po
     const Vec2 p = pose.position;
     const RoverFrame frame(pose.position, headings[static_cast<std::size_t>(i)]);
     // Only cubes under the body are candidates; the test is cheap, the push is not.
-    cubes.forEachOnGround(p - Vec2(halfDiagonal, halfDiagonal), p + Vec2(halfDiagonal, halfDiagonal),
-                     [&](int c) {
-                       const Vec2 rel = frame.toLocal(cubes.position(c));
-                       if (std::abs(rel.x()) < hl && std::abs(rel.y()) < hw) scratch_.push_back(c);
-                     });
+    cubes.forEachOnGround(p - Vec2(halfDiagonal, halfDiagonal),
+                          p + Vec2(halfDiagonal, halfDiagonal), [&](int c) {
+                            const Vec2 rel = frame.toLocal(cubes.position(c));
+                            if (std::abs(rel.x()) < hl && std::abs(rel.y()) < hw)
+                              scratch_.push_back(c);
+                          });
     underBody_[static_cast<std::size_t>(i)] = static_cast<int>(scratch_.size());
     if (scratch_.empty()) continue;
     const Vec2 fwd(frame.c, frame.s);

@@ -35,8 +35,10 @@ void CubeStore::setOnGround(int c, const Vec2& p) {
   cube.carrier = -1;
   cube.state = field_->zone().contains(p) ? CubeState::Collected : CubeState::Field;
   if (cube.state == CubeState::Collected) ++collected_;
-  if (bins_.contains(c)) bins_.move(c, p);
-  else bins_.insert(c, p);
+  if (bins_.contains(c))
+    bins_.move(c, p);
+  else
+    bins_.insert(c, p);
 }
 
 void CubeStore::pickUp(int c, int rover, const Vec2& at) {

@@ -68,7 +68,8 @@ void GripperModel::decideGrab(int i, RoverTruth& rt, const Vec2& g, CubeStore& c
       nearest = c;
     }
   });
-  if (nearest < 0 || !grippers_[static_cast<std::size_t>(i)].rng.bernoulli(params_.successProbability)) {
+  if (nearest < 0 ||
+      !grippers_[static_cast<std::size_t>(i)].rng.bernoulli(params_.successProbability)) {
     ++rt.failedGrabs;
     return;
   }

@@ -25,8 +25,8 @@ class GripperModel {
  public:
   GripperModel() = default;
   /// One gripper per rover, each drawing from the stream (seed, Gripper, rover index).
-  GripperModel(const GripperParams& params, double graspRadius, double cubeSize,
-               std::uint64_t seed, int rovers);
+  GripperModel(const GripperParams& params, double graspRadius, double cubeSize, std::uint64_t seed,
+               int rovers);
 
   [[nodiscard]] const GripperParams& params() const { return params_; }
   [[nodiscard]] GripperState state(int rover) const { return grippers_[rover].state; }

@@ -14,8 +14,9 @@ RaySonarModel::RaySonarModel(const SonarParams& params, double roverRadius)
   for (int k = 0; k < 3; ++k)
     for (int ray = 0; ray < params.rays; ++ray) {
       const double offset =
-          params.rays == 1 ? 0.0
-                           : params.raySpread * (2.0 * ray / static_cast<double>(params.rays - 1) - 1.0);
+          params.rays == 1
+              ? 0.0
+              : params.raySpread * (2.0 * ray / static_cast<double>(params.rays - 1) - 1.0);
       rays_[static_cast<std::size_t>(k)].push_back(
           Vec2(std::cos(aims[k] + offset), std::sin(aims[k] + offset)));
     }

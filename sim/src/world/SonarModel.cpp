@@ -27,7 +27,9 @@ SonarModel::SonarModel(const SonarParams& params, double roverRadius)
   wedgeCos_ = std::cos(sp.sideAngle + sp.halfCone);
 }
 
-double SonarModel::queryReach() const { return params_.maxRange + arcPad_ + roverRadius_ + 1e-3; }
+double SonarModel::queryReach() const {
+  return params_.maxRange + arcPad_ + roverRadius_ + 1e-3;
+}
 
 void SonarModel::read(int self, const Vec2& position, const Vec2& heading, StaticEdgeGrid& edges,
                       const PointBins& rovers, Rng& rng, SimTime stamp, SonarReadings& out) {
@@ -160,8 +162,8 @@ void SonarModel::read(int self, const Vec2& position, const Vec2& heading, Stati
   const std::size_t rows = static_cast<std::size_t>(std::max(0, cr.y1 - cr.y0 + 1));
   if (columns_.size() < columns) columns_.resize(columns);  // grown once, then reused
   if (rows_.size() < rows) rows_.resize(rows);
-  auto axisTerms = [&](double lo, double hi, double apexCoord, bool border,
-                       double rightFactor, double leftFactor) {
+  auto axisTerms = [&](double lo, double hi, double apexCoord, bool border, double rightFactor,
+                       double leftFactor) {
     Axis a;
     a.border = border;
     a.centre = 0.5 * (lo + hi) - apexCoord;
@@ -229,8 +231,7 @@ void SonarModel::read(int self, const Vec2& position, const Vec2& heading, Stati
       out.range[k] = sp.maxRange;  // nothing in the cone
       continue;
     }
-    const double noisy =
-        best[k] + (sp.noiseSigma > 0.0 ? rng.normal(0.0, sp.noiseSigma) : 0.0);
+    const double noisy = best[k] + (sp.noiseSigma > 0.0 ? rng.normal(0.0, sp.noiseSigma) : 0.0);
     out.range[k] = std::clamp(noisy, sp.minRange, sp.maxRange);
   }
   out.stamp = stamp;

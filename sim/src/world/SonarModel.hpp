@@ -43,8 +43,8 @@ class SonarModel {
   // Sonar geometry relative to the heading (cos, sin pairs), fixed for a run.
   double dirs_[3][4] = {};  ///< per cone: left ray (cos, sin), right ray (cos, sin)
   std::array<std::array<double, 2>, 9> arc_{};  ///< samples along the outer arc
-  double arcPad_ = 0.0;     ///< sagitta between arc samples
-  double aims_[3][2] = {};  ///< per cone: aim (cos, sin)
+  double arcPad_ = 0.0;                         ///< sagitta between arc samples
+  double aims_[3][2] = {};                      ///< per cone: aim (cos, sin)
   /// cos(sideAngle + halfCone), of the wedge's half-angle
   double wedgeCos_ = 1.0;
 

@@ -16,8 +16,8 @@ namespace swarmplan::detail {
   const double denom = cross(dir, e);
   const Vec2 w = a - origin;
   if (std::abs(denom) < 1e-12) return std::numeric_limits<double>::infinity();  // parallel
-  const double t = cross(w, e) / denom;   // along the ray
-  const double s = cross(w, dir) / denom;  // along the segment
+  const double t = cross(w, e) / denom;                                         // along the ray
+  const double s = cross(w, dir) / denom;                                       // along the segment
   if (t < 0.0 || s < 0.0 || s > 1.0) return std::numeric_limits<double>::infinity();
   return t;
 }

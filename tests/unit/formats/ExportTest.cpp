@@ -17,8 +17,8 @@
 #include <sstream>
 #include <string>
 
-#include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/formats/Export.hpp"
+#include "swarmplan/maps/Errors.hpp"
 
 #ifndef SWARMPLAN_GOLDEN_DIR
 #error "SWARMPLAN_GOLDEN_DIR must name tests/unit/formats/golden"
@@ -269,7 +269,7 @@ TEST(ExportQgcWpl, HomeFirstThenWaypointsLatBeforeLon) {
   }
   ASSERT_EQ(rows.size(), 2 + plan.routes[0].waypoints.size());
   EXPECT_EQ(rows[0][0], "0");
-  EXPECT_EQ(rows[0][2], "0");   // home: frame 0
+  EXPECT_EQ(rows[0][2], "0");  // home: frame 0
   EXPECT_EQ(rows[0][3], "16");
   EXPECT_NEAR(std::stod(rows[0][8]), kDatum.latitude, 1e-9);
   EXPECT_NEAR(std::stod(rows[0][9]), kDatum.longitude, 1e-9);
@@ -279,7 +279,7 @@ TEST(ExportQgcWpl, HomeFirstThenWaypointsLatBeforeLon) {
     EXPECT_EQ(rows[i][0], std::to_string(i));
     EXPECT_EQ(rows[i][2], "3");
     EXPECT_EQ(rows[i][3], "16");
-    EXPECT_NEAR(std::stod(rows[i][8]), kDatum.latitude, 1e-3);    // latitude first
+    EXPECT_NEAR(std::stod(rows[i][8]), kDatum.latitude, 1e-3);  // latitude first
     EXPECT_NEAR(std::stod(rows[i][9]), kDatum.longitude, 1e-3);
   }
   const ExportedPlan back = readExport(text, ExportFormat::QgcWpl, kDatum, "test");
@@ -376,9 +376,9 @@ TEST(ExportDatum, ParsesAndRefusesOutOfRange) {
   EXPECT_EQ(d.longitude, -106.6504);
   EXPECT_EQ(d.altitude, 1587.0);
   EXPECT_EQ(parseDatum(" -90, 180").altitude, 0.0);
-  for (const char* bad : {"", "35", "1,2,3,4", "91,0", "-90.0001,0", "0,180.5", "0,-181", "a,0",
-                          "0,b", "0,0,c", "nan,0", "0,inf", "0,0,nan", "0,0,inf", "1,,2", "1,2,",
-                          "1e999,0"}) {
+  for (const char* bad :
+       {"", "35", "1,2,3,4", "91,0", "-90.0001,0", "0,180.5", "0,-181", "a,0", "0,b", "0,0,c",
+        "nan,0", "0,inf", "0,0,nan", "0,0,inf", "1,,2", "1,2,", "1e999,0"}) {
     try {
       (void)parseDatum(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";
@@ -415,7 +415,8 @@ TEST(ExportErrors, ReadersNameTheSourceAndLine) {
   EXPECT_EQ(message("x,y,rover\n1,2,0\n1,zz,0\n", ExportFormat::Csv),
             "bad.file: line 3: y 'zz' is not a finite number");
   EXPECT_EQ(message("x,rover\n", ExportFormat::Csv), "bad.file: line 1: no column 'y'");
-  EXPECT_NE(message("{", ExportFormat::QgcPlan).find("bad.file: not valid JSON"), std::string::npos);
+  EXPECT_NE(message("{", ExportFormat::QgcPlan).find("bad.file: not valid JSON"),
+            std::string::npos);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -426,7 +427,8 @@ TEST(ExportGolden, EveryFormatMatchesItsGoldenFile) {
   const Plan plan = smallPlan();
   const bool update = std::getenv("SWARMPLAN_UPDATE_GOLDEN") != nullptr;
   for (ExportFormat f : exportFormats()) {
-    const std::vector<int> rovers = holdsManyRovers(f) ? std::vector<int>{0, 1} : std::vector<int>{0};
+    const std::vector<int> rovers =
+        holdsManyRovers(f) ? std::vector<int>{0, 1} : std::vector<int>{0};
     const std::string text = exportPlan(plan, f, rovers, withDatum(0.8));
     const std::string path = std::string(SWARMPLAN_GOLDEN_DIR) + "/small" + fileExtension(f);
     if (update) {

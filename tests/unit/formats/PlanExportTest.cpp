@@ -8,12 +8,12 @@
 #include <functional>
 #include <string>
 
-#include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/maps/FieldIO.hpp"
-#include "swarmplan/maps/FieldGeometry.hpp"
 #include "swarmplan/formats/Export.hpp"
-#include "swarmplan/planners/plan/Plan.hpp"
 #include "swarmplan/formats/PlanFile.hpp"
+#include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/FieldGeometry.hpp"
+#include "swarmplan/maps/FieldIO.hpp"
+#include "swarmplan/planners/plan/Plan.hpp"
 
 namespace swarmplan::test {
 namespace {
@@ -173,7 +173,8 @@ TEST(PlanJson, ANumberTooLargeForADoubleIsAnInputError) {
     (void)planFromJson(text, "big.json");
     ADD_FAILURE() << "no error for 1e999";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("big.json: not valid JSON"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("big.json: not valid JSON"), std::string::npos)
+        << e.what();
   }
 }
 

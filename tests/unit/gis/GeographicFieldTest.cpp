@@ -7,11 +7,11 @@
 #include <filesystem>
 #include <string>
 
-#include "swarmplan/gis/GdalFieldReader.hpp"
-#include "swarmplan/maps/Errors.hpp"
-#include "swarmplan/formats/LocalTangentPlane.hpp"
 #include "ErrorOf.hpp"
 #include "TempFolderTest.hpp"
+#include "swarmplan/formats/LocalTangentPlane.hpp"
+#include "swarmplan/gis/GdalFieldReader.hpp"
+#include "swarmplan/maps/Errors.hpp"
 
 namespace swarmplan {
 namespace {
@@ -23,8 +23,8 @@ using testing::errorOf;
 // An L-shaped field near Albuquerque (about 110 m x 90 m) with a square rock, longitude first.
 const Ring kOuter = {{-106.6510, 35.0840}, {-106.6498, 35.0840}, {-106.6498, 35.0844},
                      {-106.6504, 35.0844}, {-106.6504, 35.0848}, {-106.6510, 35.0848}};
-const Ring kHole = {{-106.6508, 35.0842}, {-106.6507, 35.0842}, {-106.6507, 35.0843},
-                    {-106.6508, 35.0843}};
+const Ring kHole = {
+    {-106.6508, 35.0842}, {-106.6507, 35.0842}, {-106.6507, 35.0843}, {-106.6508, 35.0843}};
 
 std::string positions(const Ring& ring) {
   std::string out;
@@ -41,8 +41,10 @@ std::string geoJson(const std::string& extra = "") {
   return R"({"type": "FeatureCollection", "features": [
     {"type": "Feature", "properties": {"name": "road"}, "geometry": {"type": "LineString",
       "coordinates": [[-106.65, 35.08], [-106.64, 35.08]]}},
-    {"type": "Feature", "properties": {"name": "farm")" + extra + R"(}, "geometry": {"type": "Polygon",
-      "coordinates": [[)" + positions(kOuter) + "], [" + positions(kHole) + R"(]]}},
+    {"type": "Feature", "properties": {"name": "farm")" +
+         extra + R"(}, "geometry": {"type": "Polygon",
+      "coordinates": [[)" +
+         positions(kOuter) + "], [" + positions(kHole) + R"(]]}},
     {"type": "Feature", "properties": {"name": "orchard"}, "geometry": {"type": "Polygon",
       "coordinates": [[[-106.60, 35.00], [-106.59, 35.00], [-106.59, 35.01], [-106.60, 35.00]]]}}
   ]})";
@@ -64,8 +66,10 @@ std::string kml() {
 <kml xmlns="http://www.opengis.net/kml/2.2"><Document><name>fields</name>
 <Placemark><name>orchard</name><Point><coordinates>-106.6,35.0,0</coordinates></Point></Placemark>
 <Placemark><name>farm</name><Polygon>
-  <outerBoundaryIs><LinearRing><coordinates>)" + coordinatesText(kOuter) + R"(</coordinates></LinearRing></outerBoundaryIs>
-  <innerBoundaryIs><LinearRing><coordinates>)" + coordinatesText(kHole) + R"(</coordinates></LinearRing></innerBoundaryIs>
+  <outerBoundaryIs><LinearRing><coordinates>)" +
+         coordinatesText(kOuter) + R"(</coordinates></LinearRing></outerBoundaryIs>
+  <innerBoundaryIs><LinearRing><coordinates>)" +
+         coordinatesText(kHole) + R"(</coordinates></LinearRing></innerBoundaryIs>
 </Polygon></Placemark></Document></kml>
 )";
 }
@@ -108,7 +112,8 @@ TEST_F(GeographicFieldFiles, GeoJsonIsWgs84ByDefaultAndProjectsAboutItsCentroid)
   for (const Vec2& p : f.field.outer()) {
     const GeoPoint g = plane.toGeographic(p);
     double best = 1e9;
-    for (const Vec2& q : kOuter) best = std::min(best, std::hypot(g.longitude - q.x(), g.latitude - q.y()));
+    for (const Vec2& q : kOuter)
+      best = std::min(best, std::hypot(g.longitude - q.x(), g.latitude - q.y()));
     EXPECT_LT(best, 1e-9);
   }
 }
@@ -198,7 +203,8 @@ TEST_F(GeographicFieldFiles, BadGeographicInputIsOneClearError) {
        "feet"},
   };
   for (const Case& c : cases) {
-    const std::string msg = errorOf([&] { (void)loadPlanningField(write(c.name, c.text), options); });
+    const std::string msg =
+        errorOf([&] { (void)loadPlanningField(write(c.name, c.text), options); });
     EXPECT_NE(msg.find(c.name), std::string::npos) << msg;
     EXPECT_NE(msg.find(c.expect), std::string::npos) << c.name << ": " << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
@@ -259,8 +265,9 @@ TEST_F(GdalFieldFiles, MissingOrUnitlessCrsIsAnError) {
   std::string msg = errorOf([&] { (void)loadPlanningField(shp, options); });
   EXPECT_NE(msg.find("unknown CRS"), std::string::npos) << msg;
   // A projected CRS that names no linear unit.
-  write("farm.prj",
-        R"(PROJCS["bare",GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433]],PROJECTION["Transverse_Mercator"],PARAMETER["latitude_of_origin",0],PARAMETER["central_meridian",-105],PARAMETER["scale_factor",0.9996],PARAMETER["false_easting",500000],PARAMETER["false_northing",0]])");
+  write(
+      "farm.prj",
+      R"(PROJCS["bare",GEOGCS["WGS 84",DATUM["WGS_1984",SPHEROID["WGS 84",6378137,298.257223563]],PRIMEM["Greenwich",0],UNIT["degree",0.0174532925199433]],PROJECTION["Transverse_Mercator"],PARAMETER["latitude_of_origin",0],PARAMETER["central_meridian",-105],PARAMETER["scale_factor",0.9996],PARAMETER["false_easting",500000],PARAMETER["false_northing",0]])");
   msg = errorOf([&] { (void)loadPlanningField(shp, options); });
   EXPECT_NE(msg.find("without linear units"), std::string::npos) << msg;
 }

@@ -306,10 +306,19 @@ TEST_F(CoverageGridFiles, BadFilesAreInputErrors) {
       variant("no-field.json", [](nlohmann::json& j) { j.erase("field"); }),
       variant("cols.json", [](nlohmann::json& j) { j["cols"] = 3; }),
       variant("resolution.json", [](nlohmann::json& j) { j["resolution"] = 0.0; }),
-      variant("short.json", [](nlohmann::json& j) { j["counts_rle"] = {0, 3}; }),
+      variant("short.json",
+              [](nlohmann::json& j) {
+                j["counts_rle"] = {0, 3};
+              }),
       variant("odd.json", [](nlohmann::json& j) { j["counts_rle"] = {0}; }),
-      variant("long.json", [](nlohmann::json& j) { j["counts_rle"] = {0, 17}; }),
-      variant("type.json", [](nlohmann::json& j) { j["counts_rle"] = {"a", 16}; }),
+      variant("long.json",
+              [](nlohmann::json& j) {
+                j["counts_rle"] = {0, 17};
+              }),
+      variant("type.json",
+              [](nlohmann::json& j) {
+                j["counts_rle"] = {"a", 16};
+              }),
   };
   for (const std::string& path : bad) {
     try {

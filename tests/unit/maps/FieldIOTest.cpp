@@ -6,11 +6,11 @@
 #include <filesystem>
 #include <fstream>
 
+#include "ErrorOf.hpp"
+#include "TempFolderTest.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldGeometry.hpp"
-#include "ErrorOf.hpp"
-#include "TempFolderTest.hpp"
 
 namespace swarmplan {
 namespace {
@@ -40,8 +40,9 @@ TEST(FieldIO, ANumberTooLargeForADoubleIsAnInputError) {
       R"({"type": "Polygon", "frame": "local-metres", "coordinates": [[[0, 0], [61e308, 0], [1, 1]]]})";
   EXPECT_NE(errorOf([&] { (void)parseGeoJsonField(text, "big.geojson"); }).find("big.geojson"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { (void)parseGeoJsonGeometry(text, "big.geojson", "", FieldCrs::Wgs84); })
-                .find("malformed JSON"),
+  EXPECT_NE(errorOf([&] {
+              (void)parseGeoJsonGeometry(text, "big.geojson", "", FieldCrs::Wgs84);
+            }).find("malformed JSON"),
             std::string::npos);
 }
 
@@ -73,15 +74,17 @@ TEST(FieldIO, FeaturesByNameOrIndexAndTheFrameMarker) {
   // Unmarked text takes the caller's default; a file is WGS84 (RFC 7946).
   const std::string bare = R"({"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,0]]]})";
   EXPECT_EQ(parseGeoJsonGeometry(bare, "t", "", FieldCrs::Wgs84).crs, FieldCrs::Wgs84);
-  EXPECT_NE(errorOf([&] { (void)localField(parseGeoJsonGeometry(bare, "t", "", FieldCrs::Wgs84),
-                                           "t"); }).find("local-metres"),
+  EXPECT_NE(errorOf([&] {
+              (void)localField(parseGeoJsonGeometry(bare, "t", "", FieldCrs::Wgs84), "t");
+            }).find("local-metres"),
             std::string::npos);
   // The feature's properties may carry the marker too, and must not contradict the document.
-  const std::string both = R"({"type":"Feature","frame":"wgs84","properties":{"frame":"local-metres"},
+  const std::string both =
+      R"({"type":"Feature","frame":"wgs84","properties":{"frame":"local-metres"},
     "geometry":{"type":"Polygon","coordinates":[[[0,0],[1,0],[1,1],[0,0]]]}})";
-  EXPECT_NE(errorOf([&] { (void)parseGeoJsonGeometry(both, "t", "", FieldCrs::Wgs84); })
-                .find("disagree"),
-            std::string::npos);
+  EXPECT_NE(
+      errorOf([&] { (void)parseGeoJsonGeometry(both, "t", "", FieldCrs::Wgs84); }).find("disagree"),
+      std::string::npos);
 }
 
 TEST(FieldIO, KmlPolygonsWithHolesAndClearErrors) {
@@ -108,7 +111,8 @@ TEST(FieldIO, KmlPolygonsWithHolesAndClearErrors) {
     const char* expect;
   } bad[] = {
       {"<html/>", "not a KML"},
-      {"<kml><Placemark><name>p</name><Point><coordinates>1,2</coordinates></Point></Placemark></kml>",
+      {"<kml><Placemark><name>p</name><Point><coordinates>1,2</coordinates></Point></Placemark></"
+       "kml>",
        "no Placemark with a Polygon"},
       {"<kml><Placemark><Polygon><outerBoundaryIs><LinearRing><coordinates>1,2 3,4 5,x 1,2"
        "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark></kml>",
@@ -117,7 +121,8 @@ TEST(FieldIO, KmlPolygonsWithHolesAndClearErrors) {
        "</coordinates></LinearRing></outerBoundaryIs></Polygon></Placemark></kml>",
        "not closed"},
       {"<kml><Placemark><Polygon><outerBoundaryIs><LinearRing><coordinates>1,2 3,4"
-       "</coordinates></LinearRing></outerBoundaryIs></Polygon>", "not closed"},
+       "</coordinates></LinearRing></outerBoundaryIs></Polygon>",
+       "not closed"},
   };
   for (const auto& c : bad) {
     const std::string msg = errorOf([&] { (void)parseKmlGeometry(c.text, "bad.kml", ""); });

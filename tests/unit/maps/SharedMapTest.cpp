@@ -85,8 +85,8 @@ TEST(SharedMap, TruncatedOrTooDeepNodeDataIsRefusedBeforeOctoMapReadsIt) {
   // The fuzzer's own: a header whose first "id" is cut short by a second header (OctoMap reads
   // tokens and takes it; where its nodes start is OctoMap's guess), then a node with a child
   // and nothing after it. Only the header OctoMap writes is read.
-  std::string twoIds = "# Octomap OcTree file\nid OcT\x01# Octomap OcTree file\n" + header.substr(22) +
-                       node(0x01);
+  std::string twoIds =
+      "# Octomap OcTree file\nid OcT\x01# Octomap OcTree file\n" + header.substr(22) + node(0x01);
   for (const auto& [content, problem] :
        {std::pair{chain, "deeper than 16 levels"}, std::pair{truncated, "ends in the middle"},
         std::pair{twoIds, "its header is not OctoMap's"}}) {
@@ -145,8 +145,8 @@ TEST(SharedMap, AppliesInRoverIdOrderStableWithinARover) {
 TEST(SharedMap, PointsSnapToOneCellCentre) {
   SharedMap map(0.1);
   map.queueVisited(RoverId{0}, Vec2(0.01, 0.02));
-  map.queueVisited(RoverId{1}, Vec2(0.09, 0.08));  // the same cell
-  map.queueVisited(RoverId{1}, Vec2(-0.01, 0.02)); // the cell west of it
+  map.queueVisited(RoverId{1}, Vec2(0.09, 0.08));   // the same cell
+  map.queueVisited(RoverId{1}, Vec2(-0.01, 0.02));  // the cell west of it
   map.apply();
   EXPECT_EQ(map.visitedCells(), 2u);
   Points all;

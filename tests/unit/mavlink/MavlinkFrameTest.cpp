@@ -56,10 +56,10 @@ TEST(MavlinkPayload, FieldsSortedBySizeWithExtensionsLast) {
   EXPECT_EQ(x, 350844000);
   EXPECT_EQ(p[28], 0x02);  // seq, little endian, after the 4-byte fields
   EXPECT_EQ(p[29], 0x01);
-  EXPECT_EQ(p[30], 16);    // command
-  EXPECT_EQ(p[32], 7);     // target_system
-  EXPECT_EQ(p[34], 6);     // frame
-  EXPECT_EQ(p[36], 1);     // autocontinue
+  EXPECT_EQ(p[30], 16);  // command
+  EXPECT_EQ(p[32], 7);   // target_system
+  EXPECT_EQ(p[34], 6);   // frame
+  EXPECT_EQ(p[36], 1);   // autocontinue
   EXPECT_EQ(MissionItemInt::decode(p).y, item.y);
   EXPECT_EQ((MissionCount{3, 1, 1, 0}.encode()), (Payload{3, 0, 1, 1, 0}));
   EXPECT_EQ((MissionAck{255, 190, 4, 0}.encode()), (Payload{255, 190, 4, 0}));

@@ -27,10 +27,10 @@ namespace {
 
 /// How the fake vehicle misbehaves.
 struct VehicleScript {
-  int dropCounts = 0;           ///< MISSION_COUNT messages ignored (as if lost) before answering
-  int loseItemOnce = -1;        ///< this item is ignored once (as if lost): re-requested later
-  std::uint8_t ackType = 0;     ///< MAV_MISSION_RESULT of the final ACK
-  bool silent = false;          ///< never answers anything
+  int dropCounts = 0;        ///< MISSION_COUNT messages ignored (as if lost) before answering
+  int loseItemOnce = -1;     ///< this item is ignored once (as if lost): re-requested later
+  std::uint8_t ackType = 0;  ///< MAV_MISSION_RESULT of the final ACK
+  bool silent = false;       ///< never answers anything
   bool stopAfterFirstItem = false;
   std::chrono::milliseconds rerequest{250};  ///< the vehicle's own timeout before re-requesting
 };
@@ -100,7 +100,7 @@ class FakeVehicle {
   void handle(const MavlinkFrame& f) {
     if (f.messageId == kHeartbeat) {
       Heartbeat hb;
-      hb.type = 10;  // MAV_TYPE_GROUND_ROVER
+      hb.type = 10;      // MAV_TYPE_GROUND_ROVER
       hb.autopilot = 3;  // MAV_AUTOPILOT_ARDUPILOTMEGA
       send(kHeartbeat, hb.encode());
     } else if (f.messageId == kMissionCount) {
@@ -174,7 +174,7 @@ std::vector<MissionItemInt> sampleMission() {
 
 TEST(MissionUpload, WholeUploadWithADroppedCountAndALostItem) {
   VehicleScript script;
-  script.dropCounts = 1;   // the first MISSION_COUNT gets no request: it is sent again
+  script.dropCounts = 1;    // the first MISSION_COUNT gets no request: it is sent again
   script.loseItemOnce = 3;  // the vehicle asks for item 3 again: it is answered again
   FakeVehicle vehicle(script);
   UdpLink link({"127.0.0.1", vehicle.port()});
@@ -269,8 +269,8 @@ TEST(UdpEndpointTest, ParsesAndRefuses) {
   const UdpEndpoint e = parseUdpEndpoint("udp:127.0.0.1:14550");
   EXPECT_EQ(e.host, "127.0.0.1");
   EXPECT_EQ(e.port, 14550);
-  for (const char* bad : {"tcp:1.2.3.4:5", "udp:1.2.3.4", "udp::5", "udp:h:0", "udp:h:70000",
-                          "udp:h:12x"})
+  for (const char* bad :
+       {"tcp:1.2.3.4:5", "udp:1.2.3.4", "udp::5", "udp:h:0", "udp:h:70000", "udp:h:12x"})
     EXPECT_THROW((void)parseUdpEndpoint(bad), std::exception) << bad;
 }
 

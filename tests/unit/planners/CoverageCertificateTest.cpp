@@ -42,7 +42,8 @@ TEST(CoverageCertificate, CoveredFractionMatchesTheSweptArea) {
   const std::vector<Vec2> swath{Vec2(1, 1), Vec2(9, 1)};
   const double capsule = 8.0 * 2.0 + kPi * 1.0;  // fully inside: a 1 m margin everywhere
   for (double frame : {0.0, 0.7}) {
-    const CoverageCertificate c = coverage::certifyCoverage(square, square, swath, 2.0, frame, kTolerance);
+    const CoverageCertificate c =
+        coverage::certifyCoverage(square, square, swath, 2.0, frame, kTolerance);
     EXPECT_NEAR(c.coveredFraction, capsule / 100.0, 0.004) << "frame " << frame;
     EXPECT_EQ(c.maxExcursion, 0.0);
   }

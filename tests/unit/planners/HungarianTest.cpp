@@ -39,7 +39,8 @@ double bruteForce(const Matrix& cost) {
 Matrix randomMatrix(Rng& rng, std::size_t n, bool integer) {
   Matrix m(n, std::vector<double>(n));
   for (auto& row : m)
-    for (double& v : row) v = integer ? static_cast<double>(rng.below(5)) : rng.uniform(-10.0, 10.0);
+    for (double& v : row)
+      v = integer ? static_cast<double>(rng.below(5)) : rng.uniform(-10.0, 10.0);
   return m;
 }
 

@@ -16,8 +16,7 @@ namespace {
 
 /// Star-shaped outer ring about the origin (radius in [0.6 R, R]) with up to `maxHoles`
 /// convex holes that keep clear of each other, of the wall and of the 1 m zone at the origin.
-Field randomField(std::uint64_t seed, int vertices = 24, int maxHoles = 4,
-                         double radius = 10.0) {
+Field randomField(std::uint64_t seed, int vertices = 24, int maxHoles = 4, double radius = 10.0) {
   Rng rng(seed, RngCategory::Layout, 0);
   std::vector<double> steps;
   double sum = 0.0;
@@ -159,8 +158,8 @@ TEST(PartitionStrips, EqualAreasDisjointExactUnionOnRandomFields) {
       double total = 0.0;
       for (const Part& p : plan.parts) total += partArea(p);
       EXPECT_NEAR(total, field.area(), 1e-9 * field.area());
-      const CoverCount c = sampleCover(field.bounds(), plan.parts,
-                                       [&](const Vec2& p) { return field.contains(p); }, seed, 600);
+      const CoverCount c = sampleCover(
+          field.bounds(), plan.parts, [&](const Vec2& p) { return field.contains(p); }, seed, 600);
       EXPECT_GT(c.samples, 300);
       EXPECT_EQ(c.uncovered, 0);
       EXPECT_EQ(c.overlapped, 0);
@@ -224,8 +223,8 @@ TEST(PartitionSectors, EqualAreasAndEveryPartTouchesHome) {
       expectSound(plan, n);
       EXPECT_LT(areaSpread(plan.parts), 1e-9);
       for (const Part& p : plan.parts) EXPECT_LT(distanceToPart(p, field.zone().centre), 1e-9);
-      const CoverCount c = sampleCover(field.bounds(), plan.parts,
-                                       [&](const Vec2& p) { return field.contains(p); }, seed, 600);
+      const CoverCount c = sampleCover(
+          field.bounds(), plan.parts, [&](const Vec2& p) { return field.contains(p); }, seed, 600);
       EXPECT_EQ(c.uncovered, 0);
       EXPECT_EQ(c.overlapped, 0);
     }
@@ -259,8 +258,8 @@ TEST(PartitionBalanced, ConnectedPartsOfSimilarWorkOnFieldsWithHoles) {
       EXPECT_LT(plan.certificate.workImbalancePercent, kBalancedWorkImbalancePercent);
       // work as documented: area / swath + 2 x distance from home to the part
       for (const Part& p : plan.parts)
-        EXPECT_NEAR(p.work, partArea(p) / options.swathWidth +
-                                2.0 * distanceToPart(p, field.zone().centre),
+        EXPECT_NEAR(p.work,
+                    partArea(p) / options.swathWidth + 2.0 * distanceToPart(p, field.zone().centre),
                     1e-6 * p.work);
     }
   }
@@ -298,8 +297,9 @@ TEST(PartitionAssignment, RoversGoToPartsWithLeastTotalTravel) {
   do {
     double total = 0.0;
     for (int k = 0; k < 4; ++k)
-      total += distanceToPart(plan.parts[static_cast<std::size_t>(k)],
-                              options.starts[static_cast<std::size_t>(perm[static_cast<std::size_t>(k)])].position);
+      total += distanceToPart(
+          plan.parts[static_cast<std::size_t>(k)],
+          options.starts[static_cast<std::size_t>(perm[static_cast<std::size_t>(k)])].position);
     best = std::min(best, total);
   } while (std::next_permutation(perm.begin(), perm.end()));
   EXPECT_NEAR(chosen, best, 1e-9);
@@ -324,7 +324,8 @@ TEST(PartitionInput, RejectsImpossibleCounts) {
   options.starts.resize(2);
   EXPECT_THROW((void)partitionField(field, 3, options), InputError);
   EXPECT_THROW((void)parsePartitionMethod("spiral"), UnknownNameError);
-  for (PartitionMethod m : {PartitionMethod::Strips, PartitionMethod::Sectors, PartitionMethod::Balanced})
+  for (PartitionMethod m :
+       {PartitionMethod::Strips, PartitionMethod::Sectors, PartitionMethod::Balanced})
     EXPECT_EQ(parsePartitionMethod(toString(m)), m);
 }
 
@@ -350,17 +351,17 @@ TEST(Repartition, CoversExactlyTheFieldMinusWhatWasSwept) {
       return false;
     };
     // clear of the swept area: covered exactly once; well inside it: not covered
-    const CoverCount c = sampleCover(field.bounds(), plan.parts, [&](const Vec2& p) {
-      return field.contains(p) && !inSwept(p, 1.05);
-    }, 3, 1200);
+    const CoverCount c = sampleCover(
+        field.bounds(), plan.parts,
+        [&](const Vec2& p) { return field.contains(p) && !inSwept(p, 1.05); }, 3, 1200);
     EXPECT_GT(c.samples, 600);
     EXPECT_EQ(c.uncovered, 0);
     EXPECT_EQ(c.overlapped, 0);
     Rng rng(3, RngCategory::Layout, 11);
     for (int i = 0; i < 1000; ++i) {
       const Vec2 p(rng.uniform(-7.5, 7.5), rng.uniform(-7.5, 7.5));
-      if (!inSwept(p, 0.9) || (contains(swept.polygons[0], p) &&
-                               distanceToBoundary(swept.polygons[0], p) < 1e-7))
+      if (!inSwept(p, 0.9) ||
+          (contains(swept.polygons[0], p) && distanceToBoundary(swept.polygons[0], p) < 1e-7))
         continue;
       for (const Part& part : plan.parts) EXPECT_FALSE(partContains(part, p));
     }
@@ -448,7 +449,8 @@ TEST(Repartition, DisconnectedRemainderStillPartitionsExactly) {
   swept.polygons.push_back({Ring{{-8, -1}, {8, -1}, {8, 1}, {-8, 1}}, {}});
   PartitionOptions options;
   options.method = PartitionMethod::Balanced;
-  const PartitionPlan plan = repartition(field, swept, {Pose2{}, Pose2{}, Pose2{}, Pose2{}}, options);
+  const PartitionPlan plan =
+      repartition(field, swept, {Pose2{}, Pose2{}, Pose2{}, Pose2{}}, options);
   expectSound(plan, 4);
   double total = 0.0;
   for (const Part& p : plan.parts) total += partArea(p);
@@ -483,13 +485,12 @@ TEST(RelayLayout, BandAndSidesCoverTheFieldForAnyN) {
     // all parts together: a partition of the field
     std::vector<Part> all = layout.searchParts;
     all.insert(all.end(), layout.bandParts.begin(), layout.bandParts.end());
-    const CoverCount c = sampleCover(field.bounds(), all,
-                                     [&](const Vec2& p) { return field.contains(p); }, 9, 800);
+    const CoverCount c = sampleCover(
+        field.bounds(), all, [&](const Vec2& p) { return field.contains(p); }, 9, 800);
     EXPECT_EQ(c.uncovered, 0);
     EXPECT_EQ(c.overlapped, 0);
     // search parts never reach into the band's slab around home
-    for (const Part& p : layout.searchParts)
-      EXPECT_FALSE(partContains(p, field.zone().centre));
+    for (const Part& p : layout.searchParts) EXPECT_FALSE(partContains(p, field.zone().centre));
   }
   EXPECT_THROW((void)relayLayout(field, 3, RelayOptions{1.0 / 3.0, 3, {}}), InputError);
   EXPECT_THROW((void)relayLayout(field, 3, RelayOptions{1.5, 0, {}}), InputError);

@@ -118,7 +118,8 @@ double covered(const Field& field, const std::vector<std::vector<Vec2>>& paths,
   for (double x = field.bounds().min.x(); x <= field.bounds().max.x(); x += 0.1)
     for (double y = field.bounds().min.y(); y <= field.bounds().max.y(); y += 0.1) {
       const Vec2 q(x + 0.05, y + 0.05);
-      if (!field.contains(q) || field.clearance(q) < p.legs.inset || q.lpNorm<Eigen::Infinity>() < keep)
+      if (!field.contains(q) || field.clearance(q) < p.legs.inset ||
+          q.lpNorm<Eigen::Infinity>() < keep)
         continue;
       ++in;
       bool h = false;

@@ -248,9 +248,9 @@ TEST(PathPlanner, AnEnclosedGoalIsNotReachedAndTheBudgetEndsTheSearch) {
   };
   const double h = 1.0, t = 0.3;  // half-size of the enclosure, wall thickness
   std::vector<Ring> holes = {
-      box(c + Vec2(-h, h - t), c + Vec2(-gap / 2, h)),  // top, left of the gap
-      box(c + Vec2(gap / 2, h - t), c + Vec2(h, h)),    // top, right of the gap
-      box(c + Vec2(-h, -h), c + Vec2(h, -h + t)),       // bottom
+      box(c + Vec2(-h, h - t), c + Vec2(-gap / 2, h)),                 // top, left of the gap
+      box(c + Vec2(gap / 2, h - t), c + Vec2(h, h)),                   // top, right of the gap
+      box(c + Vec2(-h, -h), c + Vec2(h, -h + t)),                      // bottom
       box(c + Vec2(-h, -h + t + gap), c + Vec2(-h + t, h - t - gap)),  // left
       box(c + Vec2(h - t, -h + t + gap), c + Vec2(h, h - t - gap)),    // right
   };
@@ -280,8 +280,8 @@ TEST(PathPlanner, AnEnclosedGoalIsNotReachedAndTheBudgetEndsTheSearch) {
 }
 
 TEST(PathPlanner, ObstaclePointsAreKeptClearOf) {
-  const Field field = Field::create("open", PolygonWithHoles{squareRing(Vec2(0, 0), 10.0), {}},
-                                    CollectionZone{});
+  const Field field =
+      Field::create("open", PolygonWithHoles{squareRing(Vec2(0, 0), 10.0), {}}, CollectionZone{});
   // A fence of points across x = 0 from y = -3 to y = 3.
   std::vector<Vec2> fence;
   for (double y = -3.0; y <= 3.0 + 1e-9; y += 0.1) fence.emplace_back(0.0, y);
@@ -331,9 +331,9 @@ TEST(PathPlanner, BadOptionsAreInputErrors) {
   EXPECT_THROW((void)planner.plan(Pose2{{0.0, -2.0}, 0.0}, Vec2(NAN, 0.0)), InputError);
   EXPECT_EQ(PathPlanner::plannerNames().front(), "RRTConnect");
   for (const char* name : {"PRMstar", "RRTstar"})
-    EXPECT_NE(std::find(PathPlanner::plannerNames().begin(), PathPlanner::plannerNames().end(),
-                        name),
-              PathPlanner::plannerNames().end());
+    EXPECT_NE(
+        std::find(PathPlanner::plannerNames().begin(), PathPlanner::plannerNames().end(), name),
+        PathPlanner::plannerNames().end());
 }
 
 }  // namespace swarmplan

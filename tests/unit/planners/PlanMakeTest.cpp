@@ -5,10 +5,10 @@
 #include <cmath>
 #include <string>
 
+#include "swarmplan/formats/PlanFile.hpp"
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
-#include "swarmplan/formats/PlanFile.hpp"
 
 namespace swarmplan::test {
 namespace {

@@ -26,9 +26,9 @@ std::string bytesOf(const fs::path& path) {
 }
 
 Field rockyField() {
-  return Field::create("unit", PolygonWithHoles{squareRing(Vec2(0, 0), 10.0),
-                                                {squareRing(Vec2(2.5, 2.5), 1.0)}},
-                       CollectionZone{});
+  return Field::create(
+      "unit", PolygonWithHoles{squareRing(Vec2(0, 0), 10.0), {squareRing(Vec2(2.5, 2.5), 1.0)}},
+      CollectionZone{});
 }
 
 class CoveragePictureTest : public testing::TempFolderTest {

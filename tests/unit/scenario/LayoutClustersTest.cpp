@@ -42,7 +42,8 @@ TEST(LayoutClusters, CountsPilesBySizeWhateverTheOrder) {
       all.insert(all.end(), c.begin(), c.end());
     }
     std::sort(all.begin(), all.end());
-    for (int i = 0; i < static_cast<int>(all.size()); ++i) EXPECT_EQ(all[static_cast<std::size_t>(i)], i);
+    for (int i = 0; i < static_cast<int>(all.size()); ++i)
+      EXPECT_EQ(all[static_cast<std::size_t>(i)], i);
     EXPECT_EQ(all.size(), set->size());
   }
   EXPECT_NE(testing::errorOf([&] { (void)singleLinkageClusters(points, -1.0); }), "");

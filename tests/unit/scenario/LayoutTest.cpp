@@ -125,13 +125,15 @@ TEST(SdfLayout, StateInsertionsAndDeletions) {
 }
 
 TEST(SdfLayout, BadFilesAreOneLineErrorsNamingTheFile) {
-  EXPECT_NE(errorOf([] { (void)parseSdfLayout("<sdf><world><model name='at0'>", "bad.world"); })
-                .find("bad.world: malformed XML"),
+  EXPECT_NE(errorOf([] {
+              (void)parseSdfLayout("<sdf><world><model name='at0'>", "bad.world");
+            }).find("bad.world: malformed XML"),
             std::string::npos);
   EXPECT_NE(errorOf([] { (void)parseSdfLayout("<world/>", "w.world"); }).find("not <sdf>"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { (void)parseSdfLayout("<sdf><world/><world/></sdf>", "w.world"); })
-                .find("more than one <world>"),
+  EXPECT_NE(errorOf([] {
+              (void)parseSdfLayout("<sdf><world/><world/></sdf>", "w.world");
+            }).find("more than one <world>"),
             std::string::npos);
   EXPECT_NE(errorOf([] {
               (void)parseSdfLayout(
@@ -139,21 +141,24 @@ TEST(SdfLayout, BadFilesAreOneLineErrorsNamingTheFile) {
             }).find("needs 6 numbers"),
             std::string::npos);
   EXPECT_NE(errorOf([] {
-              (void)parseSdfLayout("<sdf><world><model name='at0'><pose>1 2 0 0 0 x</pose>"
-                                   "</model></world></sdf>",
-                                   "w");
+              (void)parseSdfLayout(
+                  "<sdf><world><model name='at0'><pose>1 2 0 0 0 x</pose>"
+                  "</model></world></sdf>",
+                  "w");
             }).find("'x' is not a number"),
             std::string::npos);
   EXPECT_NE(errorOf([] {
-              (void)parseSdfLayout("<sdf><world><model name='at0'><pose frame='rover'>1 2 0 0 0 "
-                                   "0</pose></model></world></sdf>",
-                                   "w");
+              (void)parseSdfLayout(
+                  "<sdf><world><model name='at0'><pose frame='rover'>1 2 0 0 0 "
+                  "0</pose></model></world></sdf>",
+                  "w");
             }).find("frame 'rover'"),
             std::string::npos);
   EXPECT_NE(errorOf([] {
-              (void)parseSdfLayout("<sdf><world><model name='at0'/><model name='at0'/></world>"
-                                   "</sdf>",
-                                   "w");
+              (void)parseSdfLayout(
+                  "<sdf><world><model name='at0'/><model name='at0'/></world>"
+                  "</sdf>",
+                  "w");
             }).find("two models named 'at0'"),
             std::string::npos);
 }
@@ -176,13 +181,15 @@ TEST(CsvLayout, MoreCubesOrRocksThanARoundMayHaveAreRefusedWhenRead) {
   // every rock, so the reader refuses before them.
   std::string cubes = "kind,x,y\n";
   for (int i = 0; i <= limits::kMaxCubes; ++i) cubes += "cube," + std::to_string(i) + ",0\n";
-  EXPECT_NE(errorOf([&] { (void)parseCsvLayout(cubes, "many.csv"); })
-                .find("many.csv: " + std::to_string(limits::kMaxCubes + 1) + " cubes, more than"),
+  EXPECT_NE(errorOf([&] {
+              (void)parseCsvLayout(cubes, "many.csv");
+            }).find("many.csv: " + std::to_string(limits::kMaxCubes + 1) + " cubes, more than"),
             std::string::npos);
   std::string rocks = "kind,x,y\n";
   for (int i = 0; i <= limits::kMaxRocks; ++i) rocks += "rock," + std::to_string(i) + ",0\n";
-  EXPECT_NE(errorOf([&] { (void)parseCsvLayout(rocks, "rocks.csv"); })
-                .find("rocks.csv: " + std::to_string(limits::kMaxRocks + 1) + " rocks, more than"),
+  EXPECT_NE(errorOf([&] {
+              (void)parseCsvLayout(rocks, "rocks.csv");
+            }).find("rocks.csv: " + std::to_string(limits::kMaxRocks + 1) + " rocks, more than"),
             std::string::npos);
   // At the limit, read.
   std::string atLimit = "kind,x,y\n";
@@ -192,13 +199,15 @@ TEST(CsvLayout, MoreCubesOrRocksThanARoundMayHaveAreRefusedWhenRead) {
 }
 
 TEST(CsvLayout, BadRowsNameTheLine) {
-  EXPECT_NE(errorOf([] { (void)parseCsvLayout("cube,1,2\nball,1,2\n", "l.csv"); })
-                .find("l.csv: line 2: kind 'ball'"),
+  EXPECT_NE(errorOf([] {
+              (void)parseCsvLayout("cube,1,2\nball,1,2\n", "l.csv");
+            }).find("l.csv: line 2: kind 'ball'"),
             std::string::npos);
   EXPECT_NE(errorOf([] { (void)parseCsvLayout("cube,1\n", "l.csv"); }).find("line 1"),
             std::string::npos);
-  EXPECT_NE(errorOf([] { (void)parseCsvLayout("cube,1,two\n", "l.csv"); })
-                .find("y 'two' is not a number"),
+  EXPECT_NE(errorOf([] {
+              (void)parseCsvLayout("cube,1,two\n", "l.csv");
+            }).find("y 'two' is not a number"),
             std::string::npos);
   EXPECT_NE(errorOf([] { (void)parseCsvLayout("rock,1,2,0,-1\n", "l.csv"); }).find("size"),
             std::string::npos);
@@ -276,24 +285,28 @@ TEST(LayoutGeometry, RocksBecomeHolesAndCubesAreChecked) {
 
   Layout outside = l;
   outside.cubes[2].position = Vec2(7.6, 0.0);
-  EXPECT_NE(errorOf([&] { (void)layoutCubes(outside, field, p, 0.05); })
-                .find("w.world: cube at2 at (7.6, 0) is outside the field"),
+  EXPECT_NE(errorOf([&] {
+              (void)layoutCubes(outside, field, p, 0.05);
+            }).find("w.world: cube at2 at (7.6, 0) is outside the field"),
             std::string::npos);
   Layout inZone = l;
   inZone.cubes[2].position = field.zone().centre + Vec2(0.45, -0.3);
-  EXPECT_NE(errorOf([&] { (void)layoutCubes(inZone, field, p, 0.05); })
-                .find("w.world: cube at2 at (0.45, -0.3) is inside the collection zone"),
+  EXPECT_NE(errorOf([&] {
+              (void)layoutCubes(inZone, field, p, 0.05);
+            }).find("w.world: cube at2 at (0.45, -0.3) is inside the collection zone"),
             std::string::npos);
   Layout inRock = l;
   inRock.cubes[2].position = Vec2(4.5, 4.3);  // inside the turned rock_barrier
-  EXPECT_NE(errorOf([&] { (void)layoutCubes(inRock, field, p, 0.05); })
-                .find("is inside rock rock_barrier"),
+  EXPECT_NE(errorOf([&] {
+              (void)layoutCubes(inRock, field, p, 0.05);
+            }).find("is inside rock rock_barrier"),
             std::string::npos);
   EXPECT_NE(errorOf([&] { (void)layoutCubes(inRock, p); }).find("inside rock"), std::string::npos);
   Layout twice = l;
   twice.cubes[2].position = twice.cubes[0].position + Vec2(0.004, 0.0);
-  EXPECT_NE(errorOf([&] { (void)layoutCubes(twice, field, p, 0.05); })
-                .find("cubes at0 and at2 are on one spot"),
+  EXPECT_NE(errorOf([&] {
+              (void)layoutCubes(twice, field, p, 0.05);
+            }).find("cubes at0 and at2 are on one spot"),
             std::string::npos);
   // Two cubes side by side in a pile are not one spot.
   Layout pile = l;
@@ -306,8 +319,9 @@ TEST(LayoutGeometry, RocksBecomeHolesAndCubesAreChecked) {
   // A rock across the wall or in the zone is refused.
   Layout wallRock = l;
   wallRock.rocks[0].position = Vec2(7.3, 0.0);
-  EXPECT_NE(errorOf([&] { (void)withLayoutRocks(arena15(), wallRock, p); })
-                .find("reaches outside the field"),
+  EXPECT_NE(errorOf([&] {
+              (void)withLayoutRocks(arena15(), wallRock, p);
+            }).find("reaches outside the field"),
             std::string::npos);
   Layout zoneRock = l;
   zoneRock.rocks[0].position = Vec2(0.6, 0.0);
@@ -330,8 +344,8 @@ TEST_F(ScenarioLayout, TheFilesLayoutPlacesCubesAndRocks) {
   EXPECT_EQ(s.layoutCubeCentres(s.buildField()).size(), 3u);
 
   // The footprint is a parameter of the scenario.
-  const std::string wide = write(
-      "wide.yaml", "layout: round.world\nparams:\n  layout:\n    rock_width: 1.0\n");
+  const std::string wide =
+      write("wide.yaml", "layout: round.world\nparams:\n  layout:\n    rock_width: 1.0\n");
   const Scenario w = loadScenario(wide);
   EXPECT_EQ(w.layoutParams.rockWidth, 1.0);
   EXPECT_NEAR(w.buildField().area(), 15.0 * 15.0 - 2 * 1.0 * 1.077, 1e-9);
@@ -349,28 +363,32 @@ TEST_F(ScenarioLayout, TheFilesLayoutPlacesCubesAndRocks) {
   ASSERT_TRUE(fromCli.layout.has_value());
   EXPECT_EQ(fromCli.layout->rocks.size(), 2u);
   cli.distribution = "uniform";
-  EXPECT_NE(errorOf([&] { (void)resolveScenario(readScenarioSource("swarmathon-prelim"), cli); })
-                .find("not both"),
+  EXPECT_NE(errorOf([&] {
+              (void)resolveScenario(readScenarioSource("swarmathon-prelim"), cli);
+            }).find("not both"),
             std::string::npos);
 }
 
 TEST_F(ScenarioLayout, BadLayoutsAreRefusedWhenTheScenarioResolves) {
   write("round.world", kWorld14);
+  EXPECT_NE(
+      errorOf([&] {
+        (void)loadScenario(write("both.yaml", "layout: round.world\ndistribution: uniform\n"));
+      }).find("not both"),
+      std::string::npos);
   EXPECT_NE(errorOf([&] {
-              (void)loadScenario(
-                  write("both.yaml", "layout: round.world\ndistribution: uniform\n"));
-            }).find("not both"),
+              (void)loadScenario(write("none.yaml", "layout: nowhere.world\n"));
+            }).find("nowhere.world"),
             std::string::npos);
-  EXPECT_NE(errorOf([&] { (void)loadScenario(write("none.yaml", "layout: nowhere.world\n")); })
-                .find("nowhere.world"),
-            std::string::npos);
-  EXPECT_NE(errorOf([&] { (void)loadScenario(write("ext.yaml", "layout: s.yaml\n")); })
-                .find(".world, .sdf"),
+  EXPECT_NE(errorOf([&] {
+              (void)loadScenario(write("ext.yaml", "layout: s.yaml\n"));
+            }).find(".world, .sdf"),
             std::string::npos);
   // A cube outside the 15 m arena (the 23.1 m rounds' layouts need their arena).
   write("far.csv", "cube,9,0\n");
-  EXPECT_NE(errorOf([&] { (void)loadScenario(write("far.yaml", "layout: far.csv\n")); })
-                .find("outside the field"),
+  EXPECT_NE(errorOf([&] {
+              (void)loadScenario(write("far.yaml", "layout: far.csv\n"));
+            }).find("outside the field"),
             std::string::npos);
   const std::string big = write("big.yaml", "layout: far.csv\narena:\n  side: 23.1\n");
   EXPECT_EQ(loadScenario(big).layout->cubes.size(), 1u);

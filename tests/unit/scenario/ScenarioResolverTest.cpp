@@ -28,9 +28,9 @@ TEST_F(ScenarioResolver, EachLevelOverridesTheOneBefore) {
                                  "params:\n  gps:\n    noise_sigma: 0.2\n");
   const Scenario fromFile = resolve(file);
   EXPECT_EQ(fromFile.profile, "ideal");
-  EXPECT_EQ(fromFile.world.sonar.noiseSigma, 0.0);   // the profile
-  EXPECT_EQ(fromFile.world.gps.noiseSigma, 0.2);     // the file beats the profile
-  EXPECT_EQ(fromFile.rovers, 4);                     // the file beats the preset (6)
+  EXPECT_EQ(fromFile.world.sonar.noiseSigma, 0.0);  // the profile
+  EXPECT_EQ(fromFile.world.gps.noiseSigma, 0.2);    // the file beats the profile
+  EXPECT_EQ(fromFile.rovers, 4);                    // the file beats the preset (6)
 
   // The command line's profile replaces the file's at level 2: the file's values still win.
   ScenarioOverrides o;
@@ -62,8 +62,7 @@ TEST_F(ScenarioResolver, ParamsAreRoutedByPrefix) {
 }
 
 TEST_F(ScenarioResolver, AStrategyParameterTheStrategyLacksIsRefusedOrLeftToItsOwner) {
-  const std::string file =
-      write("p.yaml", "strategy: ddsa\nparams:\n  strategy:\n    gap: 0.5\n");
+  const std::string file = write("p.yaml", "strategy: ddsa\nparams:\n  strategy:\n    gap: 0.5\n");
   EXPECT_EQ(resolve(file).strategyParams.size(), 1u);
   ScenarioOverrides other;
   other.strategy = "random-walk";  // has no strategy.gap

@@ -9,11 +9,11 @@
 
 #include "WorldTestSupport.hpp"
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/sim/SimRoverIO.hpp"
 #include "swarmplan/sim/Simulation.hpp"
-#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/sim/World.hpp"
-#include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/swarm/BaseCodeController.hpp"
 
 namespace swarmplan {
@@ -23,7 +23,9 @@ namespace {
 class Finished final : public SearchStrategy {
  public:
   [[nodiscard]] std::string_view name() const override { return "finished"; }
-  SearchProposal nextWaypoint(const SearchContext& ctx) override { return {ctx.pose.position, true}; }
+  SearchProposal nextWaypoint(const SearchContext& ctx) override {
+    return {ctx.pose.position, true};
+  }
 };
 
 /// The base code, with what it commands and sees logged every tick.
@@ -49,7 +51,9 @@ class LoggedBaseCode final : public Controller {
   BaseCodeController inner_;
 };
 
-WorldParams quietGazebo() { return testing::quietGazeboParams(); }
+WorldParams quietGazebo() {
+  return testing::quietGazeboParams();
+}
 
 RunOptions untracked() {
   RunOptions o;

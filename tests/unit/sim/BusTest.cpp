@@ -17,8 +17,12 @@ namespace {
 using testing::ScriptedController;
 using testing::squareField;
 
-Message visited(double x) { return VisitedMessage{Vec2(x, 0.0)}; }
-double xOf(const Envelope& e) { return std::get<VisitedMessage>(e.message).point.x(); }
+Message visited(double x) {
+  return VisitedMessage{Vec2(x, 0.0)};
+}
+double xOf(const Envelope& e) {
+  return std::get<VisitedMessage>(e.message).point.x();
+}
 
 TEST(Bus, NeverDeliversToTheSenderAndOrdersBySendTimeThenSender) {
   SimBus bus(BusParams{}, 1, 3);

@@ -20,7 +20,8 @@ struct CameraScene {
   CameraParams params;
   detail::CubeStore cubes;
   detail::CameraModel camera;
-  CameraScene(Field f, const CameraParams& p, const std::vector<Vec2>& cubePositions, int rovers = 1)
+  CameraScene(Field f, const CameraParams& p, const std::vector<Vec2>& cubePositions,
+              int rovers = 1)
       : field(std::move(f)), params(p) {
     const Box2 box = testing::worldBox(field);
     cubes = detail::CubeStore(field, detail::UniformGrid(box, 1.0), cubePositions);
@@ -39,11 +40,11 @@ TEST(CameraModel, AFrameHoldsExactlyTheCubesOnItsFootprint) {
   CameraParams p;
   const double mid = 0.5 * (p.nearRange + p.farRange);
   const std::vector<Vec2> cubes = {
-      Vec2(-3.0 + mid, 0.0),           // on it, straight ahead
-      Vec2(-3.0 + mid, 0.05),          // on it, a little left
+      Vec2(-3.0 + mid, 0.0),                // on it, straight ahead
+      Vec2(-3.0 + mid, 0.05),               // on it, a little left
       Vec2(-3.0 + p.farRange + 0.05, 0.0),  // beyond the far edge
       Vec2(-3.0 + 0.5 * p.nearRange, 0.0),  // under the near edge
-      Vec2(-3.0 + mid, 1.0),           // outside the field of view
+      Vec2(-3.0 + mid, 1.0),                // outside the field of view
   };
   CameraScene s(squareField(10.0), p, cubes);
   const CameraCapture capture = s.camera.capture(0, 0.0, Vec2(-3.0, 0.0), Vec2(1.0, 0.0), s.cubes);
@@ -82,8 +83,7 @@ TEST(CameraModel, ZoneTagsLineTheZoneAtTheirSpacingAndAreSeenNearIt) {
   CameraScene s(squareField(10.0, {}, 1.0), p, {});
   // Four edges of 1 m, a tag every 0.25 m from each corner.
   EXPECT_EQ(s.camera.zoneTags().size(), 16u);
-  for (const Vec2& tag : s.camera.zoneTags())
-    EXPECT_NEAR(tag.cwiseAbs().maxCoeff(), 0.5, 1e-12);
+  for (const Vec2& tag : s.camera.zoneTags()) EXPECT_NEAR(tag.cwiseAbs().maxCoeff(), 0.5, 1e-12);
   // Facing the zone's west edge from just outside it: some of that edge's tags are seen.
   s.camera.capture(0, 0.0, Vec2(-0.9, 0.0), Vec2(1.0, 0.0), s.cubes);
   CameraFrame frame;

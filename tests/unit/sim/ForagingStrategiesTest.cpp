@@ -14,11 +14,11 @@
 
 #include "CubesAccountedFor.hpp"
 #include "WorldTestSupport.hpp"
-#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
+#include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 #include "swarmplan/sim/WorldCubeOracle.hpp"
-#include "swarmplan/scenario/WorldParams.hpp"
 
 namespace swarmplan {
 namespace {

@@ -14,10 +14,10 @@
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/maps/Random.hpp"
-#include "swarmplan/sim/PinholeCamera.hpp"
-#include "swarmplan/sim/World.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
 #include "swarmplan/scenario/WorldProfiles.hpp"
+#include "swarmplan/sim/PinholeCamera.hpp"
+#include "swarmplan/sim/World.hpp"
 
 namespace swarmplan {
 namespace {
@@ -25,7 +25,9 @@ namespace {
 using testing::ScriptedController;
 using testing::squareField;
 
-WorldParams quietGazebo() { return testing::quietGazeboParams(); }
+WorldParams quietGazebo() {
+  return testing::quietGazeboParams();
+}
 
 /// The camera frames rover 0 receives, and what it commands.
 struct FrameLog {
@@ -165,7 +167,8 @@ TEST(PinholeCamera, DetectionProbabilityThinsTheTagsSeen) {
   world.setControllers(std::move(cs));
   world.runUntil(SimTime{200.0});
   double seen = 0.0;
-  for (std::size_t k = 1; k < log.frames.size(); ++k) seen += countTags(log.frames[k], TagKind::Cube);
+  for (std::size_t k = 1; k < log.frames.size(); ++k)
+    seen += countTags(log.frames[k], TagKind::Cube);
   const double frames = static_cast<double>(log.frames.size() - 1);
   const double share = seen / (frames * inView);
   EXPECT_NEAR(share, 0.5, 4.0 * std::sqrt(0.25 / (frames * inView)));
@@ -236,7 +239,8 @@ TEST(RaySonar, InACrowdEachSonarReadsTheNearestBodyOnAnyOfItsRays) {
   while (starts.size() < 60) {
     const Vec2 q(rng.uniform(-4.0, 4.0), rng.uniform(-4.0, 4.0));
     bool clear = true;
-    for (const Pose2& s : starts) clear = clear && (s.position - q).norm() > 2.0 * p.body.contactRadius + 0.05;
+    for (const Pose2& s : starts)
+      clear = clear && (s.position - q).norm() > 2.0 * p.body.contactRadius + 0.05;
     if (clear) starts.push_back({q, rng.uniform(-kPi, kPi)});
   }
   World world(squareField(30.0), p, starts, {}, 1);
@@ -258,7 +262,8 @@ TEST(RaySonar, InACrowdEachSonarReadsTheNearestBodyOnAnyOfItsRays) {
     const Vec2 o = me.position + p.sonar.mountOffset * fwd + sides[k] * left;
     double best = p.sonar.maxRange;
     for (int ray = 0; ray < p.sonar.rays; ++ray) {
-      const double a = me.yaw + aims[k] + p.sonar.raySpread * (2.0 * ray / (p.sonar.rays - 1) - 1.0);
+      const double a =
+          me.yaw + aims[k] + p.sonar.raySpread * (2.0 * ray / (p.sonar.rays - 1) - 1.0);
       const Vec2 d(std::cos(a), std::sin(a));
       for (std::size_t j = 1; j < starts.size(); ++j) {
         const Vec2 q = starts[j].position - o;
@@ -372,9 +377,12 @@ TEST(GazeboHazards, ARoverOnAPileStaysStuckUntilItReverses) {
   std::vector<std::unique_ptr<Controller>> cs;
   cs.push_back(std::make_unique<ScriptedController>([](SimTime now, RoverIO& io) {
     // Forward for 10 s (into the pile), then a turn, then backwards.
-    if (now.seconds < 10.0) io.drive({0.3, 0.0});
-    else if (now.seconds < 15.0) io.drive({0.0, 1.0});
-    else io.drive({-0.2, 0.0});
+    if (now.seconds < 10.0)
+      io.drive({0.3, 0.0});
+    else if (now.seconds < 15.0)
+      io.drive({0.0, 1.0});
+    else
+      io.drive({-0.2, 0.0});
   }));
   world.setControllers(std::move(cs));
   world.runUntil(SimTime{10.0});
@@ -400,8 +408,9 @@ TEST(PhysicalModels, AStuckRoverIsMovedBackAfterTheRulesDelay) {
     for (double y = -0.1; y <= 0.1; y += 0.06) pile.push_back(Vec2(x, y + 3.0));
   World world(squareField(12.0), p, {{Vec2(0.0, 3.0), 0.0}}, pile, 1);
   std::vector<std::unique_ptr<Controller>> cs;
-  cs.push_back(std::make_unique<ScriptedController>(
-      [](SimTime now, RoverIO& io) { io.drive({now.seconds < 20.0 ? 0.3 : 0.0, 0.0}); }));
+  cs.push_back(std::make_unique<ScriptedController>([](SimTime now, RoverIO& io) {
+    io.drive({now.seconds < 20.0 ? 0.3 : 0.0, 0.0});
+  }));
   world.setControllers(std::move(cs));
   world.runUntil(SimTime{5.0});
   ASSERT_TRUE(world.rovers()[0].stuck);
@@ -425,7 +434,8 @@ TEST(PhysicalModels, GpsOutagesStopTheFixesForTheirDuration) {
   std::vector<std::unique_ptr<Controller>> cs;
   cs.push_back(std::make_unique<ScriptedController>([&stamps](SimTime, RoverIO& io) {
     const auto fix = io.gps();
-    if (fix && (stamps.empty() || fix->stamp.seconds != stamps.back())) stamps.push_back(fix->stamp.seconds);
+    if (fix && (stamps.empty() || fix->stamp.seconds != stamps.back()))
+      stamps.push_back(fix->stamp.seconds);
   }));
   world.setControllers(std::move(cs));
   const double total = 20000.0;
@@ -461,7 +471,8 @@ ArrivedFrames framesStandingBeforeACube(const WorldParams& p, double total) {
   std::vector<std::unique_ptr<Controller>> cs;
   cs.push_back(std::make_unique<ScriptedController>([&got](SimTime, RoverIO& io) {
     const CameraFrame& f = io.camera();
-    if (f.captured.seconds >= 0.0 && (got.captured.empty() || f.captured.seconds != got.captured.back())) {
+    if (f.captured.seconds >= 0.0 &&
+        (got.captured.empty() || f.captured.seconds != got.captured.back())) {
       got.captured.push_back(f.captured.seconds);
       got.cubes.push_back(countTags(f, TagKind::Cube));
     }
@@ -519,8 +530,9 @@ TEST(GazeboHazards, NoRoverMovesBeforeTheStartDelay) {
   p.startDelay = 15.0;
   World world(squareField(12.0), p, {{Vec2(0.0, 3.0), 0.0}}, {}, 1);
   std::vector<std::unique_ptr<Controller>> cs;
-  cs.push_back(std::make_unique<ScriptedController>(
-      [](SimTime, RoverIO& io) { io.drive({0.3, 0.5}); }));
+  cs.push_back(std::make_unique<ScriptedController>([](SimTime, RoverIO& io) {
+    io.drive({0.3, 0.5});
+  }));
   world.setControllers(std::move(cs));
   world.runUntil(SimTime{15.0});
   EXPECT_EQ(world.rovers()[0].pose.position, Vec2(0.0, 3.0));

@@ -39,7 +39,8 @@ struct GripperScene {
   }
   /// Ticks until `seconds` have passed, sending `command` on the first tick.
   void run(std::optional<GripperCommand> command, double seconds) {
-    const Vec2 g = rover.pose.position + 0.2 * Vec2(std::cos(rover.pose.yaw), std::sin(rover.pose.yaw));
+    const Vec2 g =
+        rover.pose.position + 0.2 * Vec2(std::cos(rover.pose.yaw), std::sin(rover.pose.yaw));
     for (double end = t + seconds; t < end - 1e-9; t += tick) {
       gripper.step(0, command, t, t + tick, rover, g, cubes, statics);
       command.reset();

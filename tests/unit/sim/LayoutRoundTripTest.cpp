@@ -67,7 +67,8 @@ TEST_F(LayoutRoundTrip, APowerLawLayoutReadsBackFromCsvAndSdf) {
   Layout layout;
   layout.source = "generated";
   for (std::size_t i = 0; i < generated.cubes.size(); ++i)
-    layout.cubes.push_back({LayoutKind::Cube, "at" + std::to_string(i), generated.cubes[i], 0.0, 0.0});
+    layout.cubes.push_back(
+        {LayoutKind::Cube, "at" + std::to_string(i), generated.cubes[i], 0.0, 0.0});
   const std::string csv = write("power.csv", layoutCsv(layout));
   const std::string world = write("power.world", worldOf(generated.cubes));
 

@@ -6,8 +6,8 @@
 
 #include "StrategyRunSupport.hpp"
 #include "WorldTestSupport.hpp"
-#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/strategies/PartitionedStrategy.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan {
 namespace {

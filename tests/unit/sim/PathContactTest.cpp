@@ -5,8 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
 namespace swarmplan {

@@ -7,8 +7,8 @@
 #include <algorithm>
 
 #include "StrategyRunSupport.hpp"
-#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/planners/strategies/RelayStrategy.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 namespace swarmplan {
 namespace {

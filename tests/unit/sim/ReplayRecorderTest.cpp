@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
-#include "swarmplan/sim/ReplayRecorder.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
+#include "swarmplan/sim/ReplayRecorder.hpp"
 #include "swarmplan/sim/Simulation.hpp"
 
 namespace swarmplan {

@@ -1,5 +1,5 @@
-#include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
+#include "swarmplan/sim/CubeLayout.hpp"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -10,9 +10,9 @@
 #include <set>
 #include <sstream>
 
+#include "TempFolderTest.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/FieldIO.hpp"
-#include "TempFolderTest.hpp"
 
 namespace swarmplan {
 namespace {
@@ -20,7 +20,9 @@ namespace {
 namespace fs = std::filesystem;
 
 /// The repository root (set by tests/CMakeLists.txt).
-fs::path sourceRoot() { return fs::path(SWARMPLAN_SOURCE_ROOT); }
+fs::path sourceRoot() {
+  return fs::path(SWARMPLAN_SOURCE_ROOT);
+}
 
 class ScenarioFiles : public testing::TempFolderTest {
  protected:
@@ -152,7 +154,9 @@ TEST(Scenario, ValidateRejectsImpossibleValues) {
 }
 
 TEST_F(ScenarioFiles, FullFileOverridesEverything) {
-  write("field.geojson", R"({"type":"Polygon","frame":"local-metres","coordinates":[[[-6,-6],[6,-6],[6,6],[-6,6],[-6,-6]],
+  write(
+      "field.geojson",
+      R"({"type":"Polygon","frame":"local-metres","coordinates":[[[-6,-6],[6,-6],[6,6],[-6,6],[-6,-6]],
       [[3,3],[3,4],[4,4],[4,3],[3,3]]]})");
   const std::string path = write("round.yaml", R"(
 preset: swarmathon-final
@@ -218,7 +222,8 @@ TEST_F(ScenarioFiles, DefaultsComeFromThePrelimPreset) {
 
 TEST_F(ScenarioFiles, CustomFieldIsRelativeToTheScenario) {
   fs::create_directories(dir_ / "fields");
-  write("fields/yard.geojson", R"({"type":"Feature","properties":{"name":"yard","frame":"local-metres"},
+  write("fields/yard.geojson",
+        R"({"type":"Feature","properties":{"name":"yard","frame":"local-metres"},
     "geometry":{"type":"Polygon","coordinates":[[[-5,-5],[5,-5],[5,5],[-5,5],[-5,-5]]]}})");
   const Scenario s = loadScenario(write("r.yaml", "field: {geojson: fields/yard.geojson}\n"));
   ASSERT_TRUE(s.customField.has_value());

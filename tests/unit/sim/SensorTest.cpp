@@ -18,8 +18,8 @@ namespace {
 
 using testing::idealParams;
 using testing::idle;
-using testing::ScriptedController;
 using testing::scripted;
+using testing::ScriptedController;
 using testing::squareField;
 
 struct Stats {
@@ -171,12 +171,12 @@ TEST(Sensor, CameraSeesCubesInTheFootprintOnlyAndAfterItsLatency) {
   const Vec2 at(-4.0, 3.0);
   const double tanHalf = std::tan(0.5 * p.camera.horizontalFov);
   const std::vector<Vec2> cubes = {
-      at + Vec2(0.40, 0.0),                            // seen
-      at + Vec2(0.70, 0.70 * tanHalf - 0.01),          // seen, near the edge of the view
-      at + Vec2(0.05, 0.0),                            // too near (under the gripper)
-      at + Vec2(0.90, 0.0),                            // too far
-      at + Vec2(0.40, 0.40 * tanHalf + 0.02),          // outside the field of view
-      at + Vec2(-0.40, 0.0),                           // behind
+      at + Vec2(0.40, 0.0),                    // seen
+      at + Vec2(0.70, 0.70 * tanHalf - 0.01),  // seen, near the edge of the view
+      at + Vec2(0.05, 0.0),                    // too near (under the gripper)
+      at + Vec2(0.90, 0.0),                    // too far
+      at + Vec2(0.40, 0.40 * tanHalf + 0.02),  // outside the field of view
+      at + Vec2(-0.40, 0.0),                   // behind
   };
   Recorder rec;
   World world(squareField(10.0), p, {{at, 0.0}}, cubes, 1);
@@ -242,7 +242,8 @@ TEST(Sensor, GpsWhiteNoiseHasTheConfiguredMeanAndSigma) {
   p.gps.noiseSigma = 0.45;
   const int n = 40;
   std::vector<Pose2> starts;
-  for (int i = 0; i < n; ++i) starts.push_back({Vec2(-4.0 + (i % 10) * 0.9, -4.0 + (i / 10) * 0.9), 0.0});
+  for (int i = 0; i < n; ++i)
+    starts.push_back({Vec2(-4.0 + (i % 10) * 0.9, -4.0 + (i / 10) * 0.9), 0.0});
   std::vector<double> ex;
   std::vector<double> stampsGaps;
   World world(squareField(12.0), p, starts, {}, 3);
@@ -250,13 +251,14 @@ TEST(Sensor, GpsWhiteNoiseHasTheConfiguredMeanAndSigma) {
   for (int i = 0; i < n; ++i) {
     const Vec2 truth = starts[static_cast<std::size_t>(i)].position;
     auto last = std::make_shared<double>(-1.0);
-    cs.push_back(std::make_unique<ScriptedController>([&ex, &stampsGaps, truth, last](SimTime, RoverIO& io) {
-      const auto fix = io.gps();
-      if (!fix || fix->stamp.seconds == *last) return;
-      if (*last >= 0.0) stampsGaps.push_back(fix->stamp.seconds - *last);
-      *last = fix->stamp.seconds;
-      ex.push_back(fix->position.x() - truth.x());
-    }));
+    cs.push_back(
+        std::make_unique<ScriptedController>([&ex, &stampsGaps, truth, last](SimTime, RoverIO& io) {
+          const auto fix = io.gps();
+          if (!fix || fix->stamp.seconds == *last) return;
+          if (*last >= 0.0) stampsGaps.push_back(fix->stamp.seconds - *last);
+          *last = fix->stamp.seconds;
+          ex.push_back(fix->position.x() - truth.x());
+        }));
   }
   world.setControllers(std::move(cs));
   world.runUntil(SimTime{50.0});
@@ -272,19 +274,21 @@ TEST(Sensor, GpsDriftIsStationaryWithTheConfiguredSigmaAndCorrelationTime) {
   p.gps.driftTau = 2.0;
   const int n = 30;
   std::vector<Pose2> starts;
-  for (int i = 0; i < n; ++i) starts.push_back({Vec2(-4.0 + (i % 10) * 0.9, -4.0 + (i / 10) * 0.9), 0.0});
+  for (int i = 0; i < n; ++i)
+    starts.push_back({Vec2(-4.0 + (i % 10) * 0.9, -4.0 + (i / 10) * 0.9), 0.0});
   std::vector<std::vector<double>> series(n);
   World world(squareField(12.0), p, starts, {}, 5);
   std::vector<std::unique_ptr<Controller>> cs;
   for (int i = 0; i < n; ++i) {
     const Vec2 truth = starts[static_cast<std::size_t>(i)].position;
     auto last = std::make_shared<double>(-1.0);
-    cs.push_back(std::make_unique<ScriptedController>([&series, i, truth, last](SimTime, RoverIO& io) {
-      const auto fix = io.gps();
-      if (!fix || fix->stamp.seconds == *last) return;
-      *last = fix->stamp.seconds;
-      series[static_cast<std::size_t>(i)].push_back(fix->position.x() - truth.x());
-    }));
+    cs.push_back(
+        std::make_unique<ScriptedController>([&series, i, truth, last](SimTime, RoverIO& io) {
+          const auto fix = io.gps();
+          if (!fix || fix->stamp.seconds == *last) return;
+          *last = fix->stamp.seconds;
+          series[static_cast<std::size_t>(i)].push_back(fix->position.x() - truth.x());
+        }));
   }
   world.setControllers(std::move(cs));
   world.runUntil(SimTime{200.0});
@@ -310,9 +314,8 @@ TEST(Sensor, ImuNoiseAndBiasWalkHaveTheConfiguredStatistics) {
     p.imu.yawNoiseSigma = 0.01;
     std::vector<double> err;
     World world(squareField(10.0), p, {{Vec2(2.0, 2.0), 0.5}}, {}, 8);
-    world.setControllers(scripted(1, [&err](SimTime, RoverIO& io) {
-      err.push_back(wrapAngle(io.imu().yaw - 0.5));
-    }));
+    world.setControllers(scripted(
+        1, [&err](SimTime, RoverIO& io) { err.push_back(wrapAngle(io.imu().yaw - 0.5)); }));
     world.runUntil(SimTime{300.0});
     const Stats st = stats(err);
     EXPECT_NEAR(st.mean, 0.0, 4.0 * 0.01 / std::sqrt(err.size()));
@@ -324,7 +327,8 @@ TEST(Sensor, ImuNoiseAndBiasWalkHaveTheConfiguredStatistics) {
     p.imu.yawDriftRate = 0.002;
     const int n = 400;
     std::vector<Pose2> starts;
-    for (int i = 0; i < n; ++i) starts.push_back({Vec2(-9.0 + (i % 20) * 0.9, -9.0 + (i / 20) * 0.9), 0.0});
+    for (int i = 0; i < n; ++i)
+      starts.push_back({Vec2(-9.0 + (i % 20) * 0.9, -9.0 + (i / 20) * 0.9), 0.0});
     World world(squareField(22.0), p, starts, {}, 9);
     std::vector<double> last(n, 0.0);
     std::vector<std::unique_ptr<Controller>> cs;
@@ -382,7 +386,8 @@ TEST(Sensor, EachRoverHasItsOwnStreamSoAddingRoversChangesNothingForOthers) {
       xs.push_back(io.imu().yaw);
       xs.push_back(io.sonar().range[0]);
     }));
-    for (int i = 1; i < n; ++i) cs.push_back(std::make_unique<ScriptedController>([](SimTime, RoverIO&) {}));
+    for (int i = 1; i < n; ++i)
+      cs.push_back(std::make_unique<ScriptedController>([](SimTime, RoverIO&) {}));
     world.setControllers(std::move(cs));
     world.runUntil(SimTime{20.0});
     return xs;

@@ -8,10 +8,10 @@
 #include <vector>
 
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
-#include "swarmplan/sim/CubeLayout.hpp"
-#include "swarmplan/scenario/Scenario.hpp"
-#include "swarmplan/sim/World.hpp"
 #include "swarmplan/scenario/RoverAssembly.hpp"
+#include "swarmplan/scenario/Scenario.hpp"
+#include "swarmplan/sim/CubeLayout.hpp"
+#include "swarmplan/sim/World.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
 
 namespace swarmplan::testing {

@@ -1,5 +1,5 @@
-#include "swarmplan/scenario/WorldProfiles.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/scenario/WorldProfiles.hpp"
 
 #include <gtest/gtest.h>
 
@@ -39,9 +39,8 @@ TEST(WorldParams, NamesUseTheProjectPrefixes) {
     EXPECT_FALSE(e.help.empty()) << e.name;
     ++perPrefix[e.name.substr(0, e.name.find('.'))];
   }
-  for (const char* prefix :
-       {"world", "body", "sonar", "camera", "gripper", "gps", "imu", "odometry", "cubes", "bus",
-        "map", "coverage", "field"})
+  for (const char* prefix : {"world", "body", "sonar", "camera", "gripper", "gps", "imu",
+                             "odometry", "cubes", "bus", "map", "coverage", "field"})
     EXPECT_GT(perPrefix[prefix], 0) << prefix;
   EXPECT_EQ(perPrefix.size(), 13u);
 }
@@ -84,7 +83,7 @@ TEST(WorldParams, DefaultsAreTheSpecsSwarmathonValues) {
   EXPECT_DOUBLE_EQ(w.cubes.wallExclusion, 0.5);
   EXPECT_EQ(w.cubes.clusters, 4);
   EXPECT_DOUBLE_EQ(w.cubes.pilePitch, 0.1);
-  EXPECT_DOUBLE_EQ(w.map.resolution, 0.1);       // issue 4: 0.1 m cells
+  EXPECT_DOUBLE_EQ(w.map.resolution, 0.1);  // issue 4: 0.1 m cells
   EXPECT_DOUBLE_EQ(w.coverage.resolution, 0.1);
 }
 

@@ -19,8 +19,8 @@ namespace {
 
 using testing::idealParams;
 using testing::idle;
-using testing::ScriptedController;
 using testing::scripted;
+using testing::ScriptedController;
 using testing::squareField;
 
 /// Drives at random speeds and turn rates (beyond the limits on purpose) and toggles the
@@ -126,13 +126,12 @@ TEST(World, NoRoverEverOverlapsAWallOrRock) {
 
 TEST(World, RoversPushingHeadOnNeverOverlap) {
   const double r = WorldParams{}.body.contactRadius;
-  World world(squareField(10.0), idealParams(), {{Vec2(-1.0, 3.0), 0.0}, {Vec2(1.0, 3.0), kPi}},
-              {}, 1);
+  World world(squareField(10.0), idealParams(), {{Vec2(-1.0, 3.0), 0.0}, {Vec2(1.0, 3.0), kPi}}, {},
+              1);
   world.setControllers(scripted(2, [](SimTime, RoverIO& io) { io.drive({0.46, 0.0}); }));
   for (int k = 0; k < 100; ++k) {
     world.tick();
-    const double d =
-        (world.rovers()[0].pose.position - world.rovers()[1].pose.position).norm();
+    const double d = (world.rovers()[0].pose.position - world.rovers()[1].pose.position).norm();
     ASSERT_GE(d, 2.0 * r - 1e-9) << "tick " << k;
   }
   // They met (about 1.2 m to close at 0.92 m/s) and kept pushing.
@@ -172,12 +171,15 @@ TEST(World, KinematicsRespectSpeedAndTurnLimits) {
   World world(squareField(40.0), p,
               {{Vec2(-5.0, 5.0), 0.0}, {Vec2(5.0, 5.0), 0.0}, {Vec2(0.0, -5.0), 0.0}}, {}, 1);
   std::vector<std::unique_ptr<Controller>> c;
-  c.push_back(std::make_unique<ScriptedController>(
-      [](SimTime, RoverIO& io) { io.drive({5.0, 50.0}); }));
-  c.push_back(std::make_unique<ScriptedController>(
-      [](SimTime, RoverIO& io) { io.drive({0.0, -50.0}); }));
-  c.push_back(std::make_unique<ScriptedController>(
-      [](SimTime, RoverIO& io) { io.drive({0.2, 0.5}); }));
+  c.push_back(std::make_unique<ScriptedController>([](SimTime, RoverIO& io) {
+    io.drive({5.0, 50.0});
+  }));
+  c.push_back(std::make_unique<ScriptedController>([](SimTime, RoverIO& io) {
+    io.drive({0.0, -50.0});
+  }));
+  c.push_back(std::make_unique<ScriptedController>([](SimTime, RoverIO& io) {
+    io.drive({0.2, 0.5});
+  }));
   world.setControllers(std::move(c));
   const Vec2 arcCentre = Vec2(0.0, -5.0) + Vec2(0.0, 0.2 / 0.5);
   for (int k = 0; k < 300; ++k) {
@@ -213,7 +215,7 @@ TEST(World, GripperTakesCloseAndLiftTimeToHold) {
   world.runUntil(SimTime{5.0});
   const double holdAt = 1.0 + p.gripper.closeTime + p.gripper.liftTime;
   for (const auto& [t, s] : seen) {
-    const GripperState expected = t < 1.0 + 0.05         ? GripperState::Open
+    const GripperState expected = t < 1.0 + 0.05      ? GripperState::Open
                                   : t < holdAt - 1e-6 ? GripperState::Closing
                                                       : GripperState::Holding;
     EXPECT_EQ(s, expected) << "t = " << t;
@@ -298,7 +300,8 @@ TEST(World, BodiesPushLooseCubesOutOfTheWayUnlessDisabled) {
       world.tick();
       const Pose2& pose = world.rovers()[0].pose;
       const Vec2 d = world.cubes()[0].position - pose.position;
-      const bool under = std::abs(d.x()) < 0.5 * p.body.length && std::abs(d.y()) < 0.5 * p.body.width;
+      const bool under =
+          std::abs(d.x()) < 0.5 * p.body.length && std::abs(d.y()) < 0.5 * p.body.width;
       wasUnder = wasUnder || under;
       if (push) {
         ASSERT_FALSE(under) << "tick " << k;
@@ -445,8 +448,10 @@ TEST(World, RefusesEveryValueTheParameterTableRefuses) {
       const double outside = below ? bound - std::max(1.0, std::abs(bound)) : bound * 2.0 + 1.0;
       for (const ParameterTable::Entry& e : table.entries()) {
         if (e.name != entry.name) continue;
-        if (auto* d = std::get_if<double*>(&e.value)) **d = outside;
-        else if (auto* i = std::get_if<int*>(&e.value)) **i = static_cast<int>(outside);
+        if (auto* d = std::get_if<double*>(&e.value))
+          **d = outside;
+        else if (auto* i = std::get_if<int*>(&e.value))
+          **i = static_cast<int>(outside);
       }
       EXPECT_THROW(table.set(entry.name, table.get(entry.name)), InputError) << entry.name;
       try {

@@ -44,11 +44,11 @@ TEST(BehaviourParams, NamesArePrefixedSnakeCaseUniqueAndDocumented) {
     EXPECT_GE(v, e.min) << e.name;
     EXPECT_LE(v, e.max) << e.name;
   }
-  for (const char* n : {"drive.cruise_speed", "drive.heading_tolerance", "pickup.give_up_time",
-                        "pickup.max_retries", "dropoff.spiral_growth", "avoidance.trigger_range",
-                        "localisation.reanchor_distance", "localisation.gps_average_count",
-                        "path.planner", "path.clearance", "path.work_budget",
-                        "calibration.duration"})
+  for (const char* n :
+       {"drive.cruise_speed", "drive.heading_tolerance", "pickup.give_up_time",
+        "pickup.max_retries", "dropoff.spiral_growth", "avoidance.trigger_range",
+        "localisation.reanchor_distance", "localisation.gps_average_count", "path.planner",
+        "path.clearance", "path.work_budget", "calibration.duration"})
     EXPECT_TRUE(t.has(n)) << n;
   EXPECT_EQ(t.entries().front().unit, "m/s");
 }

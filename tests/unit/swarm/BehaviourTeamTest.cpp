@@ -33,9 +33,8 @@ struct TeamRig {
 
 template <class M>
 int countSent(const std::vector<Message>& sent) {
-  return static_cast<int>(std::count_if(sent.begin(), sent.end(), [](const Message& m) {
-    return std::holds_alternative<M>(m);
-  }));
+  return static_cast<int>(std::count_if(
+      sent.begin(), sent.end(), [](const Message& m) { return std::holds_alternative<M>(m); }));
 }
 
 }  // namespace
@@ -142,7 +141,7 @@ TEST(BehaviourTeam, UnwantedCubesAreLeftAlone) {
     states.emplace_back(rig.controller().stateName());
     return true;
   });
-  EXPECT_FALSE(rig.strategy->cubesSeen.empty());  // seen, reported ...
+  EXPECT_FALSE(rig.strategy->cubesSeen.empty());                       // seen, reported ...
   EXPECT_EQ(std::count(states.begin(), states.end(), "approach"), 0);  // ... and left alone
   EXPECT_TRUE(rig.strategy->pickups.empty());
 }

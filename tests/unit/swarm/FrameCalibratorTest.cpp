@@ -71,7 +71,7 @@ TEST(FrameCalibrator, TheStartPhaseAveragesCompassMinusStartHeading) {
   ASSERT_TRUE(offset.has_value());
   EXPECT_NEAR(*offset, 40.0 * kDeg, 1e-9);
   EXPECT_FALSE(c.takeAnnouncement(SimTime{10.1}, RoverId{0}).has_value());  // once
-  EXPECT_TRUE(c.calibrating(SimTime{10.5}));                                 // the team wait
+  EXPECT_TRUE(c.calibrating(SimTime{10.5}));                                // the team wait
   EXPECT_FALSE(c.calibrating(SimTime{11.0}));
   EXPECT_NEAR(c.compassOffset(), 40.0 * kDeg, 1e-9);
   EXPECT_NEAR(c.gpsRotation(), 40.0 * kDeg, 1e-9);  // alone, its own offset
@@ -159,7 +159,8 @@ std::vector<TagDetection> cornerTags(double yaw, double spacing) {
     for (const Vec2& d : {Vec2(k * spacing, 0.0), Vec2(0.0, (k + 1) * spacing)}) {
       const Vec2 field = corner + d;
       const double c = std::cos(-yaw), s = std::sin(-yaw);
-      tags.push_back({TagKind::Zone, Vec2(c * field.x() - s * field.y(), s * field.x() + c * field.y())});
+      tags.push_back(
+          {TagKind::Zone, Vec2(c * field.x() - s * field.y(), s * field.x() + c * field.y())});
     }
   return tags;
 }
@@ -176,7 +177,8 @@ TEST(FrameCalibrator, NestTagsPullTheCompassOffsetTowardTheHeadingError) {
     EXPECT_NEAR(c.gpsRotation(), 10.0 * kDeg, 1e-9);
     // An axis is an axis whichever way the rover faces it: 90 degrees on, the same error.
     FrameCalibrator d = calibrated(0.5);
-    ASSERT_TRUE(d.observeZone(trueYaw + kPi / 2 - errorDeg * kDeg, cornerTags(trueYaw + kPi / 2, spacing)));
+    ASSERT_TRUE(
+        d.observeZone(trueYaw + kPi / 2 - errorDeg * kDeg, cornerTags(trueYaw + kPi / 2, spacing)));
     EXPECT_NEAR(d.compassOffset(), (10.0 - 0.5 * errorDeg) * kDeg, 1e-9);
   }
 }

@@ -43,7 +43,7 @@ TEST(MapWriter, AnEchoWhereAnotherRoverWasIsThatRover) {
   const Field field = arena15();
   MapWriter writer(map, params(), &field);
   writer.hear(pose(1, 0.0, Vec2(3.0, 0.0)));
-  writer.hear(echo(0, 0.5, Vec2(3.4, 0.3)));   // 0.5 m from rover 1's pose, 0.5 s later
+  writer.hear(echo(0, 0.5, Vec2(3.4, 0.3)));    // 0.5 m from rover 1's pose, 0.5 s later
   writer.hear(echo(0, 0.5, Vec2(-3.0, -2.0)));  // nobody there
   writer.update(SimTime{1.5});
   EXPECT_EQ(writer.counts().echoes, 2u);
@@ -95,9 +95,9 @@ TEST(MapWriter, EchoesAtOrBeyondTheKnownWallsAreTheWalls) {
   SharedMap map;
   const Field field = arena15();  // walls at +-7.5 m
   MapWriter writer(map, params(), &field);
-  writer.hear(echo(0, 0.0, Vec2(7.3, 0.0)));   // 0.2 m inside
-  writer.hear(echo(0, 0.0, Vec2(7.9, 1.0)));   // outside
-  writer.hear(echo(0, 0.0, Vec2(7.0, 0.0)));   // 0.5 m inside: an obstacle
+  writer.hear(echo(0, 0.0, Vec2(7.3, 0.0)));  // 0.2 m inside
+  writer.hear(echo(0, 0.0, Vec2(7.9, 1.0)));  // outside
+  writer.hear(echo(0, 0.0, Vec2(7.0, 0.0)));  // 0.5 m inside: an obstacle
   writer.update(SimTime{1.0});
   EXPECT_EQ(writer.counts().wallEchoes, 2u);
   EXPECT_EQ(writer.counts().recorded, 1u);

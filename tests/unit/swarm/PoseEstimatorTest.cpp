@@ -134,8 +134,10 @@ TEST(PoseEstimator, PoseAtInterpolatesItsLast64SamplesWhateverTheirSpacing) {
     odo.stamp = imu.stamp = SimTime{t};
     imu.yaw = odo.pose.yaw;
     est.update(SimTime{t}, odo, imu, std::nullopt);
-    if (samples.back().t == t) samples.back().pose = est.pose();
-    else samples.push_back({t, est.pose()});
+    if (samples.back().t == t)
+      samples.back().pose = est.pose();
+    else
+      samples.push_back({t, est.pose()});
   }
   const std::size_t keep = PoseEstimator::kHistory;
   const std::vector<Sample> kept(samples.end() - static_cast<std::ptrdiff_t>(keep), samples.end());

@@ -8,7 +8,7 @@ namespace swarmplan::mavlink {
 namespace {
 constexpr std::uint8_t kMagicV1 = 0xFE;
 constexpr std::uint8_t kMagicV2 = 0xFD;
-constexpr std::size_t kHeaderV1 = 6;  // magic, len, seq, sysid, compid, msgid
+constexpr std::size_t kHeaderV1 = 6;   // magic, len, seq, sysid, compid, msgid
 constexpr std::size_t kHeaderV2 = 10;  // magic, len, incompat, compat, seq, sysid, compid, msgid x3
 constexpr std::uint8_t kIncompatSigned = 0x01;
 constexpr std::size_t kSignatureLength = 13;
@@ -16,13 +16,20 @@ constexpr std::size_t kSignatureLength = 13;
 // Full payload lengths (base fields plus the mission_type extension) of the known messages.
 std::size_t fullLength(std::uint32_t id) {
   switch (id) {
-    case 0: return 9;
-    case 40: return 5;
-    case 44: return 5;
-    case 47: return 4;
-    case 51: return 5;
-    case 73: return 38;
-    default: return 0;
+    case 0:
+      return 9;
+    case 40:
+      return 5;
+    case 44:
+      return 5;
+    case 47:
+      return 4;
+    case 51:
+      return 5;
+    case 73:
+      return 38;
+    default:
+      return 0;
   }
 }
 }  // namespace
@@ -40,26 +47,34 @@ std::uint16_t crcX25(const std::uint8_t* data, std::size_t size, std::uint16_t c
 
 std::optional<std::uint8_t> crcExtra(std::uint32_t id) {
   switch (id) {
-    case 0: return 50;     // HEARTBEAT
-    case 40: return 230;   // MISSION_REQUEST
-    case 44: return 221;   // MISSION_COUNT
-    case 47: return 153;   // MISSION_ACK
-    case 51: return 196;   // MISSION_REQUEST_INT
-    case 73: return 38;    // MISSION_ITEM_INT
-    default: return std::nullopt;
+    case 0:
+      return 50;  // HEARTBEAT
+    case 40:
+      return 230;  // MISSION_REQUEST
+    case 44:
+      return 221;  // MISSION_COUNT
+    case 47:
+      return 153;  // MISSION_ACK
+    case 51:
+      return 196;  // MISSION_REQUEST_INT
+    case 73:
+      return 38;  // MISSION_ITEM_INT
+    default:
+      return std::nullopt;
   }
 }
 
 std::vector<std::uint8_t> encodeFrame(const MavlinkFrame& f) {
   const auto extra = crcExtra(f.messageId);
-  if (!extra) throw std::invalid_argument("MAVLink: no CRC_EXTRA for message " + std::to_string(f.messageId));
+  if (!extra)
+    throw std::invalid_argument("MAVLink: no CRC_EXTRA for message " + std::to_string(f.messageId));
   if (f.payload.size() > 255) throw std::invalid_argument("MAVLink: payload longer than 255 bytes");
   std::vector<std::uint8_t> out;
   std::size_t length = f.payload.size();
   if (f.version == 1) {
     if (f.messageId > 255) throw std::invalid_argument("MAVLink 1: message id above 255");
-    out = {kMagicV1, static_cast<std::uint8_t>(length), f.sequence, f.systemId, f.componentId,
-           static_cast<std::uint8_t>(f.messageId)};
+    out = {kMagicV1,      static_cast<std::uint8_t>(length),     f.sequence, f.systemId,
+           f.componentId, static_cast<std::uint8_t>(f.messageId)};
   } else {
     if (f.messageId > 0xFFFFFF) throw std::invalid_argument("MAVLink 2: message id above 2^24");
     // Trailing zero bytes are not sent; at least one payload byte stays.
@@ -112,11 +127,12 @@ std::vector<MavlinkFrame> FrameParser::parse(bool wholeDatagram) {
       continue;
     }
     const std::size_t length = buffer_[at + 1];
-    const bool isSigned = v2 && buffer_.size() - at >= 3 && (buffer_[at + 2] & kIncompatSigned) != 0;
+    const bool isSigned =
+        v2 && buffer_.size() - at >= 3 && (buffer_[at + 2] & kIncompatSigned) != 0;
     const std::size_t total = header + length + 2 + (isSigned ? kSignatureLength : 0);
     if (buffer_.size() - at < total) {
       if (!wholeDatagram) break;  // wait for the rest
-      ++at;  // the rest will not come: resynchronise at the next magic byte
+      ++at;                       // the rest will not come: resynchronise at the next magic byte
       continue;
     }
     const std::uint8_t* p = buffer_.data() + at;
@@ -139,7 +155,8 @@ std::vector<MavlinkFrame> FrameParser::parse(bool wholeDatagram) {
     if (good) {
       std::uint16_t crc = crcX25(p + 1, header - 1 + length);
       crc = crcX25Accumulate(*extra, crc);
-      const std::uint16_t sent = static_cast<std::uint16_t>(p[header + length] | (p[header + length + 1] << 8));
+      const std::uint16_t sent =
+          static_cast<std::uint16_t>(p[header + length] | (p[header + length + 1] << 8));
       if (crc != sent) {
         good = false;
         ++crcErrors_;

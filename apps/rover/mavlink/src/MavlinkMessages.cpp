@@ -29,8 +29,7 @@ class Reader {
   template <typename T>
   T get() {
     std::uint8_t bytes[sizeof(T)] = {};
-    for (std::size_t i = 0; i < sizeof(T); ++i)
-      bytes[i] = at_ + i < p_.size() ? p_[at_ + i] : 0;
+    for (std::size_t i = 0; i < sizeof(T); ++i) bytes[i] = at_ + i < p_.size() ? p_[at_ + i] : 0;
     at_ += sizeof(T);
     T v;
     std::memcpy(&v, bytes, sizeof(T));
@@ -48,19 +47,35 @@ static_assert(std::endian::native == std::endian::little,
 }  // namespace
 
 std::string missionResultName(std::uint8_t type) {
-  static const char* const names[] = {
-      "MAV_MISSION_ACCEPTED",        "MAV_MISSION_ERROR",          "MAV_MISSION_UNSUPPORTED_FRAME",
-      "MAV_MISSION_UNSUPPORTED",     "MAV_MISSION_NO_SPACE",       "MAV_MISSION_INVALID",
-      "MAV_MISSION_INVALID_PARAM1",  "MAV_MISSION_INVALID_PARAM2", "MAV_MISSION_INVALID_PARAM3",
-      "MAV_MISSION_INVALID_PARAM4",  "MAV_MISSION_INVALID_PARAM5_X", "MAV_MISSION_INVALID_PARAM6_Y",
-      "MAV_MISSION_INVALID_PARAM7",  "MAV_MISSION_INVALID_SEQUENCE", "MAV_MISSION_DENIED",
-      "MAV_MISSION_OPERATION_CANCELLED"};
+  static const char* const names[] = {"MAV_MISSION_ACCEPTED",
+                                      "MAV_MISSION_ERROR",
+                                      "MAV_MISSION_UNSUPPORTED_FRAME",
+                                      "MAV_MISSION_UNSUPPORTED",
+                                      "MAV_MISSION_NO_SPACE",
+                                      "MAV_MISSION_INVALID",
+                                      "MAV_MISSION_INVALID_PARAM1",
+                                      "MAV_MISSION_INVALID_PARAM2",
+                                      "MAV_MISSION_INVALID_PARAM3",
+                                      "MAV_MISSION_INVALID_PARAM4",
+                                      "MAV_MISSION_INVALID_PARAM5_X",
+                                      "MAV_MISSION_INVALID_PARAM6_Y",
+                                      "MAV_MISSION_INVALID_PARAM7",
+                                      "MAV_MISSION_INVALID_SEQUENCE",
+                                      "MAV_MISSION_DENIED",
+                                      "MAV_MISSION_OPERATION_CANCELLED"};
   if (type < sizeof(names) / sizeof(names[0])) return names[type];
   return "MAV_MISSION_RESULT " + std::to_string(type);
 }
 
 Payload Heartbeat::encode() const {
-  return Writer().put(customMode).put(type).put(autopilot).put(baseMode).put(systemStatus).put(mavlinkVersion).done();
+  return Writer()
+      .put(customMode)
+      .put(type)
+      .put(autopilot)
+      .put(baseMode)
+      .put(systemStatus)
+      .put(mavlinkVersion)
+      .done();
 }
 
 Heartbeat Heartbeat::decode(const Payload& p) {
@@ -119,10 +134,20 @@ MissionAck MissionAck::decode(const Payload& p) {
 
 Payload MissionItemInt::encode() const {
   return Writer()
-      .put(param1).put(param2).put(param3).put(param4)
-      .put(x).put(y).put(z)
-      .put(seq).put(command)
-      .put(targetSystem).put(targetComponent).put(frame).put(current).put(autocontinue)
+      .put(param1)
+      .put(param2)
+      .put(param3)
+      .put(param4)
+      .put(x)
+      .put(y)
+      .put(z)
+      .put(seq)
+      .put(command)
+      .put(targetSystem)
+      .put(targetComponent)
+      .put(frame)
+      .put(current)
+      .put(autocontinue)
       .put(missionType)
       .done();
 }

@@ -14,7 +14,8 @@ std::vector<MissionItemInt> missionItems(const std::vector<Vec2>& waypoints,
                                          const LocalTangentPlane& plane,
                                          std::optional<double> speed) {
   if (waypoints.empty())
-    throw InputError("the route has no waypoints (ArduPilot Rover refuses a mission of home alone)");
+    throw InputError(
+        "the route has no waypoints (ArduPilot Rover refuses a mission of home alone)");
   if (speed && !(std::isfinite(*speed) && *speed > 0.0))
     throw InputError("--speed: must be a finite number > 0 m/s");
   std::vector<MissionItemInt> items;

@@ -7,7 +7,8 @@ namespace swarmplan::mavlink {
 
 namespace {
 using Clock = std::chrono::steady_clock;
-constexpr std::chrono::seconds kHeartbeatPeriod{1};  // a ground station's heartbeat, while uploading
+constexpr std::chrono::seconds kHeartbeatPeriod{
+    1};  // a ground station's heartbeat, while uploading
 
 UploadResult fail(UploadResult r, UploadResult::Status status, std::string message) {
   r.status = status;
@@ -130,8 +131,7 @@ UploadResult MissionUploader::upload(std::vector<MissionItemInt> items) {
         if (sameSeqRequests > 1 && !allAsked)
           return fail(result, UploadResult::Status::Timeout,
                       "the vehicle kept requesting item " + std::to_string(*lastSeq) + " (" +
-                          std::to_string(sameSeqRequests) +
-                          " times): the items do not reach it");
+                          std::to_string(sameSeqRequests) + " times): the items do not reach it");
         return fail(result, UploadResult::Status::Timeout,
                     allAsked ? "no MISSION_ACK after the last item (sent again " +
                                    std::to_string(silentPeriods - 1) + " times)"

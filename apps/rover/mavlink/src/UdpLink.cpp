@@ -55,8 +55,8 @@ UdpLink::UdpLink(const UdpEndpoint& endpoint)
   if (connected != 0) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = -1;
-    throw InputError("--mavlink '" + name_ + "': " +
-                     std::error_code(error, std::generic_category()).message());
+    throw InputError("--mavlink '" + name_ +
+                     "': " + std::error_code(error, std::generic_category()).message());
   }
 }
 

@@ -1,13 +1,14 @@
 #pragma once
-// Plan exporters (one source file per format in formats/src/): the waypoint formats that rovers, ground stations and GIS tools load
-// (docs/EXPORT.md), and a reader for each, so that what is written can be checked to read
-// back to the same waypoints.
+// Plan exporters (one source file per format in formats/src/): the waypoint formats that rovers,
+// ground stations and GIS tools load (docs/EXPORT.md), and a reader for each, so that what is
+// written can be checked to read back to the same waypoints.
 //
 // Contract:
 // - Positions in a Plan are field-frame ENU metres (docs/CONVENTIONS.md). Geographic formats
 //   convert them through a Datum (WGS84 latitude and longitude in degrees and ellipsoidal
 //   height in metres of the field origin) with a local tangent plane (GeographicLib's
-//   LocalCartesian, behind swarmplan/formats/LocalTangentPlane.hpp). Waypoints are on the ground: up = 0.
+//   LocalCartesian, behind swarmplan/formats/LocalTangentPlane.hpp). Waypoints are on the ground:
+//   up = 0.
 // - qgc-plan, qgc-wpl and kml need a datum; geojson is WGS84 with one and local metres
 //   without; csv and ros-path are always local metres (a datum is not used).
 // - qgc-plan, qgc-wpl and ros-path hold one rover's route; geojson, kml and csv hold any set

@@ -18,8 +18,7 @@
 
 namespace swarmplan {
 
-[[nodiscard]] FieldGeometry readGdalFieldGeometry(const std::string& path,
-                                                  const std::string& layer,
+[[nodiscard]] FieldGeometry readGdalFieldGeometry(const std::string& path, const std::string& layer,
                                                   const std::string& feature);
 
 }  // namespace swarmplan

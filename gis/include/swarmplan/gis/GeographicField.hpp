@@ -24,10 +24,10 @@ struct FieldLoadOptions {
 };
 
 struct LoadedField {
-  Field field;                 ///< local ENU metres
-  std::optional<Datum> datum;  ///< the origin's WGS84 position: set for a geographic field,
-                               ///< or for a local one when a datum was given
-  bool geographic = false;     ///< the file was in geographic (or projected) coordinates
+  Field field;                     ///< local ENU metres
+  std::optional<Datum> datum;      ///< the origin's WGS84 position: set for a geographic field,
+                                   ///< or for a local one when a datum was given
+  bool geographic = false;         ///< the file was in geographic (or projected) coordinates
   bool datumFromCentroid = false;  ///< the datum is the field's centroid (none was given)
 };
 

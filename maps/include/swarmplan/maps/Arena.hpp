@@ -15,23 +15,23 @@ namespace swarmplan {
 struct StartPoseParams {
   double axisRadius = 1.308;      ///< m, N/E/S/W rovers' distance from the centre
   double diagonalOffset = 1.072;  ///< m, |x| = |y| of the diagonal rovers
-  double ringSpacing = 0.8;       ///< m, extra rings for more than 8 rovers, and the spacing on them
+  double ringSpacing = 0.8;  ///< m, extra rings for more than 8 rovers, and the spacing on them
 
   void describe(ParameterTable& table, const std::string& prefix);
 };
 
 struct ArenaParams {
-  double side = 15.0;              ///< m, wall-to-wall length of the square
-  double zoneSide = 1.0;           ///< m, collection zone side
-  int rocks = 0;                   ///< number of rocks placed by seed
-  double rockMinDiameter = 0.3;    ///< m
-  double rockMaxDiameter = 0.5;    ///< m
-  int rockSides = 12;              ///< vertices of the polygon approximating a rock
-  double rockWallClearance = 0.5;  ///< m, free gap between a rock and a wall
-  double rockZoneClearance = 0.5;  ///< m, free gap between a rock and the zone
-  double rockStartClearance = 0.6; ///< m, free gap between a rock and a start pose
-  double rockRockClearance = 0.5;  ///< m, free gap between two rocks
-  int startPoseCount = 8;          ///< start poses kept clear of rocks (the rover count)
+  double side = 15.0;               ///< m, wall-to-wall length of the square
+  double zoneSide = 1.0;            ///< m, collection zone side
+  int rocks = 0;                    ///< number of rocks placed by seed
+  double rockMinDiameter = 0.3;     ///< m
+  double rockMaxDiameter = 0.5;     ///< m
+  int rockSides = 12;               ///< vertices of the polygon approximating a rock
+  double rockWallClearance = 0.5;   ///< m, free gap between a rock and a wall
+  double rockZoneClearance = 0.5;   ///< m, free gap between a rock and the zone
+  double rockStartClearance = 0.6;  ///< m, free gap between a rock and a start pose
+  double rockRockClearance = 0.5;   ///< m, free gap between two rocks
+  int startPoseCount = 8;           ///< start poses kept clear of rocks (the rover count)
   StartPoseParams start;
 
   void describe(ParameterTable& table, const std::string& prefix);

@@ -3,9 +3,10 @@
 // centre of the collection zone, or of the datum for a field read in geographic coordinates).
 // The outer ring is the wall line; holes are obstacles (rocks) that rovers must not enter. The
 // collection zone is optional: planning (partition, coverage, export) needs none, a simulated
-// or real Swarmathon round does (zone() throws when there is none). A Field is always valid: Field::create repairs ring orientation
-// (outer counter-clockwise, holes clockwise) and repeated vertices, and rejects everything else
-// with an InputError. Immutable after creation; safe to share between threads.
+// or real Swarmathon round does (zone() throws when there is none). A Field is always valid:
+// Field::create repairs ring orientation (outer counter-clockwise, holes clockwise) and repeated
+// vertices, and rejects everything else with an InputError. Immutable after creation; safe to share
+// between threads.
 
 #include <optional>
 #include <string>
@@ -57,9 +58,7 @@ class Field {
   /// True when p lies in the free area (inside the walls, outside every hole).
   [[nodiscard]] bool contains(const Vec2& p) const { return swarmplan::contains(region_, p); }
   /// Distance from p to the nearest wall or hole edge (m).
-  [[nodiscard]] double clearance(const Vec2& p) const {
-    return distanceToBoundary(region_, p);
-  }
+  [[nodiscard]] double clearance(const Vec2& p) const { return distanceToBoundary(region_, p); }
 
  private:
   Field() = default;

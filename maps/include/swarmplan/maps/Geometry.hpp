@@ -97,8 +97,7 @@ inline constexpr double kPi = 3.14159265358979323846;
 [[nodiscard]] bool ringsIntersect(const Ring& a, const Ring& b);
 
 /// Regular polygon approximating a disc, counter-clockwise.
-[[nodiscard]] Ring regularPolygon(const Vec2& centre, double radius, int sides,
-                                  double phase = 0.0);
+[[nodiscard]] Ring regularPolygon(const Vec2& centre, double radius, int sides, double phase = 0.0);
 /// Axis-aligned square, counter-clockwise.
 [[nodiscard]] Ring squareRing(const Vec2& centre, double side);
 

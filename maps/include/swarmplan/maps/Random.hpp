@@ -11,13 +11,13 @@ namespace swarmplan {
 
 /// Stream categories: one per consumer kind, so streams never collide.
 enum class RngCategory : std::uint64_t {
-  Layout = 1,     ///< cube and rock placement
-  Sensors = 2,    ///< per-rover sensor noise
-  Gripper = 3,    ///< per-rover grab outcomes
-  Strategy = 4,   ///< per-rover search decisions
-  Planner = 5,    ///< path planner samplers
-  Bus = 6,        ///< message loss
-  Hazards = 7,    ///< per-rover world hazards (riding up onto a pile)
+  Layout = 1,    ///< cube and rock placement
+  Sensors = 2,   ///< per-rover sensor noise
+  Gripper = 3,   ///< per-rover grab outcomes
+  Strategy = 4,  ///< per-rover search decisions
+  Planner = 5,   ///< path planner samplers
+  Bus = 6,       ///< message loss
+  Hazards = 7,   ///< per-rover world hazards (riding up onto a pile)
 };
 
 class Rng {

@@ -49,9 +49,9 @@ struct MapUpdate {
   enum class Kind { Visited, Obstacle, Free, Expired };
   RoverId from;
   Kind kind = Kind::Visited;
-  Vec2 point{0.0, 0.0};   ///< as sent (field frame, m), not snapped to the cell
-  double radius = 0.0;    ///< m, Free only
-  std::uint64_t batch = 0; ///< the apply() that applied it (1, 2, ...); 0 while queued
+  Vec2 point{0.0, 0.0};     ///< as sent (field frame, m), not snapped to the cell
+  double radius = 0.0;      ///< m, Free only
+  std::uint64_t batch = 0;  ///< the apply() that applied it (1, 2, ...); 0 while queued
   bool operator==(const MapUpdate&) const = default;
 };
 

@@ -33,7 +33,7 @@ struct SwarmEnvironment {
 /// One controller per start pose, in rover-id order. Throws UnknownNameError / InputError for
 /// an unknown strategy, parameter or behaviour.
 [[nodiscard]] std::vector<std::unique_ptr<Controller>> buildControllers(
-    const Scenario& scenario, const StrategyRegistry& strategies,
-    const std::vector<Pose2>& starts, const SwarmEnvironment& environment);
+    const Scenario& scenario, const StrategyRegistry& strategies, const std::vector<Pose2>& starts,
+    const SwarmEnvironment& environment);
 
 }  // namespace swarmplan

@@ -23,9 +23,9 @@ namespace swarmplan {
 
 struct Scenario {
   std::string name = "swarmathon-prelim";
-  ArenaParams arena;                    ///< used when `customField` is empty
-  std::optional<Field> customField;     ///< a field read from GeoJSON/YAML instead of the arena
-  std::vector<Pose2> startPoses;        ///< empty: the rules' start poses for `rovers`
+  ArenaParams arena;                 ///< used when `customField` is empty
+  std::optional<Field> customField;  ///< a field read from GeoJSON/YAML instead of the arena
+  std::vector<Pose2> startPoses;     ///< empty: the rules' start poses for `rovers`
   int rovers = 3;
   double minutes = 30.0;
   std::uint64_t seed = 1;
@@ -35,7 +35,7 @@ struct Scenario {
   /// Cubes and rocks read from a file (`layout:`, --layout) instead of the distribution and the
   /// arena's seeded rocks; set exactly when `distribution` is "layout".
   std::optional<Layout> layout;
-  LayoutParams layoutParams;  ///< parameters layout.*
+  LayoutParams layoutParams;           ///< parameters layout.*
   std::string profile = "swarmathon";  ///< the world profile (WorldProfiles.hpp) applied
   WorldParams world;
   BehaviourParams behaviour;
@@ -76,12 +76,12 @@ struct ScenarioSource {
   struct Assignment {
     std::string name, value, key;
   };
-  std::string origin;   ///< the preset's name or the file's path
+  std::string origin;  ///< the preset's name or the file's path
   bool isFile = false;
   /// The preset with the file's own keys: name, seed, strategy, distribution or layout, field,
   /// start_poses, failures (not its parameters, which come after the profile).
   Scenario base;
-  std::string profile;  ///< the file's `profile:` (or `noise:`); empty: the default
+  std::string profile;                 ///< the file's `profile:` (or `noise:`); empty: the default
   std::vector<Assignment> parameters;  ///< rovers, minutes, arena.*, params: in file order
 };
 

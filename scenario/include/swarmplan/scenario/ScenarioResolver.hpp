@@ -39,7 +39,7 @@ struct ScenarioOverrides {
   std::optional<std::string> strategy;
   std::optional<std::string> distribution;  ///< replaces the file's layout, if any
   std::optional<std::string> layout;        ///< --layout FILE: replaces the distribution
-  std::optional<std::string> behaviour;  ///< --behaviour: Scenario::controller
+  std::optional<std::string> behaviour;     ///< --behaviour: Scenario::controller
   std::optional<int> rovers;
   std::optional<double> minutes;
   std::optional<std::uint64_t> seed;

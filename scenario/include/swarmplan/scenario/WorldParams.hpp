@@ -87,10 +87,10 @@ struct CameraParams {
 };
 
 struct GripperParams {
-  double closeTime = 1.5;           ///< s for the fingers to close
-  double liftTime = 0.5;            ///< s after closing for the wrist to lift (2 s in all)
-  double openTime = 0.3;            ///< s to release
-  double successProbability = 0.85; ///< of a grab on a cube inside the grasp area
+  double closeTime = 1.5;            ///< s for the fingers to close
+  double liftTime = 0.5;             ///< s after closing for the wrist to lift (2 s in all)
+  double openTime = 0.3;             ///< s to release
+  double successProbability = 0.85;  ///< of a grab on a cube inside the grasp area
   /// 1/s, hazard of a held cube slipping out (dropped at the gripper point; state Empty)
   double slipHazard = 0.0;
 
@@ -98,21 +98,21 @@ struct GripperParams {
 };
 
 struct GpsParams {
-  double rate = 5.0;         ///< Hz
-  double noiseSigma = 0.45;  ///< m, white noise per fix and axis (x, and y unless noiseSigmaY)
-  double noiseSigmaY = -1.0; ///< m, white noise of y when >= 0 (else noiseSigma)
-  double outageRate = 0.0;      ///< 1/s, hazard of an outage starting (no fixes during it)
-  double outageDuration = 30.0; ///< s
-  double driftSigma = 0.3;   ///< m, stationary std. deviation of the slow drift per axis
-  double driftTau = 60.0;    ///< s, correlation time of the drift
+  double rate = 5.0;             ///< Hz
+  double noiseSigma = 0.45;      ///< m, white noise per fix and axis (x, and y unless noiseSigmaY)
+  double noiseSigmaY = -1.0;     ///< m, white noise of y when >= 0 (else noiseSigma)
+  double outageRate = 0.0;       ///< 1/s, hazard of an outage starting (no fixes during it)
+  double outageDuration = 30.0;  ///< s
+  double driftSigma = 0.3;       ///< m, stationary std. deviation of the slow drift per axis
+  double driftTau = 60.0;        ///< s, correlation time of the drift
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
 
 struct ImuParams {
-  double rate = 10.0;          ///< Hz
-  double yawNoiseSigma = 0.01; ///< rad, white noise per reading
-  double yawDriftRate = 0.0002;///< rad/s^(1/2), random-walk drift of the heading
+  double rate = 10.0;              ///< Hz
+  double yawNoiseSigma = 0.01;     ///< rad, white noise per reading
+  double yawDriftRate = 0.0002;    ///< rad/s^(1/2), random-walk drift of the heading
   double yawRateNoiseSigma = 0.0;  ///< rad/s, white noise of the yaw rate per reading
   double yawRateBiasRate = 0.0;    ///< rad/s^(3/2), random-walk bias of the yaw rate
   /// rad, std. deviation of a constant heading offset drawn per rover at the start (a
@@ -130,21 +130,21 @@ struct OdometryParams {
 };
 
 struct CubeLayoutParams {
-  int count = 256;                  ///< cubes (power-law always places 256)
-  double size = 0.05;               ///< m, side of a cube
-  double placementMargin = 0.6;     ///< m, cube centres in [-(L/2 - margin), L/2 - margin]
-  double cubeClearance = 0.1;       ///< m, clearance radius of a cube when placing
-  double roverClearance = 0.4;      ///< m, clearance radius of a start pose
-  double zoneClearance = 0.5;       ///< m, clearance radius around the zone
-  double wallExclusion = 0.5;       ///< m, no cube within this of a wall (or rock)
-  int clusters = 4;                 ///< clustered layout: number of piles
-  double pilePitch = 0.1;           ///< m, grid pitch inside a pile
+  int count = 256;               ///< cubes (power-law always places 256)
+  double size = 0.05;            ///< m, side of a cube
+  double placementMargin = 0.6;  ///< m, cube centres in [-(L/2 - margin), L/2 - margin]
+  double cubeClearance = 0.1;    ///< m, clearance radius of a cube when placing
+  double roverClearance = 0.4;   ///< m, clearance radius of a start pose
+  double zoneClearance = 0.5;    ///< m, clearance radius around the zone
+  double wallExclusion = 0.5;    ///< m, no cube within this of a wall (or rock)
+  int clusters = 4;              ///< clustered layout: number of piles
+  double pilePitch = 0.1;        ///< m, grid pitch inside a pile
 
   void describe(ParameterTable& t, const std::string& prefix);
 };
 
 struct BusParams {
-  double latency = 0.0;      ///< s
+  double latency = 0.0;  ///< s
   double lossProbability = 0.0;
 
   void describe(ParameterTable& t, const std::string& prefix);
@@ -177,8 +177,8 @@ struct CoverageParams {
 };
 
 struct WorldParams {
-  double tick = 0.1;  ///< s, control and integration period (10 Hz)
-  bool pushCubes = true;  ///< rover bodies push loose cubes out of the way
+  double tick = 0.1;           ///< s, control and integration period (10 Hz)
+  bool pushCubes = true;       ///< rover bodies push loose cubes out of the way
   double traceInterval = 1.0;  ///< s between trace rows per rover (0: every tick)
   double startDelay = 0.0;     ///< s before the wheels follow any command
   /// Whether strategies are told the field's holes (rocks); off, as in the competition, they

@@ -22,8 +22,8 @@ struct CubePile {
 };
 
 struct CubeLayout {
-  std::vector<Vec2> cubes;     ///< cube centres
-  std::vector<CubePile> piles; ///< the piles they were laid in (singles are 1x1 piles)
+  std::vector<Vec2> cubes;      ///< cube centres
+  std::vector<CubePile> piles;  ///< the piles they were laid in (singles are 1x1 piles)
 };
 
 /// Places cubes as SWARMATHON.md describes: uniform draws redrawn on overlap (clearance radii

@@ -53,10 +53,10 @@ class SimBus final : public Bus {
 
   BusParams params_;
   std::uint64_t seed_ = 0;
-  std::vector<Record> log_;           ///< ordered by (deliverAt, sender, sequence)
-  std::size_t head_ = 0;              ///< log_[0, head_) has been read by every rover
-  std::uint64_t base_ = 0;            ///< absolute index of log_[0]
-  std::vector<std::uint64_t> cursor_; ///< per rover: absolute index of the next unread record
+  std::vector<Record> log_;            ///< ordered by (deliverAt, sender, sequence)
+  std::size_t head_ = 0;               ///< log_[0, head_) has been read by every rover
+  std::uint64_t base_ = 0;             ///< absolute index of log_[0]
+  std::vector<std::uint64_t> cursor_;  ///< per rover: absolute index of the next unread record
   std::vector<Rng> lossRng_;
   std::uint64_t sequence_ = 0;
   std::size_t collectsSinceCompact_ = 0;

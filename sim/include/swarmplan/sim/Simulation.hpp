@@ -13,8 +13,8 @@
 #include "swarmplan/maps/SharedMap.hpp"
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 #include "swarmplan/scenario/Scenario.hpp"
-#include "swarmplan/swarm/MapWriter.hpp"
 #include "swarmplan/sim/World.hpp"
+#include "swarmplan/swarm/MapWriter.hpp"
 
 namespace swarmplan {
 
@@ -58,10 +58,10 @@ struct RoverStats {
   int pickups = 0;
   int failedGrabs = 0;
   int dropoffs = 0;
-  int slips = 0;              ///< held cubes that slipped out
-  int pileStucks = 0;         ///< times it rode up onto a pile
-  double stuckSeconds = 0.0;  ///< s stuck on piles
-  int relocations = 0;        ///< times moved off a pile (body.relocate_after)
+  int slips = 0;                     ///< held cubes that slipped out
+  int pileStucks = 0;                ///< times it rode up onto a pile
+  double stuckSeconds = 0.0;         ///< s stuck on piles
+  int relocations = 0;               ///< times moved off a pile (body.relocate_after)
   std::vector<StateTime> stateTime;  ///< in order of first entry
   std::string finalState;
   /// Rovers driven by the behaviour (not the base code): its frame estimates against the truth.
@@ -69,12 +69,12 @@ struct RoverStats {
 };
 
 struct RunOptions {
-  bool recordTrace = true;     ///< fill RunResult::trace (CSV text)
-  bool recordTracks = true;    ///< fill RunResult::tracks (for pictures)
-  double trackInterval = 1.0;  ///< s between track samples
-  double scoreInterval = 10.0; ///< s between collected_over_time samples
+  bool recordTrace = true;            ///< fill RunResult::trace (CSV text)
+  bool recordTracks = true;           ///< fill RunResult::tracks (for pictures)
+  double trackInterval = 1.0;         ///< s between track samples
+  double scoreInterval = 10.0;        ///< s between collected_over_time samples
   double calibrationInterval = 60.0;  ///< s between RoverCalibration::overTime samples
-  bool recordMapUpdates = false;  ///< fill RunResult::mapUpdates (tests, debugging, replay)
+  bool recordMapUpdates = false;      ///< fill RunResult::mapUpdates (tests, debugging, replay)
   /// More observers (the replay recorder), after the simulation's own; each also sees the
   /// world once before the first tick (t = 0). They must not outlive the call's use of them.
   std::vector<WorldObserver*> observers;

@@ -25,11 +25,11 @@ struct RoverTruth {
   double distance = 0.0;  ///< m driven
   int pickups = 0;        ///< successful grabs
   int failedGrabs = 0;
-  int dropoffs = 0;       ///< cubes released inside the zone
-  bool stopped = false;   ///< failed (RoverFailure): no longer stepped, sends nothing
-  int slips = 0;          ///< held cubes that slipped out (gripper.slip_hazard)
-  int pileStucks = 0;     ///< times the rover rode up onto a pile (body.pile_stuck_probability)
-  bool stuck = false;     ///< on a pile now: no forward motion or turn until it reverses
+  int dropoffs = 0;           ///< cubes released inside the zone
+  bool stopped = false;       ///< failed (RoverFailure): no longer stepped, sends nothing
+  int slips = 0;              ///< held cubes that slipped out (gripper.slip_hazard)
+  int pileStucks = 0;         ///< times the rover rode up onto a pile (body.pile_stuck_probability)
+  bool stuck = false;         ///< on a pile now: no forward motion or turn until it reverses
   double stuckSeconds = 0.0;  ///< s spent stuck on piles
   int relocations = 0;        ///< times moved off a pile (body.relocate_after)
 };
@@ -37,7 +37,7 @@ struct RoverTruth {
 struct ContactCounts {
   long wall = 0;  ///< rover-tick pairs in contact with a wall
   long rock = 0;
-  long rover = 0; ///< rover-rover pairs in contact per tick
+  long rover = 0;              ///< rover-rover pairs in contact per tick
   long rockWhileCarrying = 0;  ///< rover-tick pairs in contact with a rock while holding a cube
 };
 

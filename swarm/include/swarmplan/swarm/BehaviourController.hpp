@@ -13,9 +13,9 @@
 // search, return and resume. Driving to a search waypoint, home, a delivery point or a resume
 // target, the rover plans a path (PathPlanner) when the straight line runs into a known
 // obstacle (a rock of the known field, an obstacle of the shared map) and follows it
-// (PathFollower); see docs/BEHAVIOUR.md "Path following". The pose estimate fuses odometry, IMU and GPS, re-anchoring when
-// odometry and averaged GPS disagree by more than a threshold; the zone seen by the camera
-// re-estimates home. Sees only its RoverIO. Not thread-safe.
+// (PathFollower); see docs/BEHAVIOUR.md "Path following". The pose estimate fuses odometry, IMU and
+// GPS, re-anchoring when odometry and averaged GPS disagree by more than a threshold; the zone seen
+// by the camera re-estimates home. Sees only its RoverIO. Not thread-safe.
 
 #include <cstdint>
 #include <memory>
@@ -35,8 +35,8 @@ class FrameCalibrator;
 /// What a rover knows of its world beyond its sensors. Pointers may be null; what they point
 /// to must outlive the controller.
 struct BehaviourEnvironment {
-  const Field* knownField = nullptr;    ///< walls, zone, and the rocks when they are known
-  const SharedMapView* map = nullptr;   ///< the swarm's shared visited/obstacle map
+  const Field* knownField = nullptr;   ///< walls, zone, and the rocks when they are known
+  const SharedMapView* map = nullptr;  ///< the swarm's shared visited/obstacle map
   /// Seeds this rover's path planner: the simulator derives it from (run seed, rover id) with
   /// Rng(seed, RngCategory::Planner, id), so that every rover plans its own way, reproducibly.
   std::uint64_t plannerSeed = 0;

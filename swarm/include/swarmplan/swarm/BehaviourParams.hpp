@@ -102,8 +102,8 @@ struct PathParams {
   /// m added to the clearance for the error of the pose estimate: the estimate stays within
   /// about localisation.reanchor_distance (0.5 m) of the averaged GPS
   double margin = 0.5;
-  int workBudget = 20000;      ///< validity checks + motion checks + polls per plan
-  double retryPeriod = 5.0;    ///< s before planning again for a target that failed
+  int workBudget = 20000;         ///< validity checks + motion checks + polls per plan
+  double retryPeriod = 5.0;       ///< s before planning again for a target that failed
   double retargetDistance = 0.3;  ///< m a target may move before its path is planned again
   /// Planning work a rover may spend per second (work units as work_budget): a bucket that
   /// holds two plans' budgets refills at this rate, and a plan starts only when it holds one
@@ -115,10 +115,10 @@ struct PathParams {
 /// The start-up calibration of the field's frame (FrameCalibrator, docs/BEHAVIOUR.md
 /// "Calibration"): used when the rovers are not told the field's rotation (field.rotation_known).
 struct CalibrationParams {
-  bool enabled = true;          ///< estimate the rotation (off: take assumedRotation)
-  double duration = 10.0;       ///< s standing on the start pose, averaging the compass
-  double teamWait = 1.0;        ///< s after that for the team's estimates before driving off
-  double assumedRotation = 0.0; ///< rad, the rotation taken when not told and not calibrating
+  bool enabled = true;           ///< estimate the rotation (off: take assumedRotation)
+  double duration = 10.0;        ///< s standing on the start pose, averaging the compass
+  double teamWait = 1.0;         ///< s after that for the team's estimates before driving off
+  double assumedRotation = 0.0;  ///< rad, the rotation taken when not told and not calibrating
   /// Share of one camera frame's nest-tag measurement of the heading error folded into the
   /// compass offset after the start phase (tracks the compass's drift; 0: never)
   double zoneGain = 0.05;

@@ -40,9 +40,9 @@ struct MapWriterParams {
   /// over 1 m from the truth (wall echoes land up to 1.6 m inside the walls; none with ideal
   /// sensors), so two estimates can disagree by more.
   double peerRadius = 1.5;
-  double peerSpeed = 0.46;   ///< m/s a peer may have moved between its pose and the echo
-  double peerMaxAge = 2.5;   ///< s: poses further from the echo's time than this explain nothing
-  double hold = 1.2;         ///< s an echo waits for the poses sent after it (pose period + latency)
+  double peerSpeed = 0.46;  ///< m/s a peer may have moved between its pose and the echo
+  double peerMaxAge = 2.5;  ///< s: poses further from the echo's time than this explain nothing
+  double hold = 1.2;        ///< s an echo waits for the poses sent after it (pose period + latency)
   double clearRadius = 0.2;  ///< m about a broadcast pose that holds no obstacle (0: none)
   /// m from the known walls and rocks within which an echo is them: the cone's reach along
   /// its axis plus the pose estimate's error (above)
@@ -54,11 +54,11 @@ struct MapWriterParams {
 
 /// What the writer decided, counted over its life.
 struct MapWriterCounts {
-  std::size_t echoes = 0;        ///< ObstacleMessages heard
-  std::size_t peerEchoes = 0;    ///< of which another rover explained
-  std::size_t wallEchoes = 0;    ///< of which the known walls or rocks explained
-  std::size_t recorded = 0;      ///< of which became obstacle reports
-  std::size_t poses = 0;         ///< PoseMessages heard
+  std::size_t echoes = 0;      ///< ObstacleMessages heard
+  std::size_t peerEchoes = 0;  ///< of which another rover explained
+  std::size_t wallEchoes = 0;  ///< of which the known walls or rocks explained
+  std::size_t recorded = 0;    ///< of which became obstacle reports
+  std::size_t poses = 0;       ///< PoseMessages heard
 };
 
 class MapWriter {
@@ -107,13 +107,13 @@ class MapWriter {
   SharedMap& map_;
   MapWriterParams params_;
   const Field* knownField_;
-  std::vector<Peer> peers_;   ///< by rover id
+  std::vector<Peer> peers_;  ///< by rover id
   /// Every peer's samples sorted by cells of side `cell_` (the farthest a sample can explain an
   /// echo from), rebuilt when a pose arrived since: an echo asks the 3 x 3 cells around it.
   std::vector<IndexedSample> index_;
   double cell_ = 1.0;
   bool indexStale_ = true;
-  std::deque<Echo> held_;     ///< in the order heard
+  std::deque<Echo> held_;  ///< in the order heard
   MapWriterCounts counts_;
 };
 

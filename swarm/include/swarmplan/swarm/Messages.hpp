@@ -56,8 +56,8 @@ struct CalibrationMessage {
 };
 
 using Message = std::variant<PoseMessage, VisitedMessage, ObstacleMessage, PickupMessage,
-                             CubeSightingMessage, CubeLeftMessage, ClaimMessage,
-                             RoleChangeMessage, PartDoneMessage, CalibrationMessage>;
+                             CubeSightingMessage, CubeLeftMessage, ClaimMessage, RoleChangeMessage,
+                             PartDoneMessage, CalibrationMessage>;
 
 struct Envelope {
   RoverId from;

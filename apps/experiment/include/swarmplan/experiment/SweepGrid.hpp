@@ -41,14 +41,14 @@ struct RunKey {
 };
 
 struct SweepSpec {
-  std::vector<std::string> scenarios;      ///< preset names or YAML files
-  std::vector<std::string> profiles;       ///< empty: each scenario's own world profile
-  std::vector<std::string> behaviours;     ///< empty: each scenario's own behaviour
-  std::vector<std::string> strategies;     ///< registry names
+  std::vector<std::string> scenarios;   ///< preset names or YAML files
+  std::vector<std::string> profiles;    ///< empty: each scenario's own world profile
+  std::vector<std::string> behaviours;  ///< empty: each scenario's own behaviour
+  std::vector<std::string> strategies;  ///< registry names
   /// uniform, clustered, power-law; a scenario with a layout file runs once with its own
   /// cubes instead (distribution "layout" in its keys)
   std::vector<std::string> distributions;
-  std::vector<int> rovers;                 ///< empty: each scenario's own swarm size
+  std::vector<int> rovers;  ///< empty: each scenario's own swarm size
   std::vector<std::uint64_t> seeds;
   std::optional<double> minutes;    ///< empty: each scenario's own round length
   std::vector<std::string> params;  ///< "name=value", scenario or strategy.* parameters

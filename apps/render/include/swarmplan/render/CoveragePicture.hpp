@@ -35,8 +35,8 @@ struct CoverageScene {
 };
 
 struct CoveragePictureOptions {
-  int widthPx = 1000;          ///< picture width; the height follows the field's aspect
-  double visitedDotPx = 1.6;   ///< minimum radius of a visited point (grows with the cell)
+  int widthPx = 1000;         ///< picture width; the height follows the field's aspect
+  double visitedDotPx = 1.6;  ///< minimum radius of a visited point (grows with the cell)
 };
 
 class CoveragePicture {

@@ -8,8 +8,8 @@
 
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/planners/plan/Plan.hpp"
-#include "swarmplan/sim/ReplayRecorder.hpp"
 #include "swarmplan/scenario/WorldParams.hpp"
+#include "swarmplan/sim/ReplayRecorder.hpp"
 
 namespace swarmplan::viewer {
 

@@ -42,7 +42,7 @@ struct CoveragePath {
   std::vector<Vec2> waypoints;
   double length = 0.0;  ///< m
   int turns = 0;
-  double heading = 0.0; ///< rad, swath direction used
+  double heading = 0.0;  ///< rad, swath direction used
   CoverageCertificate certificate;
 };
 

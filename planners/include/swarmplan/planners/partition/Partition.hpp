@@ -28,18 +28,18 @@ struct PartitionOptions {
 /// One rover's part. `pieces` holds one polygon when the part is connected.
 struct Part {
   int index = 0;
-  int rover = 0;                          ///< assigned rover (Hungarian, least total travel)
+  int rover = 0;  ///< assigned rover (Hungarian, least total travel)
   std::vector<PolygonWithHoles> pieces;
-  double area = 0.0;                      ///< m^2
-  double work = 0.0;                      ///< m, area / swath + 2 x distance from home
+  double area = 0.0;  ///< m^2
+  double work = 0.0;  ///< m, area / swath + 2 x distance from home
   bool connected = true;
   bool convex = false;
 };
 
 struct PartitionCertificate {
-  bool disjoint = false;          ///< pairwise intersections have zero area
-  double unionRelativeError = 1;  ///< |area(union) - area(field)| / area(field); and the
-                                  ///< symmetric difference of union and field is empty
+  bool disjoint = false;            ///< pairwise intersections have zero area
+  double unionRelativeError = 1;    ///< |area(union) - area(field)| / area(field); and the
+                                    ///< symmetric difference of union and field is empty
   double areaImbalancePercent = 0;  ///< (max - min) / mean area, in %
   double workImbalancePercent = 0;  ///< (max - min) / mean work, in %
   bool allConnected = false;
@@ -72,9 +72,9 @@ struct SweptArea {
 
 /// The relay team layout (seed §III-B): a central drop-off band and search parts left and right.
 struct RelayLayout {
-  PolygonWithHoles band;                  ///< the central drop-off band
-  std::vector<Part> searchParts;          ///< left and right of the band
-  std::vector<Part> bandParts;            ///< the band split among the drop-off rovers
+  PolygonWithHoles band;          ///< the central drop-off band
+  std::vector<Part> searchParts;  ///< left and right of the band
+  std::vector<Part> bandParts;    ///< the band split among the drop-off rovers
   int searchRovers = 0;
   int dropoffRovers = 0;
 };

@@ -37,11 +37,11 @@
 namespace swarmplan {
 
 enum class PathOutcome {
-  Exact,        ///< a path from the start to the goal
-  Approximate,  ///< the budget ran out; the path ends at the reached state nearest the goal
-  Timeout,      ///< the budget ran out (or the guard fired) without any path
-  InvalidStart, ///< the start is outside the free space
-  InvalidGoal,  ///< the goal is outside the free space (in or too near a rock or a wall)
+  Exact,         ///< a path from the start to the goal
+  Approximate,   ///< the budget ran out; the path ends at the reached state nearest the goal
+  Timeout,       ///< the budget ran out (or the guard fired) without any path
+  InvalidStart,  ///< the start is outside the free space
+  InvalidGoal,   ///< the goal is outside the free space (in or too near a rock or a wall)
 };
 
 [[nodiscard]] std::string_view toString(PathOutcome outcome);
@@ -55,8 +55,8 @@ struct PathPlannerOptions {
   /// m, longest edge a tree planner adds per step (0: OMPL's default, a fifth of the field's
   /// extent); ignored by planners without a range
   double range = 0.0;
-  bool simplify = true;        ///< shorten the path (seeded, deterministic)
-  double goalTolerance = 1e-3; ///< m, an exact path ends this close to the goal
+  bool simplify = true;         ///< shorten the path (seeded, deterministic)
+  double goalTolerance = 1e-3;  ///< m, an exact path ends this close to the goal
 };
 
 struct PathResult {

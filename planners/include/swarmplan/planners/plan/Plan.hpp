@@ -1,8 +1,9 @@
 #pragma once
 // Plan: a partition plan with a coverage path per part: what `swarmplan partition` writes as
-// plan.json (docs/PLAN_FORMAT.md; the file is read and written by swarmplan/formats/PlanFile.hpp) and what the simulator, the exporters and the rover driver
-// read. Local field-frame metres; a plan of a field read in geographic coordinates keeps the
-// datum it was projected about, and its exports default to it.
+// plan.json (docs/PLAN_FORMAT.md; the file is read and written by swarmplan/formats/PlanFile.hpp)
+// and what the simulator, the exporters and the rover driver read. Local field-frame metres; a plan
+// of a field read in geographic coordinates keeps the datum it was projected about, and its exports
+// default to it.
 
 #include <optional>
 #include <string>

@@ -9,10 +9,10 @@
 namespace swarmplan {
 
 struct RandomWalkParams {
-  double stepLength = 0.5;     ///< m
-  double headingSigma = 0.785; ///< rad
-  double wallMargin = 0.5;     ///< m, waypoints are kept this far inside the walls
-  bool siteFidelity = true;    ///< after a drop-off, return to the last pickup site
+  double stepLength = 0.5;      ///< m
+  double headingSigma = 0.785;  ///< rad
+  double wallMargin = 0.5;      ///< m, waypoints are kept this far inside the walls
+  bool siteFidelity = true;     ///< after a drop-off, return to the last pickup site
 
   void describe(ParameterTable& table, const std::string& prefix);
 };

@@ -24,8 +24,8 @@ struct SearchContext {
   RoverId id;
   int swarmSize = 1;
   SimTime now;
-  Pose2 pose;               ///< estimated pose
-  Vec2 home{0.0, 0.0};      ///< estimated centre of the collection zone
+  Pose2 pose;           ///< estimated pose
+  Vec2 home{0.0, 0.0};  ///< estimated centre of the collection zone
   /// The swarm's shared visited/obstacle map, when the run has one (else nullptr).
   const SharedMapView* map = nullptr;
 };
@@ -35,18 +35,18 @@ struct SearchContext {
 /// the Bus. Positions are the sender's estimates (field frame).
 struct TeamEvent {
   enum class Kind {
-    PeerPose,     ///< a rover's periodic pose (point, yaw)
-    Visited,      ///< a point searched (goes into the shared map's visited layer)
-    CubeSighting, ///< `value` cubes seen around `point` (recruitment, pheromones)
-    Pickup,       ///< a cube was picked up at `point`
-    CubeLeft,     ///< a cube was left at `point` for another rover to carry on (relay)
-    Claim,        ///< task `value` (a cube, a part) is taken, at `point`
-    RoleChange,   ///< the sender now has role `value`
-    PartDone,     ///< the sender finished (or gave up) part `value`
+    PeerPose,      ///< a rover's periodic pose (point, yaw)
+    Visited,       ///< a point searched (goes into the shared map's visited layer)
+    CubeSighting,  ///< `value` cubes seen around `point` (recruitment, pheromones)
+    Pickup,        ///< a cube was picked up at `point`
+    CubeLeft,      ///< a cube was left at `point` for another rover to carry on (relay)
+    Claim,         ///< task `value` (a cube, a part) is taken, at `point`
+    RoleChange,    ///< the sender now has role `value`
+    PartDone,      ///< the sender finished (or gave up) part `value`
   };
   Kind kind = Kind::PeerPose;
-  RoverId from;        ///< the sender (ignored in announcements: it is the rover itself)
-  SimTime sent;        ///< when it was sent (ignored in announcements)
+  RoverId from;  ///< the sender (ignored in announcements: it is the rover itself)
+  SimTime sent;  ///< when it was sent (ignored in announcements)
   Vec2 point{0.0, 0.0};
   double yaw = 0.0;
   int value = 0;
@@ -149,10 +149,10 @@ class SearchStrategy : public SearchPlanner,
 struct StrategySetup {
   RoverId id;
   int swarmSize = 1;
-  std::uint64_t seed = 0;  ///< run seed; strategies derive their own per-rover stream from it
+  std::uint64_t seed = 0;        ///< run seed; strategies derive their own per-rover stream from it
   const Field* field = nullptr;  ///< what the rovers know of the field (see docs/ARCHITECTURE.md)
   Pose2 start;
-  const SharedMapView* map = nullptr;    ///< the swarm's shared map, when the run has one
+  const SharedMapView* map = nullptr;  ///< the swarm's shared map, when the run has one
 };
 
 }  // namespace swarmplan

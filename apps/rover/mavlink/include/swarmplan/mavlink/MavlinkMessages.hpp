@@ -5,14 +5,16 @@
 // decode() accepts a payload of any length up to the full one (missing bytes read as zero,
 // as for a truncated v2 payload).
 //
-// | message             | id | CRC_EXTRA | wire order (bytes)                                       |
+// | message             | id | CRC_EXTRA | wire order (bytes) |
 // |---------------------|----|-----------|----------------------------------------------------------|
-// | HEARTBEAT           |  0 | 50        | custom_mode u32, type, autopilot, base_mode, system_status, mavlink_version (9) |
-// | MISSION_REQUEST     | 40 | 230       | seq u16, target_system, target_component, [mission_type] (4+1) |
-// | MISSION_COUNT       | 44 | 221       | count u16, target_system, target_component, [mission_type] (4+1) |
-// | MISSION_ACK         | 47 | 153       | target_system, target_component, type, [mission_type] (3+1) |
-// | MISSION_REQUEST_INT | 51 | 196       | seq u16, target_system, target_component, [mission_type] (4+1) |
-// | MISSION_ITEM_INT    | 73 | 38        | param1..4 f32, x i32, y i32, z f32, seq u16, command u16, target_system, target_component, frame, current, autocontinue, [mission_type] (37+1) |
+// | HEARTBEAT           |  0 | 50        | custom_mode u32, type, autopilot, base_mode,
+// system_status, mavlink_version (9) | | MISSION_REQUEST     | 40 | 230       | seq u16,
+// target_system, target_component, [mission_type] (4+1) | | MISSION_COUNT       | 44 | 221       |
+// count u16, target_system, target_component, [mission_type] (4+1) | | MISSION_ACK         | 47 |
+// 153       | target_system, target_component, type, [mission_type] (3+1) | | MISSION_REQUEST_INT |
+// 51 | 196       | seq u16, target_system, target_component, [mission_type] (4+1) | |
+// MISSION_ITEM_INT    | 73 | 38        | param1..4 f32, x i32, y i32, z f32, seq u16, command u16,
+// target_system, target_component, frame, current, autocontinue, [mission_type] (37+1) |
 
 #include <cstdint>
 #include <string>

@@ -7,8 +7,8 @@
 #include <optional>
 #include <vector>
 
-#include "swarmplan/mavlink/MavlinkMessages.hpp"
 #include "swarmplan/formats/LocalTangentPlane.hpp"
+#include "swarmplan/mavlink/MavlinkMessages.hpp"
 
 namespace swarmplan::mavlink {
 

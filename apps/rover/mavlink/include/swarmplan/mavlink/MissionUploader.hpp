@@ -36,8 +36,8 @@
 namespace swarmplan::mavlink {
 
 struct UploadOptions {
-  std::uint8_t systemId = 255;     ///< ours: the usual ground-station id
-  std::uint8_t componentId = 190;  ///< MAV_COMP_ID_MISSIONPLANNER
+  std::uint8_t systemId = 255;                  ///< ours: the usual ground-station id
+  std::uint8_t componentId = 190;               ///< MAV_COMP_ID_MISSIONPLANNER
   std::optional<std::uint8_t> targetSystem;     ///< learnt from the vehicle's HEARTBEAT when unset
   std::optional<std::uint8_t> targetComponent;  ///< likewise
   std::chrono::milliseconds heartbeatTimeout{1000};  ///< per HEARTBEAT sent while looking
@@ -52,7 +52,7 @@ struct UploadOptions {
 struct UploadResult {
   enum class Status { Accepted, Rejected, Timeout, ProtocolError };
   Status status = Status::Timeout;
-  std::string message;      ///< one line for the user
+  std::string message;       ///< one line for the user
   std::uint8_t ackType = 0;  ///< MAV_MISSION_RESULT of the ACK, when there was one
   int countsSent = 0;        ///< MISSION_COUNT messages sent (1 when none was lost)
   int itemsSent = 0;         ///< MISSION_ITEM_INT messages sent (> items when some were re-sent)
