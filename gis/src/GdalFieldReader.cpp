@@ -1,5 +1,7 @@
-// The only file that includes GDAL (target swarmplan_gdal).
-#include "swarmplan/gis/GdalFieldReader.hpp"
+// The only file that includes GDAL: the GDAL plugin (target swarmplan_gdal, a module that
+// gis/src/GdalLoader.cpp loads with dlopen when a GDAL-format field is read). Its one entry
+// point, swarmplan_gdal_read_field, lets no exception out.
+#include "GdalPlugin.hpp"
 
 #include <gdal_priv.h>
 #include <ogr_spatialref.h>
@@ -132,10 +134,8 @@ CrsPlan planCrs(const OGRSpatialReference* layerSrs, const std::string& path,
   return plan;
 }
 
-}  // namespace
-
-FieldGeometry readGdalFieldGeometry(const std::string& path, const std::string& layer,
-                                    const std::string& feature) {
+FieldGeometry readWithGdal(const std::string& path, const std::string& layer,
+                           const std::string& feature) {
   static std::once_flag registered;
   std::call_once(registered, [] { GDALAllRegister(); });
   const QuietGdal quiet;
@@ -231,4 +231,22 @@ FieldGeometry readGdalFieldGeometry(const std::string& path, const std::string& 
   return out;
 }
 
+}  // namespace
 }  // namespace swarmplan
+
+extern "C" __attribute__((visibility("default"))) int swarmplan_gdal_read_field(
+    const char* path, const char* layer, const char* feature, swarmplan::FieldGeometry* out,
+    std::string* error) noexcept {
+  try {
+    *out = swarmplan::readWithGdal(path, layer, feature);
+    return swarmplan::kGdalReadOk;
+  } catch (const swarmplan::InputError& e) {
+    *error = e.what();
+    return swarmplan::kGdalReadInputError;
+  } catch (const std::exception& e) {
+    *error = e.what();
+  } catch (...) {
+    *error = "unknown error";
+  }
+  return swarmplan::kGdalReadFailed;
+}

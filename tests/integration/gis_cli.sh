@@ -205,6 +205,15 @@ expect_error layer "no layer named" --field "$S/farm.gpkg" --layer fields
 expect_error feature "no Polygon feature named" --field "$S/farm.geojson" --feature barn
 expect_error datum "latitude" --field "$S/farm.geojson" --datum 95,10
 
+# GDAL is a plugin loaded only to read a GDAL format: the CLI itself does not link it, and a
+# plugin that cannot be loaded is a one-line error naming it (the Shapefile above read through it).
+if ldd "$BIN" | grep -q libgdal; then fail "the CLI links libgdal: $(ldd "$BIN" | grep libgdal)"; fi
+SWARMPLAN_GDAL_PLUGIN="$S/no-such-plugin.so" expect_error no-plugin "cannot load GDAL's adapter $S/no-such-plugin.so" \
+  --field "$S/farm.shp"
+# a shared library that is not the plugin: the CLI's own zlib
+ZLIB=$(ldd "$BIN" | awk '/libz\.so/ {print $3; exit}')
+SWARMPLAN_GDAL_PLUGIN="$ZLIB" expect_error not-a-plugin "is not swarmplan's GDAL adapter" --field "$S/farm.shp"
+
 # A C-shaped local field around the origin (which lies outside it).
 cat >"$S/c.geojson" <<'GJ'
 {"type": "Polygon", "frame": "local-metres", "coordinates": [[[-8, -8], [8, -8], [8, -4],

@@ -1,7 +1,10 @@
 #pragma once
 // The GDAL adapter: a field polygon from any vector format GDAL reads (Shapefile, GeoPackage,
-// KMZ, ...), with its CRS. GDAL types and headers stay in GdalFieldReader.cpp (target
-// swarmplan_gdal); the result is a FieldGeometry in WGS84 longitude, latitude (every
+// KMZ, ...), with its CRS. GDAL types and headers stay in GdalFieldReader.cpp, built as a
+// plugin (libswarmplan_gdal.so) that this function loads with dlopen on its first call: no
+// other command loads GDAL. The plugin is looked for at $SWARMPLAN_GDAL_PLUGIN when set, else
+// where the build put it; when it cannot be loaded the call throws InputError saying so.
+// The result is a FieldGeometry in WGS84 longitude, latitude (every
 // geographic or projected CRS with linear units is transformed to WGS84 by GDAL/PROJ), or in
 // local metres for a local (engineering) CRS in metres.
 //
