@@ -26,9 +26,10 @@ struct Plugin {
 const Plugin& plugin() {
   static const Plugin loaded = [] {
     Plugin p;
-    const char* override = std::getenv("SWARMPLAN_GDAL_PLUGIN");
-    const std::string path =
-        override != nullptr && *override != '\0' ? override : SWARMPLAN_GDAL_PLUGIN_PATH;
+    const char* fromEnvironment = std::getenv("SWARMPLAN_GDAL_PLUGIN");
+    const std::string path = fromEnvironment != nullptr && *fromEnvironment != '\0'
+                                 ? fromEnvironment
+                                 : SWARMPLAN_GDAL_PLUGIN_PATH;
     // RTLD_LOCAL: GDAL's symbols stay out of the process's global namespace. Never closed.
     void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
     if (handle == nullptr) {
