@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Random.hpp"
@@ -13,6 +14,11 @@ namespace {
 // Draws per pile before the layout is declared too crowded. A 15 m arena with 256 uniform
 // cubes needs a handful per cube; this only stops impossible requests.
 constexpr int kAttemptsPerPile = 20000;
+// Bins of the placed piles: 1 m cells, or coarser in a field so large that 1 m would make more
+// than kMaxPileCells per side. Any size gives the same layout; this only bounds the work of a
+// draw (it was every placed pile: 65 million comparisons for 11,378 uniform cubes).
+constexpr double kPileCell = 1.0;
+constexpr double kMaxPileCells = 256.0;
 
 struct PileShape {
   int rows = 1;
@@ -59,6 +65,13 @@ class PilePlacer {
     const Vec2 margin(params.placementMargin, params.placementMargin);
     lo_ = b.min + margin;
     hi_ = b.max - margin;
+    if (lo_.x() < hi_.x() && lo_.y() < hi_.y()) {
+      const Vec2 size = hi_ - lo_;
+      cell_ = std::max(kPileCell, std::max(size.x(), size.y()) / kMaxPileCells);
+      nx_ = std::max(1, static_cast<int>(std::ceil(size.x() / cell_)));
+      ny_ = std::max(1, static_cast<int>(std::ceil(size.y() / cell_)));
+      bins_.resize(static_cast<std::size_t>(nx_) * static_cast<std::size_t>(ny_));
+    }
   }
 
   void place(const PileShape& shape, int total, CubeLayout& layout) {
@@ -71,7 +84,9 @@ class PilePlacer {
       for (int attempt = 0; attempt < kAttemptsPerPile; ++attempt) {
         const Vec2 c(rng.uniform(lo_.x(), hi_.x()), rng.uniform(lo_.y(), hi_.y()));
         if (!clearOfPiles(c, radius) || !cubesFree(c, offsets)) continue;
+        bins_[bin(c)].push_back(static_cast<std::uint32_t>(placed_.size()));
         placed_.push_back({c, radius});
+        maxRadius_ = std::max(maxRadius_, radius);
         CubePile pile{c, shape.rows, shape.cols, shape.count};
         layout.piles.push_back(pile);
         for (const Vec2& o : offsets) layout.cubes.push_back(c + o);
@@ -85,10 +100,33 @@ class PilePlacer {
   }
 
  private:
+  /// No placed pile within the sum of the two radii. Only the piles binned within reach of c
+  /// (the largest radius placed plus this one, and one more cell) are compared, with the same
+  /// test: a pile in a cell outside that range lies more than a cell beyond any clearance.
   bool clearOfPiles(const Vec2& c, double radius) const {
-    return std::none_of(placed_.begin(), placed_.end(), [&](const PlacedPile& p) {
-      return (p.centre - c).norm() < p.radius + radius;
-    });
+    const double reach = radius + maxRadius_;
+    const int x0 = std::max(0, cellX(c.x() - reach) - 1);
+    const int x1 = std::min(nx_ - 1, cellX(c.x() + reach) + 1);
+    const int y0 = std::max(0, cellY(c.y() - reach) - 1);
+    const int y1 = std::min(ny_ - 1, cellY(c.y() + reach) + 1);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x <= x1; ++x)
+        for (const std::uint32_t k : bins_[static_cast<std::size_t>(y) * nx_ + x]) {
+          const PlacedPile& p = placed_[k];
+          if ((p.centre - c).norm() < p.radius + radius) return false;
+        }
+    return true;
+  }
+
+  [[nodiscard]] int cellX(double x) const {
+    return static_cast<int>(std::clamp(std::floor((x - lo_.x()) / cell_), 0.0, nx_ - 1.0));
+  }
+  [[nodiscard]] int cellY(double y) const {
+    return static_cast<int>(std::clamp(std::floor((y - lo_.y()) / cell_), 0.0, ny_ - 1.0));
+  }
+  [[nodiscard]] std::size_t bin(const Vec2& c) const {
+    return static_cast<std::size_t>(cellY(c.y())) * static_cast<std::size_t>(nx_) +
+           static_cast<std::size_t>(cellX(c.x()));
   }
 
   /// Every cube of the pile must satisfy the exclusions on its own: free area, wall and rock
@@ -116,6 +154,11 @@ class PilePlacer {
   std::uint64_t seed_;
   Vec2 lo_, hi_;
   std::vector<PlacedPile> placed_;
+  // The placed piles' indices binned by centre (cells of cell_ metres over [lo_, hi_]).
+  double cell_ = kPileCell;
+  int nx_ = 1, ny_ = 1;
+  std::vector<std::vector<std::uint32_t>> bins_;
+  double maxRadius_ = 0.0;
 };
 
 std::vector<PileShape> pileShapes(CubeDistribution distribution, const CubeLayoutParams& p) {

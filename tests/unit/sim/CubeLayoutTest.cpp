@@ -249,6 +249,54 @@ TEST(CubeLayout, ClearanceParametersAreHonoured) {
   for (const Vec2& q : layout.cubes) EXPECT_GE(s.field.clearance(q), 2.0);
 }
 
+/// Every two piles keep the placer's clearance: their centres at least the sum of their
+/// clearance radii (half the pile's diagonal plus a cube's clearance) apart, checked over all
+/// pairs, whatever the field's size (the placer bins piles by position, coarser in big fields)
+/// and however the pile sizes mix.
+void expectPilesApart(const CubeLayout& layout, const CubeLayoutParams& p) {
+  auto radius = [&](const CubePile& pile) {
+    return 0.5 * p.pilePitch * std::hypot(pile.cols - 1.0, pile.rows - 1.0) + p.cubeClearance;
+  };
+  int violations = 0;
+  for (std::size_t i = 0; i < layout.piles.size(); ++i)
+    for (std::size_t j = i + 1; j < layout.piles.size(); ++j)
+      if ((layout.piles[i].centre - layout.piles[j].centre).norm() <
+          radius(layout.piles[i]) + radius(layout.piles[j]))
+        ++violations;
+  EXPECT_EQ(violations, 0) << "of " << layout.piles.size() << " piles";
+}
+
+TEST(CubeLayout, PilesKeepTheirClearanceAtAnyScale) {
+  ArenaParams a;
+  a.startPoseCount = 3;
+  const std::vector<Pose2> starts = swarmathonStartPoses(3);
+  {  // mixed pile sizes, the big ones wider than a bin: the prelim arena, power law, wide pitch
+    const Field field = buildArena(a, 11, "prelim");
+    CubeLayoutParams p;
+    p.pilePitch = 0.3;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed)
+      expectPilesApart(placeCubes(field, CubeDistribution::PowerLaw, p, starts, seed), p);
+  }
+  {  // dense singles: 1,500 cubes in 15 m
+    const Field field = buildArena(a, 11, "prelim");
+    CubeLayoutParams p;
+    p.count = 1500;
+    expectPilesApart(placeCubes(field, CubeDistribution::Uniform, p, starts, 7), p);
+  }
+  {  // a 600 m field, where a bin is 2.3 m: 6,000 singles and 60 piles of 25
+    a.side = 600.0;
+    const Field field = buildArena(a, 11, "big");
+    CubeLayoutParams p;
+    p.count = 6000;
+    p.cubeClearance = 1.2;
+    expectPilesApart(placeCubes(field, CubeDistribution::Uniform, p, starts, 8), p);
+    p.count = 1500;
+    p.clusters = 60;
+    p.pilePitch = 1.0;
+    expectPilesApart(placeCubes(field, CubeDistribution::Clustered, p, starts, 9), p);
+  }
+}
+
 TEST(CubeLayout, TooCrowdedThrowsNamingCountAndField) {
   ArenaParams a;
   a.side = 4.0;
