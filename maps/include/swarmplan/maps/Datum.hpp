@@ -2,7 +2,8 @@
 // Datum: the WGS84 position of the field frame's origin. A field read in geographic
 // coordinates is projected onto the local tangent plane (ENU) at its datum, and every
 // geographic export of a plan converts back through the same datum (docs/CONVENTIONS.md).
-// Plain data; parsing and validation live with the exporters (planners/plan/Export.hpp).
+// Plain data; its text and range checks live with the local tangent plane
+// (formats/LocalTangentPlane.hpp).
 
 namespace swarmplan {
 
