@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <bit>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <string_view>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -80,6 +82,8 @@ CoverageGrid::CoverageGrid(const Field& field, double resolution)
 }
 
 namespace {
+/// Grids of more cells than this (512 KiB of counts) prefetch a footprint's rows.
+constexpr std::size_t kPrefetchCells = std::size_t{1} << 17;
 /// ceil(v) for v already clamped to a small range: std::ceil is a library call without SSE4.1,
 /// and a footprint needs a few dozen of them.
 inline int ceilSmall(double v) {
@@ -256,23 +260,66 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
       std::min(rows_ - 1, floorSmall(std::clamp((yHi - origin_.y()) * inv - 0.5, -1.0, rows)));
   // In a large grid each row of a footprint is a cache miss of its own: ask for all of them
   // before the scan lines need them, so that they load side by side (no effect on a count).
-  double xLo = p[0].x(), xHi = p[0].x();
-  for (std::size_t i = 1; i < 4; ++i) {
-    xLo = std::min(xLo, p[i].x());
-    xHi = std::max(xHi, p[i].x());
+  // A grid whose counts fit the caches (the competition's arenas) skips this.
+  if (counts_.size() > kPrefetchCells) {
+    double xLo = p[0].x(), xHi = p[0].x();
+    for (std::size_t i = 1; i < 4; ++i) {
+      xLo = std::min(xLo, p[i].x());
+      xHi = std::max(xHi, p[i].x());
+    }
+    const double hiCol = static_cast<double>(cols_ - 1);
+    const int firstCol = static_cast<int>(std::clamp((xLo - origin_.x()) * inv, 0.0, hiCol));
+    const int lastCol = static_cast<int>(std::clamp((xHi - origin_.x()) * inv, 0.0, hiCol));
+    for (int row = r0; row <= r1; ++row) {
+      const std::uint32_t* line = counts_.data() + index(0, row);
+      __builtin_prefetch(line + firstCol, 1);
+      __builtin_prefetch(line + lastCol, 1);
+      __builtin_prefetch(freeBits_.data() + static_cast<std::size_t>(row) * wordsPerRow_ +
+                         static_cast<std::size_t>(firstCol >> 6));
+    }
   }
-  const double hiCol = static_cast<double>(cols_ - 1);
-  const int firstCol = static_cast<int>(std::clamp((xLo - origin_.x()) * inv, 0.0, hiCol));
-  const int lastCol = static_cast<int>(std::clamp((xHi - origin_.x()) * inv, 0.0, hiCol));
-  for (int row = r0; row <= r1; ++row) {
-    const std::uint32_t* line = counts_.data() + index(0, row);
-    __builtin_prefetch(line + firstCol, 1);
-    __builtin_prefetch(line + lastCol, 1);
-    __builtin_prefetch(freeBits_.data() + static_cast<std::size_t>(row) * wordsPerRow_ +
-                       static_cast<std::size_t>(firstCol >> 6));
+  RowMarker marker(counts_.data(), freeBits_.data(), cols_, wordsPerRow_, origin_.x(), inverse_);
+  // A y-monotone quadrilateral (every camera footprint: the edges' directions in y change
+  // twice around the ring) crosses each scan line between yLo and yHi in exactly two edges,
+  // one of the chain that rises from yLo to yHi and one of the chain that falls back. Walking
+  // up the rows, each chain's edge is the one whose [lo, hi) in y holds the row's y, found by
+  // stepping along the chain: the same edges the test of every edge per row finds, their
+  // crossings the same expressions, taken in edge order, so the same cells.
+  bool rising[4];
+  int turns = 0;
+  for (std::size_t e = 0; e < edgeCount; ++e) rising[e] = edges[e].by > edges[e].ay;
+  for (std::size_t e = 0; e < edgeCount; ++e)
+    turns += static_cast<int>(rising[e] != rising[e + 1 == edgeCount ? 0 : e + 1]);
+  if (edgeCount >= 2 && turns == 2) {
+    // The chains' edges in rising y: the rising run in ring order, the falling run reversed.
+    std::size_t up[4], down[4];
+    std::size_t upCount = 0, downCount = 0;
+    std::size_t start = 0;
+    while (!(rising[start] && !rising[start == 0 ? edgeCount - 1 : start - 1])) ++start;
+    for (std::size_t k = 0; k < edgeCount; ++k) {
+      const std::size_t e = start + k < edgeCount ? start + k : start + k - edgeCount;
+      if (rising[e])
+        up[upCount++] = e;
+      else
+        down[downCount++] = e;
+    }
+    std::reverse(down, down + downCount);
+    std::size_t u = 0, d = 0;
+    for (int row = r0; row <= r1; ++row) {
+      const double y = origin_.y() + (row + 0.5) * resolution_;
+      if (!(y >= yLo && y < yHi)) continue;  // no edge has lo <= y < hi
+      while (!(y < edges[up[u]].by)) ++u;    // a rising edge spans [ay, by)
+      while (!(y < edges[down[d]].ay)) ++d;  // a falling edge spans [by, ay)
+      const Edge& first = edges[std::min(up[u], down[d])];
+      const Edge& second = edges[std::max(up[u], down[d])];
+      const double c0 = first.ax + (y - first.ay) * first.dxdy;
+      const double c1 = second.ax + (y - second.ay) * second.dxdy;
+      marker.mark(row, std::min(c0, c1), std::max(c0, c1));
+    }
+    seenFree_ += marker.firstSeen;
+    return;
   }
   double crossings[4];
-  RowMarker marker(counts_.data(), freeBits_.data(), cols_, wordsPerRow_, origin_.x(), inverse_);
 #if defined(__SSE2__)
   // The scan lines two edges at a time: per lane the same comparisons and the same
   // ax + (y - ay) * dxdy as the loop below (no contraction on SSE2), so bitwise the same
@@ -360,17 +407,30 @@ void CoverageGrid::save(const std::string& path, const std::string& label) const
   j["fraction"] = fraction();
   j["max_count"] = maxCount();
   j["field"] = Json::parse(fieldToGeoJson(field_));
-  // Run-length encoded, row-major from the south-west: value, run, value, run, ...
-  Json rle = Json::array();
+  // Run-length encoded, row-major from the south-west: value, run, value, run, ... The array
+  // is written as text, digits as nlohmann's dump() writes integers, in place of an empty
+  // array: a JSON value per number would cost more than the rest of the run's files. The
+  // key's text cannot occur earlier (keys are sorted and "cols" is the only one before it;
+  // a quote inside a string is escaped).
+  j["counts_rle"] = Json::array();
+  std::string text = j.dump();
+  constexpr std::string_view kEmpty = "\"counts_rle\":[]";
+  const std::size_t at = text.find(kEmpty);
+  std::string rle;
+  rle.reserve(64 + counts_.size() / 4);
+  char number[24];
   for (std::size_t i = 0; i < counts_.size();) {
     std::size_t k = i + 1;
     while (k < counts_.size() && counts_[k] == counts_[i]) ++k;
-    rle.push_back(counts_[i]);
-    rle.push_back(k - i);
+    if (i > 0) rle += ',';
+    rle.append(number, std::to_chars(number, number + sizeof number, counts_[i]).ptr);
+    rle += ',';
+    rle.append(number, std::to_chars(number, number + sizeof number, k - i).ptr);
     i = k;
   }
-  j["counts_rle"] = std::move(rle);
-  writeFileAtomic(path, j.dump() + "\n");
+  text.insert(at + kEmpty.size() - 1, rle);
+  text += '\n';
+  writeFileAtomic(path, text);
 }
 
 CoverageGrid CoverageGrid::load(const std::string& path, std::string* label) {

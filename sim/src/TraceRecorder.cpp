@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "swarmplan/maps/FixedFormat.hpp"
+
 namespace swarmplan {
 
 namespace {
@@ -27,10 +29,12 @@ void TraceRecorder::record(const World& world) {
   const auto& rovers = world.rovers();
   // "%.4f" of -0.00001 prints "-0.0000": values that round to zero print as zero.
   auto clean = [](double v) { return (v > -5e-5 && v < 5e-5) ? 0.0 : v; };
-  // std::to_chars with a precision prints as printf's "%.*f" does in the C locale (the same
-  // digits, correctly rounded), without the format parsing and locale of snprintf.
+  // writeFixed prints as printf's "%.*f" does in the C locale (the same digits, correctly
+  // rounded), without the format parsing and locale of snprintf, and without the general
+  // algorithm std::to_chars runs for a precision.
+  // The room for a separator after the number stays out of its bound.
   auto fixed = [](char* at, char* end, double v, int precision) {
-    return std::to_chars(at, end, v, std::chars_format::fixed, precision).ptr;
+    return writeFixed(at, end - 1, v, precision);
   };
   // Finite values under 1e12 fit the buffers; anything else (never in a field) goes through
   // snprintf as before, truncation included.
@@ -55,7 +59,7 @@ void TraceRecorder::record(const World& world) {
     } else {
       char* at = std::copy(time, timeEnd, line);
       *at++ = ',';
-      at = std::to_chars(at, end, i).ptr;
+      at = std::to_chars(at, end - 1, i).ptr;
       *at++ = ',';
       at = fixed(at, end, x, 4);
       *at++ = ',';

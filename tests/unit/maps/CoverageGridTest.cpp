@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -286,6 +288,36 @@ TEST_F(CoverageGridFiles, RoundTripsCountsFieldAndLabel) {
   EXPECT_DOUBLE_EQ(back.fraction(), grid.fraction());
   EXPECT_DOUBLE_EQ(back.field().area(), grid.field().area());
   EXPECT_EQ(back.field().holes().size(), 1u);
+}
+
+TEST_F(CoverageGridFiles, TheRunLengthsAreTheCountsAsJsonWritesThem) {
+  // The file is what nlohmann's dump() of the same object gives, the runs included; a label
+  // holding the array's own key text stays a label.
+  CoverageGrid grid(square(5.0), 0.1);
+  Rng rng(8);
+  for (int k = 0; k < 30; ++k) {
+    const Vec2 c(rng.uniform(-2.5, 2.5), rng.uniform(-2.5, 2.5));
+    grid.markSeen(c, c + Vec2(0.5, 0.1), c + Vec2(0.4, 0.7), c + Vec2(-0.1, 0.4));
+  }
+  const std::string label = "\"counts_rle\":[] and \"counts_rle\":[1,2]";
+  const std::string path = (dir_ / "coverage.json").string();
+  grid.save(path, label);
+  std::ifstream in(path);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j.at("label"), label);
+  nlohmann::json runs = nlohmann::json::array();
+  const auto& counts = grid.counts();
+  for (std::size_t i = 0; i < counts.size();) {
+    std::size_t k = i;
+    while (k < counts.size() && counts[k] == counts[i]) ++k;
+    runs.push_back(counts[i]);
+    runs.push_back(k - i);
+    i = k;
+  }
+  EXPECT_GT(runs.size(), 20u);
+  EXPECT_EQ(j.at("counts_rle"), runs);
+  EXPECT_EQ(text, j.dump() + "\n");  // byte for byte what dump() writes
 }
 
 TEST_F(CoverageGridFiles, BadFilesAreInputErrors) {
