@@ -48,6 +48,11 @@ class PointBins {
         for (int k = start_[c]; k < start_[c + 1]; ++k) f(items_[k], positions_[k]);
       }
   }
+  /// True if no point is binned in cell (cx, cy).
+  [[nodiscard]] bool emptyCell(int cx, int cy) const {
+    const int c = grid_.index(cx, cy);
+    return start_[c] == start_[c + 1];
+  }
   /// Calls f(index, position) for every point binned in cell (cx, cy), in index order.
   template <class F>
   void forEachInCell(int cx, int cy, F&& f) const {

@@ -6,7 +6,8 @@
 // clamped to [minRange, maxRange]; maxRange when nothing is in range. Field frame, metres,
 // radians. The cone geometry relative to the heading is computed once; a reading costs one
 // query of the edges near the cones and a nearest-first scan of the rover bins that stops as
-// soon as no farther rover can change a reading. Not thread-safe (scratch buffers).
+// soon as no farther rover can change a reading, over the cells that hold a rover. Not thread-safe
+// (scratch buffers).
 
 #include <array>
 #include <vector>
