@@ -320,6 +320,36 @@ TEST_F(CoverageGridFiles, TheRunLengthsAreTheCountsAsJsonWritesThem) {
   EXPECT_EQ(text, j.dump() + "\n");  // byte for byte what dump() writes
 }
 
+TEST_F(CoverageGridFiles, CountsSaturateAtTheCeilingAfterALoad) {
+  // A grid read back with counts one below 2^32 - 1: marks stop at the ceiling, the cells
+  // outside the footprint keep theirs, and a first sighting still counts once.
+  CoverageGrid grid(square(2.0), 0.5);  // 4 x 4 cells
+  const std::string path = (dir_ / "full.json").string();
+  grid.save(path);
+  nlohmann::json j;
+  {
+    std::ifstream in(path);
+    j = nlohmann::json::parse(in);
+  }
+  constexpr std::uint32_t kMax = std::numeric_limits<std::uint32_t>::max();
+  j["counts_rle"] = {kMax - 1, 15, 0, 1};  // the last cell (north-east) never seen
+  {
+    std::ofstream out(path);
+    out << j.dump();
+  }
+  CoverageGrid back = CoverageGrid::load(path);
+  EXPECT_EQ(back.maxCount(), kMax - 1);
+  EXPECT_EQ(back.seenFreeCells(), 15u);
+  for (int k = 0; k < 3; ++k)  // the whole grid, three times
+    back.markSeen(Vec2(-1.0, -1.0), Vec2(1.0, -1.0), Vec2(1.0, 1.0), Vec2(-1.0, 1.0));
+  back.markSeen(Vec2(-1.0, -1.0), Vec2(0.0, -1.0), Vec2(0.0, 0.0), Vec2(-1.0, 0.0));
+  EXPECT_EQ(back.count(0, 0), kMax);
+  EXPECT_EQ(back.count(2, 2), kMax);
+  EXPECT_EQ(back.count(3, 3), 3u);  // from zero: three marks
+  EXPECT_EQ(back.seenFreeCells(), 16u);
+  EXPECT_DOUBLE_EQ(back.fraction(), 1.0);
+}
+
 TEST_F(CoverageGridFiles, BadFilesAreInputErrors) {
   CoverageGrid grid(square(2.0), 0.5);
   grid.markSeen(Ring{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}});
