@@ -117,15 +117,17 @@ namespace {
 /// registers), set up once per polygon.
 struct RowMarker {
   std::uint32_t* counts;
+  const std::uint32_t* countsEnd;  ///< one past the last count
   const std::uint64_t* freeBits;
   std::size_t cols, wordsPerRow;
   int lastCol;
   std::size_t firstSeen = 0;  ///< free cells seen for the first time, for the grid's share
 #if defined(__SSE2__)
   __m128d originX, inv, half, lo, hi;
-  RowMarker(std::uint32_t* c, const std::uint64_t* f, int columns, std::size_t words, double ox,
-            double inverse)
+  RowMarker(std::uint32_t* c, const std::uint64_t* f, int columns, std::size_t rowCount,
+            std::size_t words, double ox, double inverse)
       : counts(c),
+        countsEnd(c + static_cast<std::size_t>(columns) * rowCount),
         freeBits(f),
         cols(static_cast<std::size_t>(columns)),
         wordsPerRow(words),
@@ -137,9 +139,10 @@ struct RowMarker {
         hi(_mm_set1_pd(static_cast<double>(columns))) {}
 #else
   double originX, inv, hi;
-  RowMarker(std::uint32_t* c, const std::uint64_t* f, int columns, std::size_t words, double ox,
-            double inverse)
+  RowMarker(std::uint32_t* c, const std::uint64_t* f, int columns, std::size_t rowCount,
+            std::size_t words, double ox, double inverse)
       : counts(c),
+        countsEnd(c + static_cast<std::size_t>(columns) * rowCount),
         freeBits(f),
         cols(static_cast<std::size_t>(columns)),
         wordsPerRow(words),
@@ -151,7 +154,7 @@ struct RowMarker {
 
   /// Adds one to the cells of `row` whose centre x = origin + (col + 0.5) res lies in
   /// [x0, x1) (clamped to the grid).
-  void mark(int row, double x0, double x1) {
+  [[gnu::always_inline]] void mark(int row, double x0, double x1) {
 #if defined(__SSE2__)
     // Both ends at once: per lane the same subtraction, product and subtraction as
     // ceilSmall(std::clamp((x - origin) * inv - 0.5, -1, cols)), the clamp as max then min
@@ -176,7 +179,38 @@ struct RowMarker {
     // A free cell seen for the first time adds to the seen share; counts saturate. Consecutive
     // frames of a rover overlap by most of their cells, so a first sighting is the rare branch.
     std::size_t seen = 0;
-    for (int col = c0; col <= c1; ++col) {
+    int col = c0;
+#if defined(__SSE2__)
+    // Eight cells at a time, without a branch per cell: each lane of the span gets +1 unless it
+    // holds 2^32 - 1, and a lane holding 0 is a first sighting; lanes past the span are written
+    // back as they were (nothing else writes the grid meanwhile). The eight cells from col must
+    // lie in the grid's counts (they may run into the next row); else the cell loop below.
+    const __m128i lanes0 = _mm_set_epi32(3, 2, 1, 0), lanes1 = _mm_set_epi32(7, 6, 5, 4);
+    const __m128i full = _mm_set1_epi32(-1), zero = _mm_setzero_si128();
+    while (col <= c1 && count + col + 8 <= countsEnd) {
+      const __m128i reach = _mm_set1_epi32(c1 - col + 1);  // lane k is in the span if k < reach
+      const __m128i in0 = _mm_cmpgt_epi32(reach, lanes0), in1 = _mm_cmpgt_epi32(reach, lanes1);
+      __m128i* at = reinterpret_cast<__m128i*>(count + col);
+      __m128i v0 = _mm_loadu_si128(at), v1 = _mm_loadu_si128(at + 1);
+      const int zeros =
+          _mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(_mm_cmpeq_epi32(v0, zero), in0))) |
+          (_mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(_mm_cmpeq_epi32(v1, zero), in1))) << 4);
+      if (zeros != 0) [[unlikely]] {
+        for (int k = 0; k < 8; ++k)
+          if ((zeros >> k) & 1) {
+            const int c = col + k;
+            seen += static_cast<std::size_t>((isFree[c >> 6] >> (c & 63)) & 1U);
+          }
+      }
+      // Subtracting -1 adds one: -1 in the span's lanes that are not at the ceiling.
+      v0 = _mm_sub_epi32(v0, _mm_andnot_si128(_mm_cmpeq_epi32(v0, full), in0));
+      v1 = _mm_sub_epi32(v1, _mm_andnot_si128(_mm_cmpeq_epi32(v1, full), in1));
+      _mm_storeu_si128(at, v0);
+      _mm_storeu_si128(at + 1, v1);
+      col += 8;
+    }
+#endif
+    for (; col <= c1; ++col) {
       const std::uint32_t c = count[col];
       if (c == 0) [[unlikely]]
         seen += static_cast<std::size_t>((isFree[col >> 6] >> (col & 63)) & 1U);
@@ -211,7 +245,8 @@ void CoverageGrid::markPolygon(const Vec2* p, std::size_t n) {
   const int r0 = std::max(0, ceilSmall(std::clamp((yLo - origin_.y()) * inv - 0.5, -1.0, rows)));
   const int r1 =
       std::min(rows_ - 1, floorSmall(std::clamp((yHi - origin_.y()) * inv - 0.5, -1.0, rows)));
-  RowMarker marker(counts_.data(), freeBits_.data(), cols_, wordsPerRow_, origin_.x(), inverse_);
+  RowMarker marker(counts_.data(), freeBits_.data(), cols_, static_cast<std::size_t>(rows_),
+                   wordsPerRow_, origin_.x(), inverse_);
   for (int row = r0; row <= r1; ++row) {
     const double y = origin_.y() + (row + 0.5) * resolution_;
     crossings_.clear();
@@ -278,7 +313,8 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
                          static_cast<std::size_t>(firstCol >> 6));
     }
   }
-  RowMarker marker(counts_.data(), freeBits_.data(), cols_, wordsPerRow_, origin_.x(), inverse_);
+  RowMarker marker(counts_.data(), freeBits_.data(), cols_, static_cast<std::size_t>(rows_),
+                   wordsPerRow_, origin_.x(), inverse_);
   // A y-monotone quadrilateral (every camera footprint: the edges' directions in y change
   // twice around the ring) crosses each scan line between yLo and yHi in exactly two edges,
   // one of the chain that rises from yLo to yHi and one of the chain that falls back. Walking

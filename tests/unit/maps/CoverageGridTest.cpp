@@ -251,6 +251,18 @@ TEST(CoverageGrid, QuadrilateralsMatchTheScalarScan) {
   EXPECT_EQ(grid.seenFreeCells(), reference.seenFree);
 }
 
+TEST(CoverageGrid, SpansAtTheGridsLastCellsStayInTheGrid) {
+  // The last row's last cells (where eight cells from a span's start would run past the
+  // counts; the sanitizer build checks the memory) and a row-long span.
+  CoverageGrid grid(square(4.0), 0.1);  // 40 x 40
+  grid.markSeen(Vec2(1.46, 1.92), Vec2(2.0, 1.92), Vec2(2.0, 2.0), Vec2(1.46, 2.0));
+  for (int col = 0; col < 40; ++col) EXPECT_EQ(grid.count(col, 39), col >= 35 ? 1u : 0u) << col;
+  EXPECT_EQ(grid.seenFreeCells(), 5u);
+  grid.markSeen(Vec2(-2.0, 1.9), Vec2(2.0, 1.9), Vec2(2.0, 2.0), Vec2(-2.0, 2.0));
+  for (int col = 0; col < 40; ++col) EXPECT_EQ(grid.count(col, 39), col >= 35 ? 2u : 1u) << col;
+  EXPECT_EQ(grid.seenFreeCells(), 40u);
+}
+
 TEST(CoverageGrid, RocksAndThingsOutsideAreSeenButDoNotCount) {
   CoverageGrid grid(square(4.0, {squareRing(Vec2(1.2, 1.2), 1.0)}), 0.1);
   grid.markSeen(Ring{{0.7, 0.7}, {1.7, 0.7}, {1.7, 1.7}, {0.7, 1.7}});  // exactly the rock
