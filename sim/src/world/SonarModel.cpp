@@ -189,9 +189,11 @@ void SonarModel::read(int self, const Vec2& position, const Vec2& heading, Stati
   }
   if (cells_.size() < columns * rows) cells_.resize(columns * rows);
   std::size_t cellCount = 0;
-  // Only the cells that hold a rover: an empty cell changes no reading, and leaving it out
-  // changes neither the order of the others (the sort is stable) nor where the scan stops (it
-  // stops at the first cell too far for the nearest hits so far, which empty cells do not move).
+  // Only the cells that hold a rover: an empty cell changes no reading, and the scan stops
+  // where it did (at the first cell too far for the nearest hits so far, which empty cells do
+  // not move). Up to 16 cells the order of the others is the one they had among all cells (the
+  // sort is stable); beyond, cells at the same distance may come in another order, and the
+  // minima do not depend on it (SonarModelTest compares every reading with the brute force).
   for (int cy = cr.y0; cy <= cr.y1; ++cy) {
     const Axis& row = rows_[static_cast<std::size_t>(cy - cr.y0)];
     for (int cx = cr.x0; cx <= cr.x1; ++cx) {
