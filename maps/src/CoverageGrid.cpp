@@ -117,7 +117,7 @@ namespace {
 /// registers), set up once per polygon.
 struct RowMarker {
   std::uint32_t* counts;
-  const std::uint32_t* countsEnd;  ///< one past the last count
+  std::size_t cellCount;  ///< counts in the grid
   const std::uint64_t* freeBits;
   std::size_t cols, wordsPerRow;
   int lastCol;
@@ -127,7 +127,7 @@ struct RowMarker {
   RowMarker(std::uint32_t* c, const std::uint64_t* f, int columns, std::size_t rowCount,
             std::size_t words, double ox, double inverse)
       : counts(c),
-        countsEnd(c + static_cast<std::size_t>(columns) * rowCount),
+        cellCount(static_cast<std::size_t>(columns) * rowCount),
         freeBits(f),
         cols(static_cast<std::size_t>(columns)),
         wordsPerRow(words),
@@ -142,7 +142,7 @@ struct RowMarker {
   RowMarker(std::uint32_t* c, const std::uint64_t* f, int columns, std::size_t rowCount,
             std::size_t words, double ox, double inverse)
       : counts(c),
-        countsEnd(c + static_cast<std::size_t>(columns) * rowCount),
+        cellCount(static_cast<std::size_t>(columns) * rowCount),
         freeBits(f),
         cols(static_cast<std::size_t>(columns)),
         wordsPerRow(words),
@@ -187,7 +187,8 @@ struct RowMarker {
     // lie in the grid's counts (they may run into the next row); else the cell loop below.
     const __m128i lanes0 = _mm_set_epi32(3, 2, 1, 0), lanes1 = _mm_set_epi32(7, 6, 5, 4);
     const __m128i full = _mm_set1_epi32(-1), zero = _mm_setzero_si128();
-    while (col <= c1 && count + col + 8 <= countsEnd) {
+    const std::size_t room = cellCount - static_cast<std::size_t>(row) * cols;  // cells from count
+    while (col <= c1 && static_cast<std::size_t>(col) + 8 <= room) {
       const __m128i reach = _mm_set1_epi32(c1 - col + 1);  // lane k is in the span if k < reach
       const __m128i in0 = _mm_cmpgt_epi32(reach, lanes0), in1 = _mm_cmpgt_epi32(reach, lanes1);
       __m128i* at = reinterpret_cast<__m128i*>(count + col);
