@@ -7,6 +7,7 @@ add_library(swarmplan_maps
   src/KmlFieldReader.cpp
   src/SharedMap.cpp
   src/CoverageGrid.cpp
+  src/Random.cpp
 )
 add_library(swarmplan::maps ALIAS swarmplan_maps)
 target_include_directories(swarmplan_maps PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

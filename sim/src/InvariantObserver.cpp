@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "UniformGrid.hpp"
+#include "swarmplan/maps/SinCos.hpp"
 #include "world/StaticObstacles.hpp"
 
 namespace swarmplan {
@@ -119,8 +120,7 @@ void InvariantObserver::check(const Field& field, const WorldParams& params,
         if (r.carriedCube != c)
           fail(truth, cube.carrier, c,
                "carried by this rover, which holds cube " + std::to_string(r.carriedCube));
-        const Vec2 gripper = r.pose.position + params.body.gripperReach *
-                                                   Vec2(std::cos(r.pose.yaw), std::sin(r.pose.yaw));
+        const Vec2 gripper = r.pose.position + params.body.gripperReach * headingVector(r.pose.yaw);
         const double off = (cube.position - gripper).norm();
         if (!(off <= options_.gripperTolerance))
           fail(truth, cube.carrier, c,

@@ -2,11 +2,13 @@
 
 #include <algorithm>
 
+#include "swarmplan/maps/SinCos.hpp"
+
 namespace swarmplan::detail {
 
 namespace {
 Vec2 unit(double yaw) {
-  return Vec2(std::cos(yaw), std::sin(yaw));
+  return headingVector(yaw);
 }
 }  // namespace
 

@@ -10,6 +10,7 @@
 #include "swarmplan/maps/Parameters.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/maps/SharedMap.hpp"
+#include "swarmplan/maps/SinCos.hpp"
 #include "swarmplan/scenario/RoverAssembly.hpp"
 #include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/sim/SimBus.hpp"
@@ -118,7 +119,7 @@ class CalibrationSampler final : public WorldObserver {
     const Pose2& truth = world.rovers()[i].pose;
     const Vec2 d = b.homeEstimate() - estimate.position;
     const double turn = truth.yaw - estimate.yaw;
-    const double c = std::cos(turn), sn = std::sin(turn);
+    const auto [sn, c] = sinCos(turn);
     const Vec2 believedHome = truth.position + Vec2(c * d.x() - sn * d.y(), sn * d.x() + c * d.y());
     s.homeErrorM = (believedHome - world.field().zone().centre).norm();
     return s;

@@ -10,6 +10,7 @@
 #include "UniformGrid.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Random.hpp"
+#include "swarmplan/maps/SinCos.hpp"
 #include "swarmplan/scenario/FieldFrame.hpp"
 #include "swarmplan/sim/SimBus.hpp"
 #include "swarmplan/sim/SimRoverIO.hpp"
@@ -30,7 +31,7 @@ namespace swarmplan {
 namespace {
 
 Vec2 rotateBy(const Vec2& v, double angle) {
-  const double c = std::cos(angle), s = std::sin(angle);
+  const auto [s, c] = sinCos(angle);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 
@@ -417,7 +418,7 @@ void World::Impl::updateOdometryAndCarried() {
     const double as = op.angularNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.angularNoise) : 1.0;
     const Vec2 measured = ls * local;
     const double measuredTurn = as * turn;
-    const double c = std::cos(r.odometryPose.yaw), s = std::sin(r.odometryPose.yaw);
+    const auto [s, c] = sinCos(r.odometryPose.yaw);
     r.odometryPose.position +=
         Vec2(c * measured.x() - s * measured.y(), s * measured.x() + c * measured.y());
     r.odometryPose.yaw = wrapAngleFast(r.odometryPose.yaw + measuredTurn);

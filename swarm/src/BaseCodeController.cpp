@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "swarmplan/maps/SinCos.hpp"
 #include "swarmplan/swarm/WaypointDriver.hpp"
 
 namespace swarmplan {
@@ -29,7 +30,7 @@ DriveParams driveParams(const BaseCodeParams& p) {
 }
 
 Vec2 unit(double yaw) {
-  return Vec2(std::cos(yaw), std::sin(yaw));
+  return headingVector(yaw);
 }
 
 }  // namespace
@@ -177,7 +178,7 @@ struct BaseCodeController::Impl {
           closestCamRange = range;
           closestCube = tag.relative;
         }
-        const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+        const auto [s, c] = sinCos(pose.yaw);
         events.onCubeSeen(context(),
                           pose.position + Vec2(c * tag.relative.x() - s * tag.relative.y(),
                                                s * tag.relative.x() + c * tag.relative.y()));

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "PathNavigator.hpp"
+#include "swarmplan/maps/SinCos.hpp"
 #include "swarmplan/swarm/FrameCalibrator.hpp"
 #include "swarmplan/swarm/HomeEstimator.hpp"
 #include "swarmplan/swarm/PoseEstimator.hpp"
@@ -39,13 +40,13 @@ std::string_view toString(BehaviourState s) {
 namespace {
 
 Vec2 toField(const Pose2& pose, const Vec2& relative) {
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  const auto [s, c] = sinCos(pose.yaw);
   return pose.position +
          Vec2(c * relative.x() - s * relative.y(), s * relative.x() + c * relative.y());
 }
 Vec2 toRover(const Pose2& pose, const Vec2& field) {
   const Vec2 d = field - pose.position;
-  const double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+  const auto [s, c] = sinCos(pose.yaw);
   return {c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
 }
 
@@ -379,7 +380,7 @@ struct BehaviourController::Impl {
     if (d <= 0.0) return false;
     avoidPhase = AvoidPhase::Escape;
     crowdEscape = true;
-    escapeTarget = toField(pose.pose(), Vec2(d * std::cos(aim), d * std::sin(aim)));
+    escapeTarget = toField(pose.pose(), d * headingVector(aim));
     driver.reset();
     return true;
   }
@@ -414,7 +415,7 @@ struct BehaviourController::Impl {
         nearest = i;
     const double aim = (1 - nearest) * params.avoidance.sonarSideAngle;  // left +, right -
     const double r = sonar.range[static_cast<std::size_t>(nearest)];
-    const Vec2 point = toField(pose.pose(), Vec2(r * std::cos(aim), r * std::sin(aim)));
+    const Vec2 point = toField(pose.pose(), r * headingVector(aim));
     if (listening && nearPeer(point)) return;  // another rover, not an obstacle
     io.broadcast(ObstacleMessage{point});
     events.onObstacle(context(), point);
@@ -467,8 +468,7 @@ struct BehaviourController::Impl {
   void aimAtZoneTags() {
     Vec2 d = zoneTagsMean - zoneTagsViewer.position;
     const double len = d.norm();
-    d = len > 1e-6 ? Vec2(d / len)
-                   : Vec2(std::cos(zoneTagsViewer.yaw), std::sin(zoneTagsViewer.yaw));
+    d = len > 1e-6 ? Vec2(d / len) : headingVector(zoneTagsViewer.yaw);
     if (dropAimed) {
       // Turning in place, the camera sweeps along the edge and the mean of the tags it sees
       // moves with the heading: re-aiming then chases the view and the turn never ends.
@@ -666,7 +666,7 @@ struct BehaviourController::Impl {
         }
         const double r = (spiralStep + 1) * dp.spiralGrowth;
         const double a = spiralPhase + spiralStep * dp.spiralStepAngle;
-        const Vec2 target = home.estimate() + r * Vec2(std::cos(a), std::sin(a));
+        const Vec2 target = home.estimate() + r * headingVector(a);
         const WaypointDriveResult res = driver.step(pose.pose(), target);
         if (res.reached) {
           ++spiralStep;

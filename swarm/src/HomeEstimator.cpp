@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 
+#include "swarmplan/maps/SinCos.hpp"
+
 namespace swarmplan {
 
 namespace {
@@ -49,7 +51,7 @@ bool HomeEstimator::contains(const Vec2& p, double margin) const {
 bool HomeEstimator::update(const Pose2& viewer, std::span<const TagDetection> tags) {
   std::array<Vec2, kMaxTags> pts;
   std::size_t n = 0;
-  const double c = std::cos(viewer.yaw), s = std::sin(viewer.yaw);
+  const auto [s, c] = sinCos(viewer.yaw);
   for (const TagDetection& t : tags) {
     if (t.kind != TagKind::Zone || n == kMaxTags) continue;
     pts[n++] = viewer.position + Vec2(c * t.relative.x() - s * t.relative.y(),

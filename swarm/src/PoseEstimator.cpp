@@ -1,23 +1,14 @@
 #include "swarmplan/swarm/PoseEstimator.hpp"
 
 #include <cmath>
-#if defined(__GLIBC__)
-#include <math.h>  // sincos
-#endif
+
+#include "swarmplan/maps/SinCos.hpp"
 
 namespace swarmplan {
 
 namespace {
 Vec2 rotate(const Vec2& v, double yaw) {
-  double c, s;
-#if defined(__GLIBC__)
-  // One call for both: glibc's sincos runs the code of its sin and cos, so the values are
-  // bitwise theirs (GCC already merges the pair where it can see it; this says so everywhere).
-  ::sincos(yaw, &s, &c);
-#else
-  c = std::cos(yaw);
-  s = std::sin(yaw);
-#endif
+  const auto [s, c] = sinCos(yaw);
   return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
 }
 }  // namespace

@@ -21,8 +21,9 @@ else
   fail "help: swarmplan map --help did not print a usage"
 fi
 
-# --- a run with rocks, so that the sonars report obstacles --------------------------------
-if ! "$BIN" sim --scenario swarmathon-prelim-rocks --minutes 3 --seed 6 --picture --out run \
+# --- a run with rocks, so that the sonars report obstacles (10 minutes: in 3, only about half
+# of the seeds meet a rock) ---------------------------------------------------------------
+if ! "$BIN" sim --scenario swarmathon-prelim-rocks --minutes 10 --seed 6 --picture --out run \
   >sim.out 2>sim.err; then
   fail "sim --picture: $(cat sim.err)"
 fi
@@ -80,7 +81,7 @@ else
 fi
 
 # The same seed gives the same map file and coverage.
-"$BIN" sim --scenario swarmathon-prelim-rocks --minutes 3 --seed 6 --out run2 >/dev/null 2>&1
+"$BIN" sim --scenario swarmathon-prelim-rocks --minutes 10 --seed 6 --out run2 >/dev/null 2>&1
 if cmp -s run/map.bt run2/map.bt && cmp -s run/coverage.json run2/coverage.json; then
   pass "same seed, same map.bt and coverage.json"
 else

@@ -1,27 +1,18 @@
 #pragma once
 // A rover's heading as a unit vector and its body frame (x forward, y left), shared by the
-// World's components. heading() is bitwise (cos, sin); RoverFrame::toLocal is the field-to-body
-// transform with the cosine and sine computed once for many points.
+// World's components. heading() is (cos, sin) by sinCos (maps/SinCos.hpp); RoverFrame::toLocal
+// is the field-to-body transform with the cosine and sine computed once for many points.
 
 #include <cmath>
-#if defined(__GLIBC__)
-#include <math.h>  // sincos
-#endif
 
 #include "swarmplan/maps/Geometry.hpp"
+#include "swarmplan/maps/SinCos.hpp"
 
 namespace swarmplan::detail {
 
-/// (cos, sin) of yaw. glibc's sincos runs the code of its sin and cos, so one call gives
-/// bitwise their values (GCC merges such pairs itself where it sees both).
+/// (cos, sin) of yaw.
 inline Vec2 heading(double yaw) {
-#if defined(__GLIBC__)
-  double s, c;
-  ::sincos(yaw, &s, &c);
-  return Vec2(c, s);
-#else
-  return Vec2(std::cos(yaw), std::sin(yaw));
-#endif
+  return headingVector(yaw);
 }
 
 /// A pose's frame with its cosine and sine computed once, for many points.

@@ -70,15 +70,25 @@ TEST(CalibrationRun, HeadingWithinFiveDegreesAfterThePhaseOnNineOfTenSeeds) {
 
 TEST(CalibrationRun, WithoutCalibrationTheErrorIsTheRotation) {
   const StrategyRegistry registry = builtinStrategies();
-  Scenario s = physicalRound(3, 45.0);
-  s.behaviour.calibration.enabled = false;
-  const RunResult r = runSimulation(s, registry, everyTenSeconds());
-  for (const RoverStats& st : r.roverStats) {
-    ASSERT_TRUE(st.calibration.has_value());
-    EXPECT_FALSE(st.calibration->estimated);
-    EXPECT_NEAR(st.calibration->end.rotationErrorDeg, -45.0, 1e-9);
-    EXPECT_GT(std::abs(st.calibration->end.headingErrorDeg), 30.0);
+  // The GPS frame stays turned by the whole rotation; the heading, fused from it and the
+  // odometry, ends near it: every rover far from the calibrated rounds' 5 degrees, the mean
+  // within a few degrees of 45.
+  double sum = 0.0;
+  int rovers = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    Scenario s = physicalRound(seed, 45.0);
+    s.behaviour.calibration.enabled = false;
+    const RunResult r = runSimulation(s, registry, everyTenSeconds());
+    for (const RoverStats& st : r.roverStats) {
+      ASSERT_TRUE(st.calibration.has_value());
+      EXPECT_FALSE(st.calibration->estimated);
+      EXPECT_NEAR(st.calibration->end.rotationErrorDeg, -45.0, 1e-9);
+      EXPECT_GT(std::abs(st.calibration->end.headingErrorDeg), 20.0) << "seed " << seed;
+      sum += std::abs(st.calibration->end.headingErrorDeg);
+      ++rovers;
+    }
   }
+  EXPECT_NEAR(sum / rovers, 45.0, 8.0);
 }
 
 TEST(CalibrationRun, AToldRotationHasNoPhaseAndAnExactGpsFrame) {

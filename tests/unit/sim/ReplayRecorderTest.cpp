@@ -67,42 +67,46 @@ TEST(ReplayRecorder, RecordingLeavesTheTraceAsItIs) {
 }
 
 TEST(ReplayRecorder, CubeEventsReplayToTheEndStateAndTheTraceScore) {
-  // Six rovers, so that some push loose cubes in four minutes whatever their paths.
-  Scenario s = round(3);
-  s.rovers = 6;
-  const Recorded r = record(s);
-  ASSERT_GT(r.run.collected, 0);
-  ASSERT_EQ(r.log.initialCubes, r.run.initialCubes);
-  // Frames on the trace's grid.
-  const auto score = traceScore(r.run.trace);
-  ASSERT_EQ(r.log.frames.size(), score.size());
-  for (std::size_t i = 0; i < score.size(); ++i) EXPECT_NEAR(r.log.frames[i], score[i].first, 5e-4);
-
-  std::vector<ReplayLog::CubeCode> state(r.log.initialCubes.size(), ReplayLog::CubeCode::Field);
-  std::vector<Vec2> where = r.log.initialCubes;
-  std::size_t next = 0;
+  // Six rovers in four minutes, three seeds: every round replays to its end state, and rovers
+  // push loose cubes in most rounds (not in every one: a seed's rovers can stay clear).
   bool pushedSeen = false;
-  for (std::size_t f = 0; f < r.log.frames.size(); ++f) {
-    for (; next < r.log.cubes.size() && r.log.cubes[next].t <= r.log.frames[f] + 1e-9; ++next) {
-      const auto& e = r.log.cubes[next];
-      state[static_cast<std::size_t>(e.cube)] = e.state;
-      where[static_cast<std::size_t>(e.cube)] = e.position;
-      pushedSeen = pushedSeen || e.state == ReplayLog::CubeCode::Pushed;
+  for (std::uint64_t seed = 2; seed <= 4; ++seed) {
+    Scenario s = round(seed);
+    s.rovers = 6;
+    const Recorded r = record(s);
+    ASSERT_GT(r.run.collected, 0) << "seed " << seed;
+    ASSERT_EQ(r.log.initialCubes, r.run.initialCubes);
+    // Frames on the trace's grid.
+    const auto score = traceScore(r.run.trace);
+    ASSERT_EQ(r.log.frames.size(), score.size());
+    for (std::size_t i = 0; i < score.size(); ++i)
+      EXPECT_NEAR(r.log.frames[i], score[i].first, 5e-4);
+
+    std::vector<ReplayLog::CubeCode> state(r.log.initialCubes.size(), ReplayLog::CubeCode::Field);
+    std::vector<Vec2> where = r.log.initialCubes;
+    std::size_t next = 0;
+    for (std::size_t f = 0; f < r.log.frames.size(); ++f) {
+      for (; next < r.log.cubes.size() && r.log.cubes[next].t <= r.log.frames[f] + 1e-9; ++next) {
+        const auto& e = r.log.cubes[next];
+        state[static_cast<std::size_t>(e.cube)] = e.state;
+        where[static_cast<std::size_t>(e.cube)] = e.position;
+        pushedSeen = pushedSeen || e.state == ReplayLog::CubeCode::Pushed;
+      }
+      int collected = 0;
+      for (auto c : state) collected += c == ReplayLog::CubeCode::Collected;
+      EXPECT_EQ(collected, score[f].second) << "seed " << seed << " frame " << f;
     }
-    int collected = 0;
-    for (auto c : state) collected += c == ReplayLog::CubeCode::Collected;
-    EXPECT_EQ(collected, score[f].second) << "frame " << f;
-  }
-  EXPECT_EQ(next, r.log.cubes.size());
-  for (std::size_t i = 0; i < r.run.finalCubes.size(); ++i) {
-    const CubeTruth& c = r.run.finalCubes[i];
-    EXPECT_EQ(state[i] == ReplayLog::CubeCode::Carried, c.state == CubeState::Carried) << i;
-    EXPECT_EQ(state[i] == ReplayLog::CubeCode::Collected, c.state == CubeState::Collected) << i;
-    if (c.state != CubeState::Carried) {
-      EXPECT_LE((where[i] - c.position).norm(), 0.005 + 1e-9) << i;
+    EXPECT_EQ(next, r.log.cubes.size());
+    for (std::size_t i = 0; i < r.run.finalCubes.size(); ++i) {
+      const CubeTruth& c = r.run.finalCubes[i];
+      EXPECT_EQ(state[i] == ReplayLog::CubeCode::Carried, c.state == CubeState::Carried) << i;
+      EXPECT_EQ(state[i] == ReplayLog::CubeCode::Collected, c.state == CubeState::Collected) << i;
+      if (c.state != CubeState::Carried) {
+        EXPECT_LE((where[i] - c.position).norm(), 0.005 + 1e-9) << i;
+      }
     }
   }
-  EXPECT_TRUE(pushedSeen) << "rovers push loose cubes in four minutes";
+  EXPECT_TRUE(pushedSeen) << "rovers push loose cubes in three four-minute rounds";
 }
 
 TEST(ReplayRecorder, CountersEndAsTheRoversStats) {

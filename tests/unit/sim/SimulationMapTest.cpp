@@ -15,11 +15,16 @@
 namespace swarmplan {
 namespace {
 
-Scenario rockyRound(std::uint64_t seed) {
+Scenario rockyRound(std::uint64_t seed, double minutes = 3.0) {
   Scenario s = loadScenario("swarmathon-prelim-rocks");  // rocks make the sonars report obstacles
   s.seed = seed;
-  s.minutes = 3.0;
+  s.minutes = minutes;
   return s;
+}
+/// Long enough that the rovers' sonars meet the rocks in most rounds (in three minutes, in
+/// about half of them).
+Scenario longRockyRound(std::uint64_t seed) {
+  return rockyRound(seed, 10.0);
 }
 
 RunResult run(const Scenario& s) {
@@ -56,7 +61,7 @@ TEST(SimulationMap, CoverageGrowsMonotonicallyAndIsSampledWithTheScore) {
 }
 
 TEST(SimulationMap, UpdatesArriveOncePerTickInRoverIdOrderAndAreReproducible) {
-  const RunResult a = run(rockyRound(6));
+  const RunResult a = run(longRockyRound(6));
   ASSERT_TRUE(a.map);
   ASSERT_FALSE(a.mapUpdates.empty()) << "no rover met an obstacle: the test shows nothing";
   std::set<int> senders = {a.mapUpdates.front().from.value};
@@ -98,7 +103,7 @@ TEST(SimulationMap, UpdatesArriveOncePerTickInRoverIdOrderAndAreReproducible) {
   for (const Vec2& p : cells) held.emplace(p.x(), p.y());
   EXPECT_EQ(applied, held);
 
-  const RunResult b = run(rockyRound(6));
+  const RunResult b = run(longRockyRound(6));
   EXPECT_EQ(a.mapUpdates, b.mapUpdates);
   EXPECT_EQ(a.coverageOverTime, b.coverageOverTime);
   EXPECT_EQ(a.coverageGrid->counts(), b.coverageGrid->counts());

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstdint>
 
+#include "swarmplan/maps/ZigguratTables.hpp"
+
 namespace swarmplan {
 
 /// Stream categories: one per consumer kind, so streams never collide.
@@ -31,7 +33,6 @@ class Rng {
   void reseed(std::uint64_t seed) {
     std::uint64_t x = seed;
     for (auto& s : state_) s = splitmix(x);
-    haveSpare_ = false;
   }
 
   std::uint64_t next() {
@@ -53,22 +54,19 @@ class Rng {
   /// Uniform integer in [0, n).
   std::uint64_t below(std::uint64_t n) { return n == 0 ? 0 : next() % n; }
   bool bernoulli(double p) { return uniform() < p; }
-  /// Gaussian by the polar Box-Muller method.
+  /// Gaussian by the ziggurat method (Marsaglia and Tsang 2000; 128 layers, ZigguratTables.hpp):
+  /// one draw gives the layer (its low 7 bits) and the abscissa (its top 53 bits, independent
+  /// of the layer's, after Doornik 2005). 98.8 % of draws land inside a layer's rectangle and
+  /// cost a multiply; the rest test the curve's edge or draw from the tail (normalEdge).
   double normal(double mean = 0.0, double sigma = 1.0) {
-    if (haveSpare_) {
-      haveSpare_ = false;
-      return mean + sigma * spare_;
+    for (;;) {
+      const std::uint64_t bits = next();
+      const unsigned layer = static_cast<unsigned>(bits & 127U);
+      const double u = static_cast<double>(bits >> 11) * 0x1.0p-52 - 1.0;  // [-1, 1)
+      if (std::abs(u) < detail::kZigRatio[layer]) return mean + sigma * (u * detail::kZigX[layer]);
+      const double z = normalEdge(layer, u);
+      if (!std::isnan(z)) return mean + sigma * z;
     }
-    double u, v, s;
-    do {
-      u = uniform(-1.0, 1.0);
-      v = uniform(-1.0, 1.0);
-      s = u * u + v * v;
-    } while (s >= 1.0 || s == 0.0);
-    const double f = std::sqrt(-2.0 * std::log(s) / s);
-    spare_ = v * f;
-    haveSpare_ = true;
-    return mean + sigma * u * f;
   }
   /// Exponential with rate lambda.
   double exponential(double lambda) { return -std::log(1.0 - uniform()) / lambda; }
@@ -83,9 +81,11 @@ class Rng {
   }
   static std::uint64_t mix(std::uint64_t x) { return splitmix(x); }
 
+  /// The ziggurat's rare cases: u * kZigX[layer] if it lies under the curve, else NaN (the
+  /// draw is rejected); layer 0 beyond the tail's start draws from the tail.
+  double normalEdge(unsigned layer, double u);
+
   std::uint64_t state_[4]{};
-  double spare_ = 0.0;
-  bool haveSpare_ = false;
 };
 
 }  // namespace swarmplan
