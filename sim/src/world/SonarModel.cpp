@@ -34,7 +34,7 @@ double SonarModel::queryReach() const {
 void SonarModel::read(int self, const Vec2& position, const Vec2& heading, StaticEdgeGrid& edges,
                       const PointBins& rovers, Rng& rng, SimTime stamp, SonarReadings& out) {
   const SonarParams& sp = params_;
-  // One sincos per reading: every direction below is a fixed offset from the heading, rotated.
+  // No sincos per reading: every direction below is a fixed offset from the heading, rotated.
   const Vec2 fwd = heading;
   auto rotate = [&](double c, double s) {
     return Vec2(fwd.x() * c - fwd.y() * s, fwd.x() * s + fwd.y() * c);
