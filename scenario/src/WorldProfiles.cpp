@@ -148,10 +148,10 @@ const std::vector<ProfileValue>& physicalValues() {
   return values;
 }
 
-}  // namespace
-
-std::vector<WorldProfile> worldProfiles() {
-  return {
+/// The profiles, built once (every run looks its profile up; building them all costs about a
+/// million instructions, a percent of a 3-rover round).
+const std::vector<WorldProfile>& builtProfiles() {
+  static const std::vector<WorldProfile> profiles = {
       {"swarmathon",
        "the competition rovers' sensor noise and drift, 85 % grab success (the defaults)",
        "../shared/spec/SWARMATHON.md", swarmathonNoise()},
@@ -169,11 +169,18 @@ std::vector<WorldProfile> worldProfiles() {
        "the rules and the base code's rover firmware; most sizes unpublished (status U)",
        overlay(overlay(swarmathonNoise(), gazeboValues()), physicalValues())},
   };
+  return profiles;
+}
+
+}  // namespace
+
+std::vector<WorldProfile> worldProfiles() {
+  return builtProfiles();
 }
 
 WorldProfile worldProfile(const std::string& name) {
   std::string known;
-  for (WorldProfile& p : worldProfiles()) {
+  for (const WorldProfile& p : builtProfiles()) {
     if (p.name == name) return p;
     known += (known.empty() ? "" : ", ") + p.name;
   }
@@ -181,7 +188,12 @@ WorldProfile worldProfile(const std::string& name) {
 }
 
 void applyWorldProfile(ParameterTable& table, const std::string& name) {
-  for (const ProfileValue& v : worldProfile(name).values) table.set(v.name, v.value);
+  for (const WorldProfile& p : builtProfiles())
+    if (p.name == name) {
+      for (const ProfileValue& v : p.values) table.set(v.name, v.value);
+      return;
+    }
+  (void)worldProfile(name);  // the unknown name's error
 }
 
 void applyWorldProfile(WorldParams& world, const std::string& name) {
