@@ -73,6 +73,13 @@ class PointBins {
     const Range& range = range_[static_cast<std::size_t>(grid_.index(cx, cy))];
     for (int k = range.begin; k < range.end; ++k) f(items_[k], positions_[k]);
   }
+  /// Points binned at the last rebuild.
+  [[nodiscard]] std::size_t size() const { return items_.size(); }
+  /// Calls f(index, position) for every point, in cell order (index order within a cell).
+  template <class F>
+  void forEachPoint(F&& f) const {
+    for (std::size_t k = 0; k < items_.size(); ++k) f(items_[k], positions_[k]);
+  }
   /// Calls f(index) for every point binned in a cell overlapping [lo, hi].
   template <class F>
   void forEach(const Vec2& lo, const Vec2& hi, F&& f) const {

@@ -140,6 +140,12 @@ void SonarModel::read(int self, const Vec2& position, const Vec2& heading, Stati
       best[k] = std::min(best[k], d);
     }
   };
+  // A few rovers in all: every one of them, without the cells' set-up (the same minima).
+  if (rovers.size() <= kScanEveryRover) {
+    rovers.forEachPoint(seeRover);
+    writeReadings(best, rng, stamp, out);
+    return;
+  }
   // Nearest cells first. The cells of the box that may hold a rover in range and in the wedge
   // are visited by their distance from the apex; once a cell is farther, less a body, than
   // every cone's nearest hit so far (or than the range), no rover in it or in any later cell
@@ -232,6 +238,12 @@ void SonarModel::read(int self, const Vec2& position, const Vec2& heading, Stati
     if (cell.dist - r > bound + kCellEps) break;
     rovers.forEachInCell(cell.cx, cell.cy, seeRover);
   }
+  writeReadings(best, rng, stamp, out);
+}
+
+void SonarModel::writeReadings(const double (&best)[3], Rng& rng, SimTime stamp,
+                               SonarReadings& out) const {
+  const SonarParams& sp = params_;
   for (int k = 0; k < 3; ++k) {
     if (best[k] > sp.maxRange) {
       out.range[k] = sp.maxRange;  // nothing in the cone

@@ -5,9 +5,10 @@
 // nearest wall or rock edge or other rover's contact disc inside the cone, plus Gaussian noise,
 // clamped to [minRange, maxRange]; maxRange when nothing is in range. Field frame, metres,
 // radians. The cone geometry relative to the heading is computed once; a reading costs one
-// query of the edges near the cones and a nearest-first scan of the rover bins that stops as
-// soon as no farther rover can change a reading, over the cells that hold a rover. Not thread-safe
-// (scratch buffers).
+// query of the edges near the cones and, among more than 32 rovers, a nearest-first scan of the
+// rover bins that stops as soon as no farther rover can change a reading, over the cells that
+// hold a rover (among fewer, a look at every rover: the same minima). Not thread-safe (scratch
+// buffers).
 
 #include <array>
 #include <vector>
@@ -39,6 +40,13 @@ class SonarModel {
             const PointBins& rovers, Rng& rng, SimTime stamp, SonarReadings& out);
 
  private:
+  /// Up to this many rovers in all, a reading looks at every one instead of scanning the bins'
+  /// cells nearest first: fewer instructions than the cells' set-up, the same minima.
+  static constexpr std::size_t kScanEveryRover = 32;
+
+  /// Noise and clamping of the per-cone minima `best` into `out`.
+  void writeReadings(const double (&best)[3], Rng& rng, SimTime stamp, SonarReadings& out) const;
+
   SonarParams params_;
   double roverRadius_ = 0.0;
   // Sonar geometry relative to the heading (cos, sin pairs), fixed for a run.

@@ -1,6 +1,7 @@
 // SonarModel on its own: walls and rovers seen at their true distance from the apex, nothing
-// in range reads the maximum, noise stays within [min, max], and the nearest-first scan of the
-// rover bins gives bitwise the minimum over every rover and edge (the brute force).
+// in range reads the maximum, noise stays within [min, max], and both the nearest-first scan of
+// the rover bins and the look at every rover of a small swarm give bitwise the minimum over
+// every rover and edge (the brute force).
 
 #include <gtest/gtest.h>
 
@@ -88,31 +89,35 @@ TEST(SonarModel, NoisyReadingsStayWithinTheReportedRange) {
 
 TEST(SonarModel, TheNearestFirstScanEqualsTheMinimumOverEverything) {
   // A crowd of rovers and a rock: the model's readings must be bitwise the brute-force minimum
-  // over every edge and every other rover's disc, for every rover and many headings.
-  const Ring rock = squareRing(Vec2(2.0, -1.0), 0.8);
-  Rng layout(7, RngCategory::Layout, 0);
-  std::vector<Vec2> rovers;
-  while (rovers.size() < 60) {
-    const Vec2 p(layout.uniform(-4.5, 4.5), layout.uniform(-4.5, 4.5));
-    if ((p - Vec2(2.0, -1.0)).cwiseAbs().maxCoeff() > 0.7) rovers.push_back(p);
-  }
-  SonarScene s(squareField(10.0, {rock}), noiseFree(), rovers);
-  const double aims[3] = {s.params.sideAngle, 0.0, -s.params.sideAngle};
-  for (int i = 0; i < static_cast<int>(rovers.size()); ++i) {
-    const double yaw = layout.uniform(-kPi, kPi);
-    const SonarReadings r = s.read(i, yaw);
-    const Vec2 apex = rovers[i] + s.params.mountOffset * detail::heading(yaw);
-    for (int k = 0; k < 3; ++k) {
-      const detail::SonarCone cone = detail::makeCone(apex, yaw + aims[k], s.params.halfCone);
-      double best = detail::kNoHit;
-      for (const detail::Edge& e : s.edges.edges())
-        best = std::min(best, detail::coneSegmentDistance(cone, e.a, e.b));
-      for (int j = 0; j < static_cast<int>(rovers.size()); ++j)
-        if (j != i) best = std::min(best, detail::coneDiscDistance(cone, rovers[j], s.radius));
-      const double expected = best > s.params.maxRange
-                                  ? s.params.maxRange
-                                  : std::clamp(best, s.params.minRange, s.params.maxRange);
-      EXPECT_NEAR(r.range[k], expected, 1e-12) << "rover " << i << " cone " << k;
+  // over every edge and every other rover's disc, for every rover and many headings. 60 rovers
+  // take the nearest-first scan of the bins' cells; 20 (at most 32) the look at every rover.
+  for (const std::size_t crowd : {std::size_t{60}, std::size_t{20}}) {
+    const Ring rock = squareRing(Vec2(2.0, -1.0), 0.8);
+    Rng layout(7, RngCategory::Layout, crowd);
+    std::vector<Vec2> rovers;
+    while (rovers.size() < crowd) {
+      const Vec2 p(layout.uniform(-4.5, 4.5), layout.uniform(-4.5, 4.5));
+      if ((p - Vec2(2.0, -1.0)).cwiseAbs().maxCoeff() > 0.7) rovers.push_back(p);
+    }
+    SonarScene s(squareField(10.0, {rock}), noiseFree(), rovers);
+    const double aims[3] = {s.params.sideAngle, 0.0, -s.params.sideAngle};
+    for (int i = 0; i < static_cast<int>(rovers.size()); ++i) {
+      const double yaw = layout.uniform(-kPi, kPi);
+      const SonarReadings r = s.read(i, yaw);
+      const Vec2 apex = rovers[i] + s.params.mountOffset * detail::heading(yaw);
+      for (int k = 0; k < 3; ++k) {
+        const detail::SonarCone cone = detail::makeCone(apex, yaw + aims[k], s.params.halfCone);
+        double best = detail::kNoHit;
+        for (const detail::Edge& e : s.edges.edges())
+          best = std::min(best, detail::coneSegmentDistance(cone, e.a, e.b));
+        for (int j = 0; j < static_cast<int>(rovers.size()); ++j)
+          if (j != i) best = std::min(best, detail::coneDiscDistance(cone, rovers[j], s.radius));
+        const double expected = best > s.params.maxRange
+                                    ? s.params.maxRange
+                                    : std::clamp(best, s.params.minRange, s.params.maxRange);
+        EXPECT_NEAR(r.range[k], expected, 1e-12)
+            << crowd << " rovers: rover " << i << " cone " << k;
+      }
     }
   }
 }
@@ -123,7 +128,11 @@ TEST(SonarModel, TheCullingBoxHoldsEverythingInRangeAtAnyHeading) {
   // the usual cones and for cones too wide for the wedge (the sampled arc): every reading is the
   // brute-force minimum over every edge and every other rover. One other rover at just under
   // the maximum range along the heading, at the wedge's edge or off it, from readers shifted
-  // across the bins' cells, catches a box short by a sliver in any direction.
+  // across the bins' cells, catches a box short by a sliver in any direction. Forty more rovers
+  // parked out of reach in a corner make the reading scan the bins' cells (with 32 rovers or
+  // fewer it looks at every rover, and the box would only cull edges).
+  std::vector<Vec2> parked;
+  for (int k = 0; k < 40; ++k) parked.emplace_back(5.0 + 0.02 * k, 5.5 - 0.01 * k);
   int hits = 0;
   for (const double side : {-1.0, 1.2}) {  // -1: the defaults
     SonarParams p = noiseFree();
@@ -138,14 +147,17 @@ TEST(SonarModel, TheCullingBoxHoldsEverythingInRangeAtAnyHeading) {
             const Vec2 reader(-1.5 + 0.1 * shift, -1.5 + 0.07 * shift);
             const Vec2 apex = reader + p.mountOffset * detail::heading(yaw);
             const Vec2 other = apex + (p.maxRange + 0.2 - 1e-4) * detail::heading(yaw + at);
-            SonarScene s(squareField(12.0), p, {reader, other});
+            std::vector<Vec2> all{reader, other};
+            all.insert(all.end(), parked.begin(), parked.end());
+            SonarScene s(squareField(12.0), p, all);
             const SonarReadings r = s.read(0, yaw);
             for (int k = 0; k < 3; ++k) {
               const detail::SonarCone cone = detail::makeCone(apex, yaw + aims[k], p.halfCone);
               double best = detail::kNoHit;
               for (const detail::Edge& e : s.edges.edges())
                 best = std::min(best, detail::coneSegmentDistance(cone, e.a, e.b));
-              best = std::min(best, detail::coneDiscDistance(cone, other, s.radius));
+              for (std::size_t j = 1; j < all.size(); ++j)
+                best = std::min(best, detail::coneDiscDistance(cone, all[j], s.radius));
               const double expected =
                   best > p.maxRange ? p.maxRange : std::clamp(best, p.minRange, p.maxRange);
               hits += expected < p.maxRange;
