@@ -10,8 +10,10 @@ namespace {
 constexpr int kContactIterations = 8;
 }  // namespace
 
-ContactSolver::ContactSolver(const Box2& box, double contactRadius, int rovers)
+ContactSolver::ContactSolver(const Box2& box, double contactRadius, int rovers,
+                             int testEveryPairUpTo)
     : radius_(contactRadius),
+      testEveryPairUpTo_(testEveryPairUpTo),
       // 1 % above the candidate distance of resolve() (2.5 contact radii) absorbs rounding;
       // coarser in a huge field so that the grid stays within about a million cells.
       grid_(box, std::max(2.5 * contactRadius * 1.01, box.size().maxCoeff() / 1024.0)) {
@@ -45,6 +47,39 @@ void ContactSolver::resolve(std::vector<RoverTruth>& truth, const std::vector<Po
   // distance test, the same expressions) and put in the scan's order: the same list, cheaper.
   const double near2 = (reach + slack) * (reach + slack);
   const UniformGrid& binGrid = bins.grid();
+  pairs_.clear();
+  // Each rover's candidates: the rovers after it within reach + slack, by (bin cell, index),
+  // kept if their bin cell lies in its box. Among few rovers every later one is tested; among
+  // many, those in the 3 x 3 cells of a grid whose cells are as wide as that distance (the
+  // same candidates: no rover nearer lies outside them).
+  auto keep = [&](int i, const Vec2& p) {
+    if (found_.empty()) return;
+    const CellRange box = binGrid.cells(p - Vec2(pad, pad), p + Vec2(pad, pad));
+    std::sort(found_.begin(), found_.end());
+    for (const auto& [cell, j] : found_) {
+      const int cx = cell % binGrid.nx(), cy = cell / binGrid.nx();
+      if (cx >= box.x0 && cx <= box.x1 && cy >= box.y0 && cy <= box.y1) pairs_.emplace_back(i, j);
+    }
+  };
+  if (n <= testEveryPairUpTo_) {
+    for (int i = 0; i < n; ++i) {
+      const Vec2 p = truth[i].pose.position;
+      found_.clear();
+      for (int j = i + 1; j < n; ++j)
+        if ((truth[j].pose.position - p).squaredNorm() < near2)
+          found_.emplace_back(bins.cellOfItem(j), j);
+      keep(i, p);
+    }
+  } else {
+    findPairsInGrid(truth, bins, near2, keep);
+  }
+  resolvePairs(truth, previous, statics);
+}
+
+template <class Keep>
+void ContactSolver::findPairsInGrid(const std::vector<RoverTruth>& truth, const PointBins& bins,
+                                    double near2, Keep& keep) {
+  const int n = static_cast<int>(truth.size());
   for (int i = n - 1; i >= 0; --i) {  // each list in ascending index order
     const Vec2& p = truth[i].pose.position;
     const int cx = grid_.column(p.x()), cy = grid_.row(p.y());
@@ -55,7 +90,6 @@ void ContactSolver::resolve(std::vector<RoverTruth>& truth, const std::vector<Po
     next_[i] = head_[c];
     head_[c] = i;
   }
-  pairs_.clear();
   const int fnx = grid_.nx(), fny = grid_.ny();
   for (int i = 0; i < n; ++i) {
     // Rovers leave the lists in index order, so i heads its list and the lists hold only j > i.
@@ -73,14 +107,15 @@ void ContactSolver::resolve(std::vector<RoverTruth>& truth, const std::vector<Po
           if ((truth[j].pose.position - p).squaredNorm() < near2)
             found_.emplace_back(bins.cellOfItem(j), j);
     }
-    if (found_.empty()) continue;
-    const CellRange box = binGrid.cells(p - Vec2(pad, pad), p + Vec2(pad, pad));
-    std::sort(found_.begin(), found_.end());
-    for (const auto& [cell, j] : found_) {
-      const int cx = cell % binGrid.nx(), cy = cell / binGrid.nx();
-      if (cx >= box.x0 && cx <= box.x1 && cy >= box.y0 && cy <= box.y1) pairs_.emplace_back(i, j);
-    }
+    keep(i, p);
   }
+}
+
+void ContactSolver::resolvePairs(std::vector<RoverTruth>& truth, const std::vector<Pose2>& previous,
+                                 StaticObstacles& statics) {
+  const int n = static_cast<int>(truth.size());
+  const double r = radius_;
+  const double reach = 2.0 * r;
   std::fill(touchedWall_.begin(), touchedWall_.end(), 0);
   std::fill(touchedRock_.begin(), touchedRock_.end(), 0);
   for (int iteration = 0; iteration < kContactIterations; ++iteration) {

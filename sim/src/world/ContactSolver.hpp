@@ -21,7 +21,9 @@ class ContactSolver {
  public:
   ContactSolver() = default;
   /// For `rovers` rovers inside `box` (the field's box, padded).
-  ContactSolver(const Box2& box, double contactRadius, int rovers);
+  /// Up to `testEveryPairUpTo` rovers, each rover's contact candidates come from testing every
+  /// later rover; beyond, from a grid's lists (the same candidates, cheaper in a crowd).
+  ContactSolver(const Box2& box, double contactRadius, int rovers, int testEveryPairUpTo = 32);
 
   [[nodiscard]] double contactRadius() const { return radius_; }
   [[nodiscard]] const ContactCounts& counts() const { return counts_; }
@@ -32,7 +34,17 @@ class ContactSolver {
                const PointBins& bins, StaticObstacles& statics);
 
  private:
+  /// The candidates of each rover i (the rovers j > i nearer than sqrt(near2)) from the grid's
+  /// 3 x 3 cells around it, handed to keep(i, position) in found_.
+  template <class Keep>
+  void findPairsInGrid(const std::vector<RoverTruth>& truth, const PointBins& bins, double near2,
+                       Keep& keep);
+  /// Pushes the pairs apart, then walls and rocks, and counts the contacts.
+  void resolvePairs(std::vector<RoverTruth>& truth, const std::vector<Pose2>& previous,
+                    StaticObstacles& statics);
+
   double radius_ = 0.0;
+  int testEveryPairUpTo_ = 32;
   ContactCounts counts_;
   // Contact candidates: rovers by current position in cells of at least the candidate distance,
   // as per-cell lists (head per cell, next per rover), emptied again after each use.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "WorldTestSupport.hpp"
+#include "swarmplan/maps/Random.hpp"
 #include "world/ContactSolver.hpp"
 #include "world/StaticObstacles.hpp"
 
@@ -74,6 +75,43 @@ TEST(ContactSolver, ARoverPressedIntoAWallIsPutBackOnTheFreeSide) {
   s.previous[0] = s.truth[0].pose;
   s.resolve();
   EXPECT_NEAR(s.truth[0].pose.position.x(), 5.0 - s.radius, 1e-9);
+}
+
+TEST(ContactSolver, TestingEveryPairAndTheGridsListsResolveACrowdAlike) {
+  // A crowd pushed together near a wall and a rock, tick after tick: the solver that tests every
+  // pair and the one that takes candidates from its grid give bitwise the same positions and
+  // counts (the same candidate pairs in the same order).
+  for (const int crowd : {12, 40}) {
+    const Field field = squareField(8.0, {squareRing(Vec2(1.5, 1.5), 0.5)});
+    Rng layout(11, RngCategory::Layout, static_cast<std::uint64_t>(crowd));
+    std::vector<Vec2> start;
+    while (static_cast<int>(start.size()) < crowd) {
+      const Vec2 p(layout.uniform(-3.5, 3.5), layout.uniform(-3.5, 3.5));
+      if ((p - Vec2(1.5, 1.5)).cwiseAbs().maxCoeff() > 0.8) start.push_back(p);
+    }
+    ContactScene every(field, start), lists(field, start);
+    lists.solver = detail::ContactSolver(testing::worldBox(field), lists.radius, crowd, 0);
+    int contacts = 0;
+    for (int tick = 0; tick < 30; ++tick) {
+      for (ContactScene* s : {&every, &lists}) {
+        for (int i = 0; i < crowd; ++i) {
+          s->previous[i] = s->truth[i].pose;
+          const Vec2 p = s->truth[i].pose.position;
+          s->moveTo(i, p + 0.15 * (Vec2(0.5, -0.5) - p).normalized());  // towards one point
+        }
+        s->bins.rebuild(crowd, [&](int i) { return s->previous[i].position; });
+        s->resolve();
+      }
+      for (int i = 0; i < crowd; ++i)
+        ASSERT_EQ(every.truth[i].pose.position, lists.truth[i].pose.position)
+            << crowd << " rovers, tick " << tick << ", rover " << i;
+      contacts = every.solver.counts().rover;
+    }
+    EXPECT_EQ(every.solver.counts().rover, lists.solver.counts().rover);
+    EXPECT_EQ(every.solver.counts().wall, lists.solver.counts().wall);
+    EXPECT_EQ(every.solver.counts().rock, lists.solver.counts().rock);
+    EXPECT_GT(contacts, crowd) << "the crowd must press together";
+  }
 }
 
 }  // namespace
