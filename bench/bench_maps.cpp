@@ -12,6 +12,10 @@
 //   BM_Thousand100mCoverage: bench_world's BM_Thousand100m (1,000 random-walk rovers, 100 m,
 //     60 s) with every camera frame counted into a coverage grid, as runSimulation does;
 //     compare its x_real_time with BM_Thousand100m's.
+//   BM_SinCos / BM_LibmSinCos: swarmplan::sinCos against libm's sin and cos (one call each, as
+//     GCC merges them into sincos) on headings in [-pi, pi]; time per angle.
+//   BM_RngNormal / BM_PolarNormal: Rng::normal (the ziggurat) against the polar Box-Muller
+//     method it replaced (written out here, with its spare value); time per value.
 
 #include <benchmark/benchmark.h>
 
@@ -25,6 +29,7 @@
 #include "swarmplan/maps/CoverageGrid.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/maps/SharedMap.hpp"
+#include "swarmplan/maps/SinCos.hpp"
 #include "swarmplan/planners/strategies/RandomWalkStrategy.hpp"
 #include "swarmplan/sim/World.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
@@ -199,6 +204,74 @@ void BM_Thousand100mCoverage(benchmark::State& state) {
   state.counters["coverage"] = grid.fraction();
 }
 BENCHMARK(BM_Thousand100mCoverage)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+std::vector<double> headings() {
+  Rng rng(4);
+  std::vector<double> out(4096);
+  for (double& a : out) a = rng.uniform(-kPi, kPi);
+  return out;
+}
+
+void BM_SinCos(benchmark::State& state) {
+  const std::vector<double> angles = headings();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const SinCos v = sinCos(angles[k++ & 4095]);
+    benchmark::DoNotOptimize(v);
+  }
+}
+BENCHMARK(BM_SinCos)->Unit(benchmark::kNanosecond);
+
+void BM_LibmSinCos(benchmark::State& state) {
+  const std::vector<double> angles = headings();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const double a = angles[k++ & 4095];
+    const double s = std::sin(a), c = std::cos(a);
+    benchmark::DoNotOptimize(s);
+    benchmark::DoNotOptimize(c);
+  }
+}
+BENCHMARK(BM_LibmSinCos)->Unit(benchmark::kNanosecond);
+
+void BM_RngNormal(benchmark::State& state) {
+  Rng rng(5);
+  for (auto _ : state) benchmark::DoNotOptimize(rng.normal());
+}
+BENCHMARK(BM_RngNormal)->Unit(benchmark::kNanosecond);
+
+/// The polar Box-Muller method Rng::normal used before the ziggurat, for comparison.
+class PolarNormal {
+ public:
+  explicit PolarNormal(std::uint64_t seed) : rng_(seed) {}
+  double operator()() {
+    if (haveSpare_) {
+      haveSpare_ = false;
+      return spare_;
+    }
+    double u, v, s;
+    do {
+      u = rng_.uniform(-1.0, 1.0);
+      v = rng_.uniform(-1.0, 1.0);
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double f = std::sqrt(-2.0 * std::log(s) / s);
+    spare_ = v * f;
+    haveSpare_ = true;
+    return u * f;
+  }
+
+ private:
+  Rng rng_;
+  double spare_ = 0.0;
+  bool haveSpare_ = false;
+};
+
+void BM_PolarNormal(benchmark::State& state) {
+  PolarNormal normal(5);
+  for (auto _ : state) benchmark::DoNotOptimize(normal());
+}
+BENCHMARK(BM_PolarNormal)->Unit(benchmark::kNanosecond);
 
 }  // namespace
 }  // namespace swarmplan

@@ -1,7 +1,8 @@
 #pragma once
 // The simulator's sine and cosine: both from one range reduction, in plain double arithmetic
-// (no table, no library call). A rover's heading costs a third of glibc's sincos, and no
-// longer depends on which libm (or which of its CPU variants) the binary meets. Within
+// (no table, no library call, inlined): 7.5 ns for both against 10.5 ns for glibc's sin and
+// cos (bench_maps BM_SinCos, BM_LibmSinCos), and a rover's heading no longer depends on which
+// libm (or which of its CPU variants) the binary meets. Within
 // 2.5 ulp of the true value for |x| < 1e5; beyond that, and for a NaN or an infinity,
 // std::sin and std::cos.
 //
