@@ -33,11 +33,15 @@ if out=$("$BIN" strategies) && echo "$out" | grep -q "random-walk" &&
 else
   fail "strategies: missing random-walk or strategy.step_length"
 fi
-if out=$("$BIN" scenarios) && echo "$out" | grep -q "swarmathon-prelim" &&
-  echo "$out" | grep -q "swarmathon-final" && echo "$out" | grep -q "swarmathon-prelim-rocks"; then
+out=$("$BIN" scenarios 2>scenarios.err)
+status=$?
+if [ "$status" -eq 0 ] && grep -q "swarmathon-prelim" <<<"$out" &&
+  grep -q "swarmathon-final" <<<"$out" && grep -q "swarmathon-prelim-rocks" <<<"$out"; then
   pass "scenarios lists the three presets"
 else
-  fail "scenarios: a preset is missing"
+  # Once seen failing under a full parallel ctest and never again: say what it printed.
+  fail "scenarios: a preset is missing (exit $status, $(wc -l <<<"$out") lines," \
+    "stderr: $(head -c 200 scenarios.err))"
 fi
 if out=$("$BIN" scenarios --parameters) && echo "$out" | grep -q "gps.noise_sigma"; then
   pass "scenarios --parameters lists parameter names"
