@@ -178,7 +178,8 @@ std::vector<WorldProfile> worldProfiles() {
   return builtProfiles();
 }
 
-WorldProfile worldProfile(const std::string& name) {
+namespace {
+const WorldProfile& profileNamed(const std::string& name) {
   std::string known;
   for (const WorldProfile& p : builtProfiles()) {
     if (p.name == name) return p;
@@ -186,14 +187,14 @@ WorldProfile worldProfile(const std::string& name) {
   }
   throw UnknownNameError("unknown profile '" + name + "' (known: " + known + ")");
 }
+}  // namespace
+
+WorldProfile worldProfile(const std::string& name) {
+  return profileNamed(name);
+}
 
 void applyWorldProfile(ParameterTable& table, const std::string& name) {
-  for (const WorldProfile& p : builtProfiles())
-    if (p.name == name) {
-      for (const ProfileValue& v : p.values) table.set(v.name, v.value);
-      return;
-    }
-  (void)worldProfile(name);  // the unknown name's error
+  for (const ProfileValue& v : profileNamed(name).values) table.set(v.name, v.value);
 }
 
 void applyWorldProfile(WorldParams& world, const std::string& name) {

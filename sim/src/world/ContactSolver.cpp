@@ -41,17 +41,14 @@ void ContactSolver::resolve(std::vector<RoverTruth>& truth, const std::vector<Po
   const double pad = reach + 2.0 * maxMove + slack;
   // The pairs are those of a scan of the bins of the tick's start over the padded box around
   // each rover: for rover i, every j > i binned in a cell of that box and nearer than
-  // reach + slack, in the scan's order (bin cell index, then j). They are found here from a
-  // finer grid of the current positions (cells of at least reach + slack, so every such j is
-  // in the 3 x 3 cells around i), kept only if they pass the scan's own tests (its box, its
-  // distance test, the same expressions) and put in the scan's order: the same list, cheaper.
+  // reach + slack, in the scan's order (bin cell index, then j). Each rover's candidates (the
+  // j > i nearer than that) come from testing every later rover when there are few, else from
+  // a finer grid of the current positions (cells of at least reach + slack, so every such j is
+  // in the 3 x 3 cells around i); keep() passes them through the scan's own box test and puts
+  // them in the scan's order: the same list, cheaper.
   const double near2 = (reach + slack) * (reach + slack);
   const UniformGrid& binGrid = bins.grid();
   pairs_.clear();
-  // Each rover's candidates: the rovers after it within reach + slack, by (bin cell, index),
-  // kept if their bin cell lies in its box. Among few rovers every later one is tested; among
-  // many, those in the 3 x 3 cells of a grid whose cells are as wide as that distance (the
-  // same candidates: no rover nearer lies outside them).
   auto keep = [&](int i, const Vec2& p) {
     if (found_.empty()) return;
     const CellRange box = binGrid.cells(p - Vec2(pad, pad), p + Vec2(pad, pad));

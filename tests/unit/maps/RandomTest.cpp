@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "swarmplan/maps/Geometry.hpp"
 #include "swarmplan/maps/ZigguratTables.hpp"
 
 namespace swarmplan {
@@ -25,7 +26,7 @@ TEST(ZigguratTables, EveryLayerHasTheSameAreaAndTheyCloseAtTheTop) {
   using namespace detail;
   const double r = kZigTailStart, v = kZigLayerArea;
   // The base strip: the rectangle [0, r] x [0, f(r)] plus the tail, as wide as v / f(r).
-  EXPECT_NEAR(r * density(r) + std::sqrt(2.0 * std::acos(-1.0)) * upperTail(r), v, 1e-15);
+  EXPECT_NEAR(r * density(r) + std::sqrt(2.0 * kPi) * upperTail(r), v, 1e-15);
   EXPECT_NEAR(kZigX[0] * density(r), v, 1e-15);
   EXPECT_EQ(kZigX[1], r);
   // Layer i: [0, X[i]) between f(X[i]) and f(X[i+1]), of area v.
@@ -90,7 +91,7 @@ TEST(RngNormal, MatchesTheNormalDistribution) {
   // Its shape: the mean excess over r is phi(r) / P(Z > r) - r = 0.252 (an exponential of rate
   // r without the rejection would give 1 / r = 0.290).
   const double r = detail::kZigTailStart;
-  const double meanExcess = density(r) / std::sqrt(2.0 * std::acos(-1.0)) / upperTail(r) - r;
+  const double meanExcess = density(r) / std::sqrt(2.0 * kPi) / upperTail(r) - r;
   const double m = excess / pastBase, sd = std::sqrt(excess2 / pastBase - m * m);
   EXPECT_NEAR(m, meanExcess, 5.0 * sd / std::sqrt(static_cast<double>(pastBase)));
 }

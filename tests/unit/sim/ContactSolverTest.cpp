@@ -90,8 +90,9 @@ TEST(ContactSolver, TestingEveryPairAndTheGridsListsResolveACrowdAlike) {
       if ((p - Vec2(1.5, 1.5)).cwiseAbs().maxCoeff() > 0.8) start.push_back(p);
     }
     ContactScene every(field, start), lists(field, start);
+    // Each crowd both ways, whatever the default threshold: every pair tested, or the lists.
+    every.solver = detail::ContactSolver(testing::worldBox(field), every.radius, crowd, crowd);
     lists.solver = detail::ContactSolver(testing::worldBox(field), lists.radius, crowd, 0);
-    int contacts = 0;
     for (int tick = 0; tick < 30; ++tick) {
       for (ContactScene* s : {&every, &lists}) {
         for (int i = 0; i < crowd; ++i) {
@@ -105,12 +106,11 @@ TEST(ContactSolver, TestingEveryPairAndTheGridsListsResolveACrowdAlike) {
       for (int i = 0; i < crowd; ++i)
         ASSERT_EQ(every.truth[i].pose.position, lists.truth[i].pose.position)
             << crowd << " rovers, tick " << tick << ", rover " << i;
-      contacts = every.solver.counts().rover;
     }
     EXPECT_EQ(every.solver.counts().rover, lists.solver.counts().rover);
     EXPECT_EQ(every.solver.counts().wall, lists.solver.counts().wall);
     EXPECT_EQ(every.solver.counts().rock, lists.solver.counts().rock);
-    EXPECT_GT(contacts, crowd) << "the crowd must press together";
+    EXPECT_GT(every.solver.counts().rover, crowd) << "the crowd must press together";
   }
 }
 
