@@ -7,7 +7,9 @@
 //     N = 3, 6, 20: the final arena (23.1 m), 10 minutes;
 //     N = 100: a 50 m arena, 1,000 uniform cubes, 5 minutes;
 //     N = 1000: a 100 m arena, 4,000 uniform cubes, 3 minutes.
-//   Counters: rover_steps_per_s (rovers x ticks per wall second), x_real_time, collected (of
+//   BM_SimPipelineThreads/rovers:N/threads:T: the same with --threads T, timed by the wall
+//   clock (a gain from threads is one of the wall's), the CPU column every thread's time.
+//   Counters: rover_steps_per_s (rovers x ticks per second), x_real_time, collected (of
 //   the last iteration's summary.json) and obstacle_cells (the shared map's at the end).
 //
 // The world-only figures (no map, no trace, no CLI) are bench_world's; the two are reported side
@@ -70,8 +72,8 @@ void runCli(const std::vector<std::string>& args) {
   std::cout.rdbuf(saved);
 }
 
-void BM_SimPipeline(benchmark::State& state) {
-  const PipelineCase c = pipelineCase(static_cast<int>(state.range(0)));
+void runPipeline(benchmark::State& state, int rovers, int threads) {
+  const PipelineCase c = pipelineCase(rovers);
   const fs::path out =
       fs::temp_directory_path() / ("swarmplan-bench-pipeline-" + std::to_string(c.rovers));
   std::vector<std::string> args{"sim"};
@@ -80,7 +82,8 @@ void BM_SimPipeline(benchmark::State& state) {
        {std::string("--strategy"), std::string("random-walk"), std::string("--noise"),
         std::string("swarmathon"), std::string("--rovers"), std::to_string(c.rovers),
         std::string("--minutes"), std::to_string(c.minutes), std::string("--seed"),
-        std::string("1"), std::string("--out"), out.string()})
+        std::string("1"), std::string("--threads"), std::to_string(threads), std::string("--out"),
+        out.string()})
     args.push_back(a);
   for (auto _ : state) runCli(args);
 
@@ -96,6 +99,13 @@ void BM_SimPipeline(benchmark::State& state) {
     state.counters["obstacle_cells"] = summary.at("map").value("obstacle_cells", 0.0);
   fs::remove_all(out);
 }
+
+void BM_SimPipeline(benchmark::State& state) {
+  runPipeline(state, static_cast<int>(state.range(0)), 1);
+}
+void BM_SimPipelineThreads(benchmark::State& state) {
+  runPipeline(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+}
 BENCHMARK(BM_SimPipeline)
     ->Arg(3)
     ->Arg(6)
@@ -104,6 +114,17 @@ BENCHMARK(BM_SimPipeline)
     ->Arg(1000)
     ->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+// The same with the tick shared among threads: per wall second (the CPU time of every thread
+// is the "CPU" column), so that a gain is the wall's. The same outputs as one thread.
+BENCHMARK(BM_SimPipelineThreads)
+    ->ArgNames({"rovers", "threads"})
+    ->Args({100, 2})
+    ->Args({1000, 1})
+    ->Args({1000, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->UseRealTime()
+    ->MeasureProcessCPUTime();
 
 }  // namespace
 }  // namespace swarmplan

@@ -19,9 +19,11 @@ add_library(swarmplan_sim
   src/InvariantObserver.cpp
   src/Simulation.cpp
   src/WorldCubeOracle.cpp
+  src/TickPool.cpp
 )
 add_library(swarmplan::sim ALIAS swarmplan_sim)
 target_include_directories(swarmplan_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarmplan_sim PUBLIC swarmplan::scenario swarmplan::swarm swarmplan::planners swarmplan::maps
+find_package(Threads REQUIRED)
+target_link_libraries(swarmplan_sim PUBLIC Threads::Threads swarmplan::scenario swarmplan::swarm swarmplan::planners swarmplan::maps
 )
 swarmplan_target_options(swarmplan_sim)

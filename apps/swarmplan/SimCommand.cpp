@@ -26,6 +26,7 @@
 #include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/sim/ReplayRecorder.hpp"
 #include "swarmplan/sim/Simulation.hpp"
+#include "swarmplan/sim/TickPool.hpp"
 #include "swarmplan/viewer/ReplayFile.hpp"
 
 #ifndef SWARMPLAN_VERSION
@@ -47,6 +48,7 @@ struct SimOptions {
   std::string behaviour;
   int rovers = 0;
   double minutes = 0.0;
+  int threads = 1;
   std::string seed;
   std::string out;
   bool picture = false;
@@ -99,7 +101,7 @@ nlohmann::ordered_json parameterValues(const ParameterTable& table) {
 }
 
 nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenario,
-                                   const StrategyEntry& entry, double wallSeconds) {
+                                   const StrategyEntry& entry, double wallSeconds, int threads) {
   nlohmann::ordered_json j;
   j["scenario"] = run.scenario.empty() ? scenario.name : run.scenario;
   j["strategy"] = scenario.strategy;
@@ -119,6 +121,7 @@ nlohmann::ordered_json summaryJson(const RunResult& run, const Scenario& scenari
   j["minutes"] = scenario.minutes;
   j["sim_seconds"] = run.simSeconds;
   j["wall_seconds"] = wallSeconds;
+  j["threads"] = threads;  // how wall_seconds was run; no other value depends on it
   j["cubes_total"] = run.cubesTotal;
   j["collected"] = run.collected;
   nlohmann::ordered_json over = nlohmann::ordered_json::array();
@@ -227,6 +230,14 @@ void runSimCommand(const SimOptions& o) {
   RunOptions runOptions;
   runOptions.recordTrace = true;
   runOptions.recordTracks = o.picture;
+  // More threads than CPUs would only take turns on them (and be slower than one).
+  const int cpus = TickPool::availableCpus();
+  if (o.threads > cpus) {
+    std::cerr << "swarmplan: warning: --threads " << o.threads << ": this process may use " << cpus
+              << " CPU" << (cpus == 1 ? "" : "s") << "; running " << cpus << "\n";
+  }
+  const int threads = std::min(o.threads, cpus);
+  runOptions.threads = threads;
   ReplayRecorder replay;
   if (o.replay) {
     runOptions.observers.push_back(&replay);
@@ -238,7 +249,8 @@ void runSimCommand(const SimOptions& o) {
   const double wallSeconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
 
-  const std::string summary = summaryJson(run, scenario, entry, wallSeconds).dump(2) + "\n";
+  const std::string summary =
+      summaryJson(run, scenario, entry, wallSeconds, threads).dump(2) + "\n";
   out.write("summary.json", summary);
   out.write("trace.csv", run.trace);
   if (o.replay) {
@@ -319,6 +331,11 @@ void addSimCommand(CLI::App& app) {
                                    "the rovers' controller: swarmplan (default) or base-code "
                                    "(the competition's base code, basecode.* parameters)")
                        ->type_name("NAME");
+  sim->add_option("--threads", o.threads,
+                  "threads sharing each tick, 1 to 256 (default 1): the same outputs for any "
+                  "count; worth it from about 100 rovers on")
+      ->type_name("N")
+      ->check(CLI::Range(1, 256));
   sim->add_option("--out", o.out, "output directory (replaced only when the run succeeds)")
       ->type_name("DIR")
       ->required();

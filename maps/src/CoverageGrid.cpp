@@ -117,7 +117,7 @@ namespace {
 /// registers), set up once per polygon.
 struct RowMarker {
   std::uint32_t* counts;
-  std::size_t cellCount;  ///< counts in the grid
+  std::size_t cellCount;  ///< counts it may touch: the rows before rowCount (a band's end)
   const std::uint64_t* freeBits;
   std::size_t cols, wordsPerRow;
   int lastCol;
@@ -183,8 +183,8 @@ struct RowMarker {
 #if defined(__SSE2__)
     // Eight cells at a time, without a branch per cell: each lane of the span gets +1 unless it
     // holds 2^32 - 1, and a lane holding 0 is a first sighting; lanes past the span are written
-    // back as they were (nothing else writes the grid meanwhile). The eight cells from col must
-    // lie in the grid's counts (they may run into the next row); else the cell loop below.
+    // back as they were (nothing else writes those cells meanwhile). The eight cells from col must
+    // lie in the marker's rows (they may run into the next row); else the cell loop below.
     const __m128i lanes0 = _mm_set_epi32(3, 2, 1, 0), lanes1 = _mm_set_epi32(7, 6, 5, 4);
     const __m128i full = _mm_set1_epi32(-1), zero = _mm_setzero_si128();
     const std::size_t room = cellCount - static_cast<std::size_t>(row) * cols;  // cells from count
@@ -270,17 +270,34 @@ void CoverageGrid::markSeen(const Ring& polygon) {
 }
 
 void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d) {
+  seenFree_ += markSeenInRows(a, b, c, d, 0, rows_);
+}
+
+std::size_t CoverageGrid::markSeenInRows(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d,
+                                         int rowBegin, int rowEnd) {
   // markPolygon() for four points, step by step the same arithmetic (so bitwise the same
-  // cells), with its scratch on the stack: a camera footprint spans a handful of rows.
+  // cells), with its scratch on the stack: a camera footprint spans a handful of rows. Only
+  // the rows in [rowBegin, rowEnd) are marked, and no cell beyond them is touched (the marker's
+  // eight-cell steps stop at rowEnd), so that bands of rows can be marked concurrently.
+  rowBegin = std::max(rowBegin, 0);
+  rowEnd = std::min(rowEnd, rows_);
+  if (rowBegin >= rowEnd) return 0;
   const Vec2 p[4] = {a, b, c, d};
   double yLo = p[0].y(), yHi = p[0].y();
   for (std::size_t i = 1; i < 4; ++i) {
     yLo = std::min(yLo, p[i].y());
     yHi = std::max(yHi, p[i].y());
   }
-  if (!std::isfinite(yLo) || !std::isfinite(yHi)) return;
+  if (!std::isfinite(yLo) || !std::isfinite(yHi)) return 0;
   for (std::size_t i = 0; i < 4; ++i)
-    if (!std::isfinite(p[i].x())) return;
+    if (!std::isfinite(p[i].x())) return 0;
+  const double inv = inverse_;
+  const double rows = static_cast<double>(rows_);
+  const int r0 =
+      std::max(rowBegin, ceilSmall(std::clamp((yLo - origin_.y()) * inv - 0.5, -1.0, rows)));
+  const int r1 =
+      std::min(rowEnd - 1, floorSmall(std::clamp((yHi - origin_.y()) * inv - 0.5, -1.0, rows)));
+  if (r0 > r1) return 0;  // no row centre in [yLo, yHi] within the band
   Edge edges[4];
   std::size_t edgeCount = 0;
   for (std::size_t i = 0, j = 3; i < 4; j = i++) {
@@ -289,11 +306,6 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
     if (from.y() == to.y()) continue;
     edges[edgeCount++] = {from.x(), from.y(), to.y(), (to.x() - from.x()) / (to.y() - from.y())};
   }
-  const double inv = inverse_;
-  const double rows = static_cast<double>(rows_);
-  const int r0 = std::max(0, ceilSmall(std::clamp((yLo - origin_.y()) * inv - 0.5, -1.0, rows)));
-  const int r1 =
-      std::min(rows_ - 1, floorSmall(std::clamp((yHi - origin_.y()) * inv - 0.5, -1.0, rows)));
   // In a large grid each row of a footprint is a cache miss of its own: ask for all of them
   // before the scan lines need them, so that they load side by side (no effect on a count).
   // A grid whose counts fit the caches (the competition's arenas) skips this.
@@ -314,7 +326,7 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
                          static_cast<std::size_t>(firstCol >> 6));
     }
   }
-  RowMarker marker(counts_.data(), freeBits_.data(), cols_, static_cast<std::size_t>(rows_),
+  RowMarker marker(counts_.data(), freeBits_.data(), cols_, static_cast<std::size_t>(rowEnd),
                    wordsPerRow_, origin_.x(), inverse_);
   // A y-monotone quadrilateral (every camera footprint: the edges' directions in y change
   // twice around the ring) crosses each scan line between yLo and yHi in exactly two edges,
@@ -353,8 +365,7 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
       const double c1 = second.ax + (y - second.ay) * second.dxdy;
       marker.mark(row, std::min(c0, c1), std::max(c0, c1));
     }
-    seenFree_ += marker.firstSeen;
-    return;
+    return marker.firstSeen;
   }
   double crossings[4];
 #if defined(__SSE2__)
@@ -419,7 +430,7 @@ void CoverageGrid::markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const V
     for (std::size_t m = 0; m + 1 < k; m += 2) marker.mark(row, crossings[m], crossings[m + 1]);
   }
 #endif
-  seenFree_ += marker.firstSeen;
+  return marker.firstSeen;
 }
 
 double CoverageGrid::fraction() const {

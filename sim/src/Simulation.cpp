@@ -14,6 +14,7 @@
 #include "swarmplan/scenario/RoverAssembly.hpp"
 #include "swarmplan/sim/CubeLayout.hpp"
 #include "swarmplan/sim/SimBus.hpp"
+#include "swarmplan/sim/TickPool.hpp"
 #include "swarmplan/sim/TraceRecorder.hpp"
 #include "swarmplan/sim/WorldCubeOracle.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
@@ -137,15 +138,15 @@ class CalibrationSampler final : public WorldObserver {
 class MapFeeder final : public WorldObserver {
  public:
   MapFeeder(SimBus& bus, SharedMap& map, const MapWriterParams& params, const Field& knownField,
-            CoverageGrid& coverage, std::vector<MapUpdate>* log)
+            CoverageGrid& coverage, std::vector<MapUpdate>* log, TickPool* pool)
       : feed_(bus, bus.addListener(), map, params, &knownField),
         map_(map),
         coverage_(coverage),
-        log_(log) {}
+        log_(log),
+        pool_(pool) {}
 
   void afterTick(const World& world) override {
-    for (const CameraCapture& c : world.captures())
-      coverage_.markSeen(c.footprint[0], c.footprint[1], c.footprint[2], c.footprint[3]);
+    markCoverage(world.captures());
     feed_.update(world.now());
     if (log_ != nullptr)
       log_->insert(log_->end(), map_.lastApplied().begin(), map_.lastApplied().end());
@@ -154,10 +155,39 @@ class MapFeeder final : public WorldObserver {
   [[nodiscard]] const MapWriterCounts& counts() const { return feed_.counts(); }
 
  private:
+  /// The tick's footprints into the coverage grid: with threads and enough footprints, each
+  /// thread marks every footprint's rows within its band of the grid (the same counts).
+  void markCoverage(const std::vector<CameraCapture>& captures) {
+    constexpr std::size_t kMinFootprintsPerBand = 80;  // fewer: slower (docs/PERFORMANCE.md)
+    const int bands =
+        pool_ == nullptr
+            ? 1
+            : static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(pool_->threads()),
+                                                     captures.size() / kMinFootprintsPerBand));
+    if (bands <= 1) {
+      for (const CameraCapture& c : captures)
+        coverage_.markSeen(c.footprint[0], c.footprint[1], c.footprint[2], c.footprint[3]);
+      return;
+    }
+    firstSeen_.assign(static_cast<std::size_t>(bands), 0);
+    pool_->run([&](int k) {
+      if (k >= bands) return;
+      const auto [rowBegin, rowEnd] = TickPool::piece(coverage_.rows(), bands, k);
+      std::size_t seen = 0;
+      for (const CameraCapture& c : captures)
+        seen += coverage_.markSeenInRows(c.footprint[0], c.footprint[1], c.footprint[2],
+                                         c.footprint[3], rowBegin, rowEnd);
+      firstSeen_[static_cast<std::size_t>(k)] = seen;
+    });
+    for (const std::size_t seen : firstSeen_) coverage_.addFirstSeen(seen);
+  }
+
   SharedMapFeed feed_;
   SharedMap& map_;
   CoverageGrid& coverage_;
   std::vector<MapUpdate>* log_;
+  TickPool* pool_;
+  std::vector<std::size_t> firstSeen_;  ///< per band, this tick's first sightings
 };
 
 /// Adds up, per rover, the simulated time spent in each controller state and how often each
@@ -261,11 +291,17 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   auto map = std::make_shared<SharedMap>(scenario.world.map.resolution);
   CoverageGrid coverage(field, scenario.world.coverage.resolution);
 
+  // The tick's threads (RunOptions::threads), declared before the world that uses them.
+  std::optional<TickPool> ownPool;
+  if (options.pool == nullptr && options.threads != 1) ownPool.emplace(options.threads);
+  TickPool* threads = options.pool != nullptr ? options.pool : ownPool ? &*ownPool : nullptr;
+
   // resolveScenario has already applied the world profile to scenario.world.
   World world(std::move(field), scenario.world, starts, layout.cubes, scenario.seed);
+  world.setPool(threads);
   // The map's listener joins the bus before any rover speaks.
   MapFeeder feeder(world.bus(), *map, scenario.world.map.writer, knownField, coverage,
-                   options.recordMapUpdates ? &result.mapUpdates : nullptr);
+                   options.recordMapUpdates ? &result.mapUpdates : nullptr, threads);
   // Ground truth for the `oracle` upper bound, handed only to a strategy that needs it. No
   // controller calls it after the run, so it may go first.
   const WorldCubeOracle oracle(world);

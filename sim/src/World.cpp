@@ -14,6 +14,7 @@
 #include "swarmplan/scenario/FieldFrame.hpp"
 #include "swarmplan/sim/SimBus.hpp"
 #include "swarmplan/sim/SimRoverIO.hpp"
+#include "swarmplan/sim/TickPool.hpp"
 #include "world/CameraModel.hpp"
 #include "world/ContactSolver.hpp"
 #include "world/CubePusher.hpp"
@@ -107,6 +108,19 @@ struct World::Impl {
   long ticks = 0;
   std::vector<CameraCapture> captures;  ///< this tick's camera footprints
 
+  // Threads (setPool): the per-rover phases (sensing, integration, odometry) split the rovers
+  // into pieces, one per part; each part has its own copies of the components that keep
+  // scratch (the edge grid's visit marks, the sonar's cell lists). Every rover's sensing draws
+  // from its own streams, so the split changes no result.
+  struct PartScratch {
+    detail::StaticObstacles statics;
+    detail::SonarModel sonar;
+  };
+  TickPool* pool = nullptr;
+  std::vector<PartScratch> scratch;
+  std::vector<CameraCapture> captureSlots;  ///< per rover, this tick's frame if captured[i]
+  std::vector<unsigned char> captured;
+
   Impl(Field f, const WorldParams& p, std::vector<Pose2> starts, std::vector<Vec2> cubePositions,
        std::uint64_t s);
 
@@ -118,11 +132,18 @@ struct World::Impl {
 
   void tick();
   void applyFailures(double t);
+  /// Calls body(begin, end, scratch) over pieces of the n rovers, on the pool's threads when
+  /// there are enough rovers for each (else once, on this thread, with part 0's scratch).
+  template <class Body>
+  void forEachPiece(Body&& body);
   void sense(double t);
+  void senseRover(int i, double t, PartScratch& part);
   void control(double t);
   void act(double t, double tEnd);
   void integrate(double dt);
+  void integrateRover(int i, double dt, detail::StaticObstacles& obstacles);
   void updateOdometryAndCarried();
+  void updateOdometry(int i);
   void pileHazard();
 };
 
@@ -178,6 +199,9 @@ World::Impl::Impl(Field f, const WorldParams& p, std::vector<Pose2> starts,
   }
   cubes = detail::CubeStore(field, staticGrid, cubePositions);
   roverBins.rebuild(n, [&](int i) { return truth[i].pose.position; });
+  scratch.push_back(PartScratch{statics, sonar});
+  captureSlots.resize(static_cast<std::size_t>(n));
+  captured.assign(static_cast<std::size_t>(n), 0);
 }
 
 void World::Impl::tick() {
@@ -218,91 +242,119 @@ void World::Impl::applyFailures(double t) {
 
 // ---------------------------------------------------------------------------------- sense
 
+template <class Body>
+void World::Impl::forEachPiece(Body&& body) {
+  // Below this many rovers a piece gains less than handing it to another core costs (the
+  // rovers' state moves between the cores' caches twice a tick): docs/PERFORMANCE.md.
+  constexpr int kMinRoversPerPiece = 80;
+  const int n = static_cast<int>(truth.size());
+  const int parts = pool == nullptr ? 1 : std::min(pool->threads(), n / kMinRoversPerPiece);
+  if (parts <= 1) {
+    body(0, n, scratch.front());
+    return;
+  }
+  pool->run([&](int k) {
+    if (k >= parts) return;
+    const auto [begin, end] = TickPool::piece(n, parts, k);
+    body(begin, end, scratch[static_cast<std::size_t>(k)]);
+  });
+}
+
 void World::Impl::sense(double t) {
+  forEachPiece([&](int begin, int end, PartScratch& part) {
+    for (int i = begin; i < end; ++i) senseRover(i, t, part);
+  });
+  // In rover order: the frames' footprints, and the inboxes (the bus is shared).
   const int n = static_cast<int>(truth.size());
   for (int i = 0; i < n; ++i) {
-    RoverSim& r = sim[i];
-    SimRoverIO& rio = io[i];
-    const RoverTruth& rt = truth[i];
-    rio.setNow(SimTime{t});
-    if (rt.stopped) {
-      rio.beginInbox(SimTime{t});  // unread, so the bus can drop what it holds for this rover
-      continue;
-    }
-
-    // Pose readings are in the rovers' GPS/compass frame, turned by field.rotation.
-    OdometryReading& odo = rio.odometryReading();
-    odo.pose = r.odometryPose;
-    if (sensorRotation != 0.0) {
-      odo.pose.position = rotateBy(odo.pose.position, sensorRotation);
-      odo.pose.yaw = wrapAngleFast(odo.pose.yaw + sensorRotation);
-    }
-    odo.stamp = SimTime{t};
-
-    if (r.imu.due(t)) {
-      // The bias starts at 0 on the first reading and walks between readings.
-      if (t > 0.0) r.imuBias.advance(r.sensorRng, r.imu.period, params.imu.yawDriftRate);
-      ImuReading& imu = rio.imuReading();
-      imu.yaw = wrapAngleFast(rt.pose.yaw + r.imuBias.value +
-                              (params.imu.yawNoiseSigma > 0.0
-                                   ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma)
-                                   : 0.0));
-      if (sensorRotation != 0.0) imu.yaw = wrapAngleFast(imu.yaw + sensorRotation);
-      imu.yawRate = rt.angularVelocity;
-      if (params.imu.yawRateBiasRate > 0.0) {
-        if (t > 0.0)
-          r.yawRateBias +=
-              r.sensorRng.normal(0.0, params.imu.yawRateBiasRate * std::sqrt(r.imu.period));
-        imu.yawRate += r.yawRateBias;
-      }
-      if (params.imu.yawRateNoiseSigma > 0.0)
-        imu.yawRate += r.sensorRng.normal(0.0, params.imu.yawRateNoiseSigma);
-      imu.stamp = SimTime{t};
-    }
-    // An outage (gps.outage_rate) starts at a due fix and lasts outage_duration: no fixes.
-    const bool gpsDue = r.gps.due(t);
-    if (gpsDue && params.gps.outageRate > 0.0 && t >= r.gpsOutageUntil &&
-        r.hazardRng.bernoulli(1.0 - std::exp(-params.gps.outageRate * r.gps.period)))
-      r.gpsOutageUntil = t + params.gps.outageDuration;
-    if (gpsDue) {
-      if (t > 0.0) r.gpsDrift.advance(r.sensorRng, gpsStep);
-    }
-    if (gpsDue && t >= r.gpsOutageUntil) {
-      const double s = params.gps.noiseSigma;
-      const double sy = params.gps.noiseSigmaY >= 0.0 ? params.gps.noiseSigmaY : s;
-      Vec2 noise(0.0, 0.0);
-      if (sy == s) {
-        if (s > 0.0) noise = Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s));
-      } else {
-        if (s > 0.0) noise.x() = r.sensorRng.normal(0.0, s);
-        if (sy > 0.0) noise.y() = r.sensorRng.normal(0.0, sy);
-      }
-      const Vec2 fix = rt.pose.position + r.gpsDrift.value + noise;
-      rio.setGps(GpsFix{sensorRotation != 0.0 ? rotateBy(fix, sensorRotation) : fix, SimTime{t}});
-    }
-    const Vec2& heading = fwd[static_cast<std::size_t>(i)];
-    if (r.sonar.due(t)) {
-      if (params.sonar.rays > 0)
-        raySonar.read(i, rt.pose.position, heading, statics.edges(), roverBins, r.sensorRng,
-                      SimTime{t}, rio.sonarReadings());
-      else
-        sonar.read(i, rt.pose.position, heading, statics.edges(), roverBins, r.sensorRng,
-                   SimTime{t}, rio.sonarReadings());
-    }
-    // A blackout (camera.blackout_rate) starts at a due frame and lasts blackout_duration: the
-    // frames in flight are lost and none is captured, so none arrives.
-    const bool cameraDue = r.camera.due(t);
-    if (cameraDue && params.camera.blackoutRate > 0.0 && t >= r.cameraBlackoutUntil &&
-        r.hazardRng.bernoulli(1.0 - std::exp(-params.camera.blackoutRate * r.camera.period))) {
-      r.cameraBlackoutUntil = t + params.camera.blackoutDuration;
-      camera.dropPending(i);
-    }
-    if (cameraDue && t >= r.cameraBlackoutUntil)
-      captures.push_back(camera.capture(i, t, rt.pose.position, heading, cubes, &r.sensorRng));
-    camera.deliver(i, t, rio.cameraFrame());  // the frames whose latency has passed
-    rio.setGripper(grippers.state(i));
-    rio.beginInbox(SimTime{t});
+    if (captured[static_cast<std::size_t>(i)] != 0)
+      captures.push_back(captureSlots[static_cast<std::size_t>(i)]);
+    // A stopped rover's inbox is unread too, so the bus can drop what it holds for it.
+    io[i].beginInbox(SimTime{t});
   }
+}
+
+void World::Impl::senseRover(int i, double t, PartScratch& part) {
+  RoverSim& r = sim[i];
+  SimRoverIO& rio = io[i];
+  const RoverTruth& rt = truth[i];
+  captured[static_cast<std::size_t>(i)] = 0;
+  rio.setNow(SimTime{t});
+  if (rt.stopped) return;
+
+  // Pose readings are in the rovers' GPS/compass frame, turned by field.rotation.
+  OdometryReading& odo = rio.odometryReading();
+  odo.pose = r.odometryPose;
+  if (sensorRotation != 0.0) {
+    odo.pose.position = rotateBy(odo.pose.position, sensorRotation);
+    odo.pose.yaw = wrapAngleFast(odo.pose.yaw + sensorRotation);
+  }
+  odo.stamp = SimTime{t};
+
+  if (r.imu.due(t)) {
+    // The bias starts at 0 on the first reading and walks between readings.
+    if (t > 0.0) r.imuBias.advance(r.sensorRng, r.imu.period, params.imu.yawDriftRate);
+    ImuReading& imu = rio.imuReading();
+    imu.yaw = wrapAngleFast(
+        rt.pose.yaw + r.imuBias.value +
+        (params.imu.yawNoiseSigma > 0.0 ? r.sensorRng.normal(0.0, params.imu.yawNoiseSigma) : 0.0));
+    if (sensorRotation != 0.0) imu.yaw = wrapAngleFast(imu.yaw + sensorRotation);
+    imu.yawRate = rt.angularVelocity;
+    if (params.imu.yawRateBiasRate > 0.0) {
+      if (t > 0.0)
+        r.yawRateBias +=
+            r.sensorRng.normal(0.0, params.imu.yawRateBiasRate * std::sqrt(r.imu.period));
+      imu.yawRate += r.yawRateBias;
+    }
+    if (params.imu.yawRateNoiseSigma > 0.0)
+      imu.yawRate += r.sensorRng.normal(0.0, params.imu.yawRateNoiseSigma);
+    imu.stamp = SimTime{t};
+  }
+  // An outage (gps.outage_rate) starts at a due fix and lasts outage_duration: no fixes.
+  const bool gpsDue = r.gps.due(t);
+  if (gpsDue && params.gps.outageRate > 0.0 && t >= r.gpsOutageUntil &&
+      r.hazardRng.bernoulli(1.0 - std::exp(-params.gps.outageRate * r.gps.period)))
+    r.gpsOutageUntil = t + params.gps.outageDuration;
+  if (gpsDue) {
+    if (t > 0.0) r.gpsDrift.advance(r.sensorRng, gpsStep);
+  }
+  if (gpsDue && t >= r.gpsOutageUntil) {
+    const double s = params.gps.noiseSigma;
+    const double sy = params.gps.noiseSigmaY >= 0.0 ? params.gps.noiseSigmaY : s;
+    Vec2 noise(0.0, 0.0);
+    if (sy == s) {
+      if (s > 0.0) noise = Vec2(r.sensorRng.normal(0.0, s), r.sensorRng.normal(0.0, s));
+    } else {
+      if (s > 0.0) noise.x() = r.sensorRng.normal(0.0, s);
+      if (sy > 0.0) noise.y() = r.sensorRng.normal(0.0, sy);
+    }
+    const Vec2 fix = rt.pose.position + r.gpsDrift.value + noise;
+    rio.setGps(GpsFix{sensorRotation != 0.0 ? rotateBy(fix, sensorRotation) : fix, SimTime{t}});
+  }
+  const Vec2& heading = fwd[static_cast<std::size_t>(i)];
+  if (r.sonar.due(t)) {
+    if (params.sonar.rays > 0)
+      raySonar.read(i, rt.pose.position, heading, part.statics.edges(), roverBins, r.sensorRng,
+                    SimTime{t}, rio.sonarReadings());
+    else
+      part.sonar.read(i, rt.pose.position, heading, part.statics.edges(), roverBins, r.sensorRng,
+                      SimTime{t}, rio.sonarReadings());
+  }
+  // A blackout (camera.blackout_rate) starts at a due frame and lasts blackout_duration: the
+  // frames in flight are lost and none is captured, so none arrives.
+  const bool cameraDue = r.camera.due(t);
+  if (cameraDue && params.camera.blackoutRate > 0.0 && t >= r.cameraBlackoutUntil &&
+      r.hazardRng.bernoulli(1.0 - std::exp(-params.camera.blackoutRate * r.camera.period))) {
+    r.cameraBlackoutUntil = t + params.camera.blackoutDuration;
+    camera.dropPending(i);
+  }
+  if (cameraDue && t >= r.cameraBlackoutUntil) {
+    captureSlots[static_cast<std::size_t>(i)] =
+        camera.capture(i, t, rt.pose.position, heading, cubes, &r.sensorRng);
+    captured[static_cast<std::size_t>(i)] = 1;
+  }
+  camera.deliver(i, t, rio.cameraFrame());  // the frames whose latency has passed
+  rio.setGripper(grippers.state(i));
 }
 
 // -------------------------------------------------------------------------------- control
@@ -325,61 +377,63 @@ void World::Impl::act(double t, double tEnd) {
 // ------------------------------------------------------------------------------ integrate
 
 void World::Impl::integrate(double dt) {
+  forEachPiece([&](int begin, int end, PartScratch& part) {
+    for (int i = begin; i < end; ++i) integrateRover(i, dt, part.statics);
+  });
+}
+
+void World::Impl::integrateRover(int i, double dt, detail::StaticObstacles& obstacles) {
   const RoverBodyParams& b = params.body;
-  const int n = static_cast<int>(truth.size());
-  for (int i = 0; i < n; ++i) {
-    RoverTruth& rt = truth[i];
-    previous[i] = rt.pose;
-    const Vec2 h0 = fwd[i];
-    prevFwd[i] = h0;
-    const VelocityCommand& cmd = io[i].command();
-    double v = std::clamp(std::isfinite(cmd.linear) ? cmd.linear : 0.0, -b.maxSpeed, b.maxSpeed);
-    double w =
-        std::clamp(std::isfinite(cmd.angular) ? cmd.angular : 0.0, -b.maxTurnRate, b.maxTurnRate);
-    if (now() + detail::kTimeEps < params.startDelay) v = w = 0.0;
-    if (b.turnTimeConstant > 0.0)  // first-order lag behind the command, exact over the tick
-      w = rt.angularVelocity +
-          (w - rt.angularVelocity) * (1.0 - std::exp(-dt / b.turnTimeConstant));
-    if (rt.stuck) {
-      if (v < 0.0) {
-        rt.stuck = false;  // backing off the pile frees the rover
-      } else {
-        rt.stuckSeconds += dt;
-        v = w = 0.0;
-        if (b.relocateAfter > 0.0 &&
-            (sim[i].stuckSince += dt) >= b.relocateAfter - detail::kTimeEps) {
-          // The rules' intervention: moved back off the pile (where the rover came from), freed.
-          const Vec2 back = rt.pose.position - b.relocateDistance * h0;
-          if (statics.contains(back) && statics.clearOf(back, b.contactRadius))
-            rt.pose.position = back;
-          rt.stuck = false;
-          ++rt.relocations;
-        }
+  RoverTruth& rt = truth[i];
+  previous[i] = rt.pose;
+  const Vec2 h0 = fwd[i];
+  prevFwd[i] = h0;
+  const VelocityCommand& cmd = io[i].command();
+  double v = std::clamp(std::isfinite(cmd.linear) ? cmd.linear : 0.0, -b.maxSpeed, b.maxSpeed);
+  double w =
+      std::clamp(std::isfinite(cmd.angular) ? cmd.angular : 0.0, -b.maxTurnRate, b.maxTurnRate);
+  if (now() + detail::kTimeEps < params.startDelay) v = w = 0.0;
+  if (b.turnTimeConstant > 0.0)  // first-order lag behind the command, exact over the tick
+    w = rt.angularVelocity + (w - rt.angularVelocity) * (1.0 - std::exp(-dt / b.turnTimeConstant));
+  if (rt.stuck) {
+    if (v < 0.0) {
+      rt.stuck = false;  // backing off the pile frees the rover
+    } else {
+      rt.stuckSeconds += dt;
+      v = w = 0.0;
+      if (b.relocateAfter > 0.0 &&
+          (sim[i].stuckSince += dt) >= b.relocateAfter - detail::kTimeEps) {
+        // The rules' intervention: moved back off the pile (where the rover came from), freed.
+        const Vec2 back = rt.pose.position - b.relocateDistance * h0;
+        if (obstacles.contains(back) && obstacles.clearOf(back, b.contactRadius))
+          rt.pose.position = back;
+        rt.stuck = false;
+        ++rt.relocations;
       }
     }
-    // Skid steer: each side's wheel speed is limited too, which caps combined motion.
-    const double half = 0.5 * b.wheelbase;
-    const double left = std::clamp(v - w * half, -b.maxSpeed, b.maxSpeed);
-    const double right = std::clamp(v + w * half, -b.maxSpeed, b.maxSpeed);
-    v = 0.5 * (left + right);
-    w = (right - left) / b.wheelbase;
-    rt.linearVelocity = v;
-    rt.angularVelocity = w;
-    // The exact arc of constant (v, w) over the tick.
-    const double yaw0 = rt.pose.yaw;
-    const double yaw1 = yaw0 + w * dt;
-    const double wrapped = wrapAngleFast(yaw1);
-    if (std::abs(w) > 1e-9) {
-      const double radius = v / w;
-      const Vec2 h1 = detail::heading(yaw1);
-      rt.pose.position += Vec2(radius * (h1.y() - h0.y()), -radius * (h1.x() - h0.x()));
-      fwd[i] = wrapped == yaw1 ? h1 : detail::heading(wrapped);
-    } else {
-      rt.pose.position += v * dt * h0;
-      if (wrapped != yaw0) fwd[i] = detail::heading(wrapped);
-    }
-    rt.pose.yaw = wrapped;
   }
+  // Skid steer: each side's wheel speed is limited too, which caps combined motion.
+  const double half = 0.5 * b.wheelbase;
+  const double left = std::clamp(v - w * half, -b.maxSpeed, b.maxSpeed);
+  const double right = std::clamp(v + w * half, -b.maxSpeed, b.maxSpeed);
+  v = 0.5 * (left + right);
+  w = (right - left) / b.wheelbase;
+  rt.linearVelocity = v;
+  rt.angularVelocity = w;
+  // The exact arc of constant (v, w) over the tick.
+  const double yaw0 = rt.pose.yaw;
+  const double yaw1 = yaw0 + w * dt;
+  const double wrapped = wrapAngleFast(yaw1);
+  if (std::abs(w) > 1e-9) {
+    const double radius = v / w;
+    const Vec2 h1 = detail::heading(yaw1);
+    rt.pose.position += Vec2(radius * (h1.y() - h0.y()), -radius * (h1.x() - h0.x()));
+    fwd[i] = wrapped == yaw1 ? h1 : detail::heading(wrapped);
+  } else {
+    rt.pose.position += v * dt * h0;
+    if (wrapped != yaw0) fwd[i] = detail::heading(wrapped);
+  }
+  rt.pose.yaw = wrapped;
 }
 
 // A moving rover's new contact with a pile (body.pile_min_cubes or more under its body at once,
@@ -402,31 +456,36 @@ void World::Impl::pileHazard() {
 // ------------------------------------------------------------------------- odometry
 
 void World::Impl::updateOdometryAndCarried() {
+  forEachPiece([&](int begin, int end, PartScratch&) {
+    for (int i = begin; i < end; ++i) updateOdometry(i);
+  });
+  // The carried cubes after, in rover order: the cube store is shared.
+  const int n = static_cast<int>(truth.size());
+  for (int i = 0; i < n; ++i)
+    if (truth[i].carriedCube >= 0) cubes.moveCarried(truth[i].carriedCube, gripperPoint(i));
+}
+
+void World::Impl::updateOdometry(int i) {
   const OdometryParams& op = params.odometry;
   const double dt = params.tick;
-  const int n = static_cast<int>(truth.size());
-  for (int i = 0; i < n; ++i) {
-    RoverTruth& rt = truth[i];
-    RoverSim& r = sim[i];
-    // The motion that happened, in the frame of the rover at the tick's start, with
-    // multiplicative slip noise; odometry integrates it from the true start pose.
-    const Vec2 local =
-        detail::RoverFrame(previous[i].position, prevFwd[i]).toLocal(rt.pose.position);
-    const double turn = wrapAngleFast(rt.pose.yaw - previous[i].yaw);
-    rt.distance += local.norm();
-    const double ls = op.linearNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.linearNoise) : 1.0;
-    const double as = op.angularNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.angularNoise) : 1.0;
-    const Vec2 measured = ls * local;
-    const double measuredTurn = as * turn;
-    const auto [s, c] = sinCos(r.odometryPose.yaw);
-    r.odometryPose.position +=
-        Vec2(c * measured.x() - s * measured.y(), s * measured.x() + c * measured.y());
-    r.odometryPose.yaw = wrapAngleFast(r.odometryPose.yaw + measuredTurn);
-    OdometryReading& odo = io[i].odometryReading();
-    odo.linearVelocity = measured.x() / dt;
-    odo.angularVelocity = measuredTurn / dt;
-    if (rt.carriedCube >= 0) cubes.moveCarried(rt.carriedCube, gripperPoint(i));
-  }
+  RoverTruth& rt = truth[i];
+  RoverSim& r = sim[i];
+  // The motion that happened, in the frame of the rover at the tick's start, with
+  // multiplicative slip noise; odometry integrates it from the true start pose.
+  const Vec2 local = detail::RoverFrame(previous[i].position, prevFwd[i]).toLocal(rt.pose.position);
+  const double turn = wrapAngleFast(rt.pose.yaw - previous[i].yaw);
+  rt.distance += local.norm();
+  const double ls = op.linearNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.linearNoise) : 1.0;
+  const double as = op.angularNoise > 0.0 ? 1.0 + r.sensorRng.normal(0.0, op.angularNoise) : 1.0;
+  const Vec2 measured = ls * local;
+  const double measuredTurn = as * turn;
+  const auto [s, c] = sinCos(r.odometryPose.yaw);
+  r.odometryPose.position +=
+      Vec2(c * measured.x() - s * measured.y(), s * measured.x() + c * measured.y());
+  r.odometryPose.yaw = wrapAngleFast(r.odometryPose.yaw + measuredTurn);
+  OdometryReading& odo = io[i].odometryReading();
+  odo.linearVelocity = measured.x() / dt;
+  odo.angularVelocity = measuredTurn / dt;
 }
 
 // -------------------------------------------------------------------------- World
@@ -462,6 +521,13 @@ void World::setFailures(std::vector<RoverFailure> failures) {
                    [](const RoverFailure& a, const RoverFailure& b) { return a.at < b.at; });
   impl_->failures = std::move(failures);
   impl_->nextFailure = 0;
+}
+
+void World::setPool(TickPool* pool) {
+  impl_->pool = pool;
+  const std::size_t parts = pool == nullptr ? 1 : static_cast<std::size_t>(pool->threads());
+  while (impl_->scratch.size() < parts)
+    impl_->scratch.push_back(Impl::PartScratch{impl_->statics, impl_->sonar});
 }
 
 void World::addObserver(WorldObserver* observer) {

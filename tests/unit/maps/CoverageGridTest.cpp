@@ -6,12 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <vector>
 
 #include "TempFolderTest.hpp"
 #include "swarmplan/maps/Errors.hpp"
@@ -261,6 +263,53 @@ TEST(CoverageGrid, SpansAtTheGridsLastCellsStayInTheGrid) {
   grid.markSeen(Vec2(-2.0, 1.9), Vec2(2.0, 1.9), Vec2(2.0, 2.0), Vec2(-2.0, 2.0));
   for (int col = 0; col < 40; ++col) EXPECT_EQ(grid.count(col, 39), col >= 35 ? 2u : 1u) << col;
   EXPECT_EQ(grid.seenFreeCells(), 40u);
+}
+
+TEST(CoverageGrid, BandsOfRowsTogetherMarkWhatMarkSeenMarks) {
+  // The threads' split (TickPool): every footprint marked band by band, for splits into 1 to
+  // 7 bands (one of them a single row, one empty), gives markSeen()'s counts and first
+  // sightings; and a band never touches a cell outside its rows. A grid of 37 columns, so that
+  // the eight-cell steps of a row's last span would run into the next band's row.
+  const Field field = square(3.7, {squareRing(Vec2(1.1, -1.1), 0.5)});
+  CoverageGrid whole(field, 0.1);
+  ASSERT_EQ(whole.cols(), 37);
+  std::vector<std::array<Vec2, 4>> quads;
+  Rng rng(41);
+  for (int k = 0; k < 400; ++k) {
+    const Vec2 c(rng.uniform(-2.2, 2.2), rng.uniform(-2.2, 2.2));
+    const double yaw = rng.uniform(-kPi, kPi);
+    const Vec2 f(std::cos(yaw), std::sin(yaw)), l(-f.y(), f.x());
+    const double fr = rng.uniform(0.3, 3.0);  // some reach across the grid's width
+    quads.push_back({c + 0.1 * f + 0.06 * l, c + 0.1 * f - 0.06 * l, c + fr * f - 0.6 * fr * l,
+                     c + fr * f + 0.6 * fr * l});
+  }
+  for (const auto& q : quads) whole.markSeen(q[0], q[1], q[2], q[3]);
+  ASSERT_GT(whole.seenFreeCells(), 0u);
+  for (int bands = 1; bands <= 7; ++bands) {
+    CoverageGrid split(field, 0.1);
+    std::vector<int> edges{0};
+    for (int b = 1; b < bands; ++b) edges.push_back(b * split.rows() / bands);
+    if (bands >= 3) edges[1] = edges[2] - 1;  // a band of one row
+    if (bands >= 5) edges[3] = edges[4];      // and an empty one
+    edges.push_back(split.rows());
+    std::size_t firstSeen = 0;
+    for (int b = 0; b < bands; ++b) {
+      const std::vector<std::uint32_t> before = split.counts();
+      for (const auto& q : quads)
+        firstSeen += split.markSeenInRows(q[0], q[1], q[2], q[3], edges[b], edges[b + 1]);
+      for (int row = 0; row < split.rows(); ++row) {
+        if (row >= edges[b] && row < edges[b + 1]) continue;
+        for (int col = 0; col < split.cols(); ++col)
+          ASSERT_EQ(split.count(col, row),
+                    before[static_cast<std::size_t>(row) * split.cols() + col])
+              << "band " << b << " of " << bands << " touched row " << row;
+      }
+    }
+    EXPECT_EQ(split.seenFreeCells(), 0u);  // the bands report, the caller adds
+    split.addFirstSeen(firstSeen);
+    EXPECT_EQ(split.counts(), whole.counts()) << bands << " bands";
+    EXPECT_EQ(split.seenFreeCells(), whole.seenFreeCells()) << bands << " bands";
+  }
 }
 
 TEST(CoverageGrid, RocksAndThingsOutsideAreSeenButDoNotCount) {

@@ -36,6 +36,14 @@ class CoverageGrid {
   void markSeen(const Ring& polygon);
   /// The same for a quadrilateral (a camera footprint), without building a Ring.
   void markSeen(const Vec2& a, const Vec2& b, const Vec2& c, const Vec2& d);
+  /// For threads marking one tick's footprints in bands of rows: markSeen(a, b, c, d) for the
+  /// rows in [rowBegin, rowEnd) only, touching no cell outside them, and returning the free
+  /// cells it saw for the first time instead of adding them to seenFreeCells(). Calls on
+  /// disjoint bands may run concurrently; marking every footprint in every band of a split of
+  /// [0, rows()), then addFirstSeen() of the returns' sum, gives exactly what markSeen() gives.
+  [[nodiscard]] std::size_t markSeenInRows(const Vec2& a, const Vec2& b, const Vec2& c,
+                                           const Vec2& d, int rowBegin, int rowEnd);
+  void addFirstSeen(std::size_t cells) { seenFree_ += cells; }
 
   /// Free cells seen at least once / free cells (0 when the field has no free cell).
   [[nodiscard]] double fraction() const;

@@ -18,6 +18,8 @@
 
 namespace swarmplan {
 
+class TickPool;
+
 /// Where a rover's time went: seconds in one controller state and the number of times it was
 /// entered (so seconds / episodes is the mean length of a visit: a pickup, a drop-off).
 struct StateTime {
@@ -75,6 +77,11 @@ struct RunOptions {
   double scoreInterval = 10.0;        ///< s between collected_over_time samples
   double calibrationInterval = 60.0;  ///< s between RoverCalibration::overTime samples
   bool recordMapUpdates = false;      ///< fill RunResult::mapUpdates (tests, debugging, replay)
+  /// Threads sharing each tick (TickPool; World::setPool), 1 to 256. Every result is the same
+  /// for any count; more than one pays from about 160 rovers on (docs/PERFORMANCE.md).
+  int threads = 1;
+  /// A pool of the caller's to share the ticks with instead (then `threads` is not used).
+  TickPool* pool = nullptr;
   /// More observers (the replay recorder), after the simulation's own; each also sees the
   /// world once before the first tick (t = 0). They must not outlive the call's use of them.
   std::vector<WorldObserver*> observers;

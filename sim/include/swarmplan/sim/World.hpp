@@ -23,6 +23,7 @@
 namespace swarmplan {
 
 class SimBus;
+class TickPool;
 
 /// Receives every tick's state; the trace recorder and the picture's track sampler use it.
 class WorldObserver {
@@ -45,6 +46,10 @@ class World {
   /// Schedules rover failures; throws InputError for an unknown rover or a time that is
   /// negative or not finite. Replaces any earlier schedule.
   void setFailures(std::vector<RoverFailure> failures);
+  /// Shares each tick's per-rover phases (sensing, integration, odometry) among the threads of
+  /// `pool` (nullptr: this thread only) when there are at least 32 rovers per thread. Every
+  /// result is the same for any pool. The pool must outlive the world's ticks.
+  void setPool(TickPool* pool);
 
   /// Advances one tick.
   void tick();
