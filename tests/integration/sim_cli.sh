@@ -156,6 +156,41 @@ else
   fail "seeds 7 and 8 gave the same trace (or run3 failed)"
 fi
 
+# --- threads: a crowd with --threads 2 writes what one thread writes ---------------------
+CROWD=(--scenario swarmathon-final --rovers 200 --minutes 0.5 --param arena.side=40
+  --distribution uniform --seed 4)
+"$BIN" sim "${CROWD[@]}" --out crowd1 >/dev/null 2>&1
+"$BIN" sim "${CROWD[@]}" --threads 2 --out crowd2 >/dev/null 2>crowd2.err
+same=1
+for f in trace.csv map.bt coverage.json; do
+  cmp -s "crowd1/$f" "crowd2/$f" || same=0
+done
+if [ "$same" = 1 ] && python3 - crowd1/summary.json crowd2/summary.json <<'EOF'
+import json, os, sys
+a, b = (json.load(open(f)) for f in sys.argv[1:3])
+assert a["threads"] == 1, a["threads"]
+# Two threads, or the CPUs this process may use if fewer.
+assert b["threads"] == min(2, len(os.sched_getaffinity(0))), b["threads"]
+for s in (a, b):
+    s.pop("wall_seconds"); s.pop("threads")
+assert a == b, "summaries differ beyond wall_seconds and threads"
+EOF
+then
+  pass "--threads 2 writes the same trace, map, coverage and summary as one thread"
+else
+  fail "--threads 2 changed the outputs ($(cat crowd2.err))"
+fi
+"$BIN" sim "${SHORT[@]}" --threads 200 --out capped >/dev/null 2>capped.err
+cpus=$(python3 -c 'import os; print(len(os.sched_getaffinity(0)))')
+if [ "$cpus" -ge 200 ]; then
+  pass "--threads 200: this machine has 200 CPUs or more, nothing to cap"
+elif [ -f capped/summary.json ] && grep -q 'warning: --threads 200' capped.err &&
+  [ "$(wc -l <capped.err)" -eq 1 ]; then
+  pass "--threads above the CPUs runs with the CPUs and says so in one line"
+else
+  fail "--threads 200: $(cat capped.err)"
+fi
+
 # --- an existing DIR is replaced on success ---------------------------------------------
 mkdir -p replaced && echo old >replaced/marker
 if "$BIN" sim "${SHORT[@]}" --seed 1 --out replaced >/dev/null 2>&1 &&
@@ -222,6 +257,8 @@ check_bad "scenario file with unknown key" sim "${SHORT[@]}" --scenario badkey.y
 check_bad "unknown option" sim "${SHORT[@]}" --no-such-option 1
 check_bad "--fail of a rover that does not exist" sim "${SHORT[@]}" --fail 9@10
 check_bad "--fail without a time" sim "${SHORT[@]}" --fail 1
+check_bad "--threads 0" sim "${SHORT[@]}" --threads 0
+check_bad "--threads over 256" sim "${SHORT[@]}" --threads 999
 check_bad "unknown partition method" sim "${SHORT[@]}" --strategy partitioned --param strategy.method=wedges
 
 # --out naming a file is bad input too, and the file stays as it was.
