@@ -158,7 +158,8 @@ class MapFeeder final : public WorldObserver {
   /// The tick's footprints into the coverage grid: with threads and enough footprints, each
   /// thread marks every footprint's rows within its band of the grid (the same counts).
   void markCoverage(const std::vector<CameraCapture>& captures) {
-    constexpr std::size_t kMinFootprintsPerBand = 80;  // fewer: slower (docs/PERFORMANCE.md)
+    // Fewer footprints per band: slower (docs/PERFORMANCE.md).
+    constexpr auto kMinFootprintsPerBand = static_cast<std::size_t>(World::kMinRoversPerPiece);
     const int bands =
         pool_ == nullptr
             ? 1
@@ -292,8 +293,12 @@ RunResult runSimulation(const Scenario& scenario, const StrategyRegistry& strate
   CoverageGrid coverage(field, scenario.world.coverage.resolution);
 
   // The tick's threads (RunOptions::threads), declared before the world that uses them.
+  // Only when something can be shared: a tick has at most one footprint per rover.
+  TickPool::checkThreads(options.threads);
   std::optional<TickPool> ownPool;
-  if (options.pool == nullptr && options.threads != 1) ownPool.emplace(options.threads);
+  if (options.pool == nullptr && options.threads != 1 &&
+      static_cast<int>(starts.size()) >= 2 * World::kMinRoversPerPiece)
+    ownPool.emplace(options.threads);
   TickPool* threads = options.pool != nullptr ? options.pool : ownPool ? &*ownPool : nullptr;
 
   // resolveScenario has already applied the world profile to scenario.world.

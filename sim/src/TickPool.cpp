@@ -54,9 +54,13 @@ int TickPool::availableCpus() {
   return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
-TickPool::TickPool(int threads) : threads_(threads) {
+void TickPool::checkThreads(int threads) {
   if (threads < 1 || threads > 256)
     throw InputError("threads: " + std::to_string(threads) + " is not in 1..256");
+}
+
+TickPool::TickPool(int threads) : threads_(threads) {
+  checkThreads(threads);
   errors_.resize(static_cast<std::size_t>(threads));
   workers_.reserve(static_cast<std::size_t>(threads - 1));
   for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });

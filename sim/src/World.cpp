@@ -244,9 +244,6 @@ void World::Impl::applyFailures(double t) {
 
 template <class Body>
 void World::Impl::forEachPiece(Body&& body) {
-  // Below this many rovers a piece gains less than handing it to another core costs (the
-  // rovers' state moves between the cores' caches twice a tick): docs/PERFORMANCE.md.
-  constexpr int kMinRoversPerPiece = 80;
   const int n = static_cast<int>(truth.size());
   const int parts = pool == nullptr ? 1 : std::min(pool->threads(), n / kMinRoversPerPiece);
   if (parts <= 1) {

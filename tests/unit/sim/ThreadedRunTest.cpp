@@ -22,14 +22,14 @@ struct Case {
   std::vector<std::string> params;
 };
 
-// 240 rovers: three pieces of 80 (World's smallest) for three threads, and, on the ticks when
-// the cameras capture (all at once), 240 footprints: three coverage bands of 80 (the smallest).
+// 300 rovers: three pieces of 100 (World's smallest) for three threads, and, on the ticks when
+// the cameras capture (all at once), 300 footprints: three coverage bands of 100 (the smallest).
 Scenario crowd(const Case& c, const StrategyRegistry& registry) {
   ScenarioOverrides o;
   o.strategy = c.strategy;
   o.profile = c.profile;
   o.distribution = c.distribution;
-  o.rovers = 240;
+  o.rovers = 300;
   o.minutes = 1.0;
   o.seed = 5;
   o.failures = {RoverFailure{7, 20.0}, RoverFailure{200, 35.5}};

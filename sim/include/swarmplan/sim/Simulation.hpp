@@ -78,7 +78,7 @@ struct RunOptions {
   double calibrationInterval = 60.0;  ///< s between RoverCalibration::overTime samples
   bool recordMapUpdates = false;      ///< fill RunResult::mapUpdates (tests, debugging, replay)
   /// Threads sharing each tick (TickPool; World::setPool), 1 to 256. Every result is the same
-  /// for any count; more than one pays from about 160 rovers on (docs/PERFORMANCE.md).
+  /// for any count; more than one pays from about 200 rovers on (docs/PERFORMANCE.md).
   int threads = 1;
   /// A pool of the caller's to share the ticks with instead (then `threads` is not used).
   TickPool* pool = nullptr;

@@ -18,8 +18,10 @@ namespace swarmplan {
 
 class TickPool {
  public:
-  /// `threads` >= 1 (1: no workers, run() calls part(0) and returns).
+  /// `threads` in 1..256 (1: no workers, run() calls part(0) and returns); else InputError.
   explicit TickPool(int threads);
+  /// The constructor's check alone: InputError unless `threads` is in 1..256.
+  static void checkThreads(int threads);
   ~TickPool();
   TickPool(const TickPool&) = delete;
   TickPool& operator=(const TickPool&) = delete;

@@ -47,9 +47,13 @@ class World {
   /// negative or not finite. Replaces any earlier schedule.
   void setFailures(std::vector<RoverFailure> failures);
   /// Shares each tick's per-rover phases (sensing, integration, odometry) among the threads of
-  /// `pool` (nullptr: this thread only) when there are at least 32 rovers per thread. Every
-  /// result is the same for any pool. The pool must outlive the world's ticks.
+  /// `pool` (nullptr: this thread only) when there are at least kMinRoversPerPiece rovers per
+  /// thread. Every result is the same for any pool. The pool must outlive the world's ticks.
   void setPool(TickPool* pool);
+  /// Fewer rovers than this per thread share nothing: a piece would gain less than handing it
+  /// to another core costs (the rovers' state moves between the cores' caches twice a tick;
+  /// docs/PERFORMANCE.md).
+  static constexpr int kMinRoversPerPiece = 100;
 
   /// Advances one tick.
   void tick();
