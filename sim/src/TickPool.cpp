@@ -63,14 +63,24 @@ TickPool::TickPool(int threads) : threads_(threads) {
   checkThreads(threads);
   errors_.resize(static_cast<std::size_t>(threads));
   workers_.reserve(static_cast<std::size_t>(threads - 1));
-  for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
+  try {
+    for (int k = 1; k < threads; ++k) workers_.emplace_back([this, k] { work(k); });
+  } catch (...) {  // no thread to be had: stop the ones started, then report
+    stopWorkers();
+    throw;
+  }
 }
 
-TickPool::~TickPool() {
+void TickPool::stopWorkers() {
   stop_.store(true, std::memory_order_relaxed);
   generation_.fetch_add(1, std::memory_order_release);
   generation_.notify_all();
   for (std::thread& w : workers_) w.join();
+  workers_.clear();
+}
+
+TickPool::~TickPool() {
+  stopWorkers();
 }
 
 void TickPool::run(const std::function<void(int)>& part) {

@@ -5,13 +5,15 @@
 // callers split their work by k into fixed pieces (a range of rovers, a band of grid rows) that
 // touch disjoint state, so what a run computes does not depend on the thread count: the same
 // trace for 1, 2 or 16 threads. The workers live as long as the pool and wait between calls
-// (spinning briefly, then asleep on an atomic), so a call costs microseconds, not a thread.
+// (polling, then polling while yielding their core, then asleep on an atomic), so a call costs
+// a microsecond or two, not a thread.
 
 #include <atomic>
 #include <cstdint>
 #include <exception>
 #include <functional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace swarmplan {
@@ -49,6 +51,7 @@ class TickPool {
 
  private:
   void work(int k);
+  void stopWorkers();
 
   int threads_;
   std::uint64_t runs_ = 0;
