@@ -333,7 +333,7 @@ void addSimCommand(CLI::App& app) {
                        ->type_name("NAME");
   sim->add_option("--threads", o.threads,
                   "threads sharing each tick, 1 to 256 (default 1): the same outputs for any "
-                  "count; worth it from about 100 rovers on")
+                  "count; worth it from a few hundred rovers on")
       ->type_name("N")
       ->check(CLI::Range(1, 256));
   sim->add_option("--out", o.out, "output directory (replaced only when the run succeeds)")
