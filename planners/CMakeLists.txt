@@ -28,6 +28,7 @@ add_library(swarmplan_planners
   src/partition/PartitionCuts.cpp
   src/partition/Partition.cpp
   src/partition/Repartition.cpp
+  src/partition/PartitionMemo.cpp
   src/partition/RelayLayout.cpp
   src/plan/Plan.cpp
   src/plan/PlanNames.cpp

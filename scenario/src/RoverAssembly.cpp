@@ -1,6 +1,7 @@
 #include "swarmplan/scenario/RoverAssembly.hpp"
 
 #include "swarmplan/maps/Random.hpp"
+#include "swarmplan/planners/partition/PartitionMemo.hpp"
 #include "swarmplan/scenario/FieldFrame.hpp"
 #include "swarmplan/swarm/BaseCodeController.hpp"
 #include "swarmplan/swarm/BehaviourController.hpp"
@@ -23,6 +24,8 @@ std::vector<std::unique_ptr<Controller>> buildControllers(const Scenario& scenar
   const std::unique_ptr<StrategyParameters> parameters = entry.parameters(scenario.strategyParams);
   std::vector<std::unique_ptr<Controller>> controllers;
   controllers.reserve(starts.size());
+  // One per run: the rovers' strategies step one at a time, and share what they compute alike.
+  const auto partitionMemo = std::make_shared<PartitionMemo>();
   for (std::size_t i = 0; i < starts.size(); ++i) {
     StrategySetup setup;
     setup.id = RoverId{static_cast<int>(i)};
@@ -31,6 +34,7 @@ std::vector<std::unique_ptr<Controller>> buildControllers(const Scenario& scenar
     setup.field = environment.knownField;
     setup.start = starts[i];
     setup.map = baseCode ? nullptr : environment.map;  // the base code has no shared map
+    setup.partitionMemo = partitionMemo;
     if (baseCode) {
       controllers.push_back(std::make_unique<BaseCodeController>(
           entry.make(setup, *parameters, environment.groundTruth), scenario.basecode, starts[i]));

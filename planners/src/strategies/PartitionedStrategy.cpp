@@ -9,6 +9,7 @@
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/planners/partition/Partition.hpp"
+#include "swarmplan/planners/partition/PartitionMemo.hpp"
 
 namespace swarmplan {
 
@@ -43,6 +44,10 @@ struct PartitionedStrategy::Impl {
   PartitionedParams params;
   PartitionMethod method = PartitionMethod::Sectors;
   Field field;
+  // The run's field (this strategy's `field` is a copy of it) and the run's memo: every rover
+  // starts from the same split of it, computed once.
+  const Field* fieldSource = nullptr;
+  std::shared_ptr<PartitionMemo> memo;
   int self = 0;
   int n = 1;
   std::vector<Pose2> starts;
@@ -84,7 +89,7 @@ struct PartitionedStrategy::Impl {
   std::vector<TeamEvent> outbox;
 
   Impl(const StrategySetup& setup, const PartitionedParams& p)
-      : params(p), field(requireField(setup)) {
+      : params(p), field(requireField(setup)), fieldSource(setup.field), memo(setup.partitionMemo) {
     try {
       method = parsePartitionMethod(p.method);
     } catch (const UnknownNameError& e) {
@@ -170,7 +175,8 @@ struct PartitionedStrategy::Impl {
     for (int attempt = 0; attempt < 2; ++attempt) {
       std::vector<Pose2> poses;
       for (int r : chosen) poses.push_back(Pose2{positionAt(r, t), 0.0});
-      PartitionPlan plan = repartition(field, area, poses, options);
+      PartitionPlan plan = memo ? memo->repartition(*fieldSource, area, poses, options)
+                                : repartition(field, area, poses, options);
       double left = 0.0;
       for (const Part& part : plan.parts) left += part.area;
       const auto most =

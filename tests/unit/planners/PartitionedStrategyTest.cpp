@@ -11,6 +11,7 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/planners/partition/PartitionMemo.hpp"
 #include "swarmplan/planners/strategies/PartitionedStrategy.hpp"
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 
@@ -35,7 +36,8 @@ struct Swarm {
     p.syncDelay = 2.0;
     return p;
   }
-  Swarm(int n, PartitionedParams p = {}) : field(prelim()), params(withDelay(p)) {
+  Swarm(int n, PartitionedParams p = {}, std::shared_ptr<PartitionMemo> memo = nullptr)
+      : field(prelim()), params(withDelay(p)) {
     const std::vector<Pose2> starts = swarmathonStartPoses(n);
     for (int i = 0; i < n; ++i) {
       StrategySetup s;
@@ -43,6 +45,7 @@ struct Swarm {
       s.swarmSize = n;
       s.field = &field;
       s.start = starts[static_cast<std::size_t>(i)];
+      s.partitionMemo = memo;
       rovers.push_back(std::make_unique<PartitionedStrategy>(s, params));
       at.push_back(starts[static_cast<std::size_t>(i)].position);
     }
@@ -158,6 +161,36 @@ TEST(PartitionedStrategy, FirstPlanSweepsTheRegionOnePathPerRoverForAnyN) {
     }
     EXPECT_LE(hi, 1.34 * lo) << n << " rovers";
   }
+}
+
+TEST(PartitionedStrategy, TheRoversOfOneRunComputeTheFirstPlanOnceAndPlanAsAlone) {
+  // A run's memo (buildControllers gives one to every rover): one repartition for the swarm's
+  // first plan instead of one per rover; and every rover's epoch and path are those of a swarm
+  // whose rovers each computed alone, before and after a silent rover's re-partition.
+  const int n = 7;
+  auto memo = std::make_shared<PartitionMemo>();
+  Swarm shared(n, {}, memo);
+  EXPECT_EQ(memo->computed(), 1u);
+  EXPECT_EQ(memo->reused(), static_cast<std::size_t>(n - 1));
+  Swarm alone(n);
+  for (Swarm* s : {&shared, &alone}) {
+    s->stopped[3] = true;  // rover 3 falls silent from the start
+    for (int t = 1; t <= 40; ++t) s->second(t, [](int) { return true; });
+  }
+  for (int i = 0; i < n; ++i) {
+    if (i == 3) continue;
+    const auto& a = *shared.rovers[static_cast<std::size_t>(i)];
+    const auto& b = *alone.rovers[static_cast<std::size_t>(i)];
+    ASSERT_EQ(a.epochCount(), b.epochCount()) << "rover " << i;
+    for (int e = 0; e < a.epochCount(); ++e) {
+      EXPECT_TRUE(a.epoch(e).parts == b.epoch(e).parts) << "rover " << i << " epoch " << e;
+      EXPECT_EQ(a.epoch(e).path, b.epoch(e).path) << "rover " << i << " epoch " << e;
+    }
+    EXPECT_EQ(shared.driven[static_cast<std::size_t>(i)],
+              alone.driven[static_cast<std::size_t>(i)]);
+  }
+  EXPECT_GT(shared.rovers[0]->epochCount(), 1);  // the silence was noticed: a re-partition
+  EXPECT_GT(memo->reused(), static_cast<std::size_t>(n - 1));  // which the rovers shared too
 }
 
 TEST(PartitionedStrategy, MethodsAreSelectableAndBadParametersAreRejected) {

@@ -19,6 +19,8 @@
 
 namespace swarmplan {
 
+class PartitionMemo;
+
 /// What the rover knows when it asks for a waypoint (field frame, metres).
 struct SearchContext {
   RoverId id;
@@ -153,6 +155,9 @@ struct StrategySetup {
   const Field* field = nullptr;  ///< what the rovers know of the field (see docs/ARCHITECTURE.md)
   Pose2 start;
   const SharedMapView* map = nullptr;  ///< the swarm's shared map, when the run has one
+  /// Shared by the strategies of one run's rovers (null: each computes alone): the
+  /// partitions they would all compute alike, computed once (PartitionMemo.hpp).
+  std::shared_ptr<PartitionMemo> partitionMemo;
 };
 
 }  // namespace swarmplan
