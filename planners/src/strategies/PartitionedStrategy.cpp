@@ -72,6 +72,9 @@ struct PartitionedStrategy::Impl {
   std::vector<Report> reports;
   std::vector<double> lastPose;  ///< per rover: send time of its latest PeerPose
   std::vector<double> deadAt;    ///< per rover: trigger time of its silence, kNever if alive
+  /// At most the earliest silence trigger (lastPose + peer_timeout) of any rover not yet dead:
+  /// checkSilence() has nothing to do before it. A lower bound, since poses only move it later.
+  double silenceBound = 0.0;
 
   enum class Cause { PartDone = 0, Silence = 1 };
   struct Candidate {
@@ -228,14 +231,23 @@ struct PartitionedStrategy::Impl {
     doneAnnounced = false;
   }
 
+  // Called on every event heard (n rovers hearing n rovers' poses): the scan of every rover
+  // runs only when the bound says some rover may have fallen silent by now, and the scan sets
+  // the bound again (the same rovers found, in the same order, as a scan on every call).
   void checkSilence(double now) {
+    if (silenceBound > now) return;
+    double bound = kNever;
     for (int r = 0; r < n; ++r) {
       if (r == self || deadAt[static_cast<std::size_t>(r)] != kNever) continue;
       const double t = lastPose[static_cast<std::size_t>(r)] + params.peerTimeout;
-      if (t > now) continue;
+      if (t > now) {
+        bound = std::min(bound, t);
+        continue;
+      }
       deadAt[static_cast<std::size_t>(r)] = t;
       candidates.push_back(Candidate{t, Cause::Silence, r, 0});
     }
+    silenceBound = bound;
   }
 
   void applyDue(double now) {
