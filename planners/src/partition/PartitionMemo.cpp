@@ -63,20 +63,46 @@ std::vector<std::uint64_t> keyOf(const Field& field, const SweptArea& swept,
 PartitionMemo::PartitionMemo(std::size_t capacity)
     : capacity_(std::max<std::size_t>(1, capacity)) {}
 
+template <class Result, class Compute>
+Result PartitionMemo::lookup(std::vector<Entry<Result>>& entries, std::vector<std::uint64_t> key,
+                             Compute&& compute) {
+  for (const Entry<Result>& e : entries)
+    if (e.key == key) {
+      ++reused_;
+      return e.result;
+    }
+  Result result = compute();
+  ++computed_;
+  if (entries.size() == capacity_) entries.erase(entries.begin());
+  entries.push_back(Entry<Result>{std::move(key), result});
+  return result;
+}
+
 PartitionPlan PartitionMemo::repartition(const Field& field, const SweptArea& swept,
                                          const std::vector<Pose2>& freeRovers,
                                          const PartitionOptions& options) {
-  std::vector<std::uint64_t> key = keyOf(field, swept, freeRovers, options);
-  for (const Entry& e : entries_)
-    if (e.key == key) {
-      ++reused_;
-      return e.plan;
-    }
-  PartitionPlan plan = swarmplan::repartition(field, swept, freeRovers, options);
-  ++computed_;
-  if (entries_.size() == capacity_) entries_.erase(entries_.begin());
-  entries_.push_back(Entry{std::move(key), plan});
-  return plan;
+  return lookup(plans_, keyOf(field, swept, freeRovers, options),
+                [&] { return swarmplan::repartition(field, swept, freeRovers, options); });
+}
+
+RelayLayout PartitionMemo::relayLayout(const Field& field, int n, const RelayOptions& options) {
+  KeyWriter k;
+  k.word(reinterpret_cast<std::uintptr_t>(&field));
+  k.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(n)));
+  k.number(options.bandFraction);
+  k.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(options.dropoffRovers)));
+  k.word(options.starts.size());
+  for (const Pose2& p : options.starts) k.pose(p);
+  return lookup(layouts_, k.take(), [&] { return swarmplan::relayLayout(field, n, options); });
+}
+
+std::vector<Part> PartitionMemo::splitBand(const Field& field, const PolygonWithHoles& band,
+                                           int dropoffRovers) {
+  KeyWriter k;
+  k.word(reinterpret_cast<std::uintptr_t>(&field));
+  k.polygon(band);
+  k.word(static_cast<std::uint64_t>(static_cast<std::int64_t>(dropoffRovers)));
+  return lookup(bands_, k.take(), [&] { return swarmplan::splitBand(field, band, dropoffRovers); });
 }
 
 }  // namespace swarmplan

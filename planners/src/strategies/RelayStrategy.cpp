@@ -9,6 +9,7 @@
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/maps/Random.hpp"
 #include "swarmplan/planners/partition/Partition.hpp"
+#include "swarmplan/planners/partition/PartitionMemo.hpp"
 
 namespace swarmplan {
 
@@ -52,6 +53,10 @@ void RelayParams::describe(ParameterTable& t, const std::string& p) {
 struct RelayStrategy::Impl {
   RelayParams params;
   Field field;
+  // The run's field (`field` is a copy of it) and the run's memo: every rover lays out the same
+  // band and parts, computed once (docs/STRATEGIES.md).
+  const Field* fieldSource = nullptr;
+  std::shared_ptr<PartitionMemo> memo;
   int self = 0;
   int n = 1;
   Rng rng;
@@ -79,6 +84,8 @@ struct RelayStrategy::Impl {
   Impl(const StrategySetup& setup, const RelayParams& p)
       : params(p),
         field(requireField(setup)),
+        fieldSource(setup.field),
+        memo(setup.partitionMemo),
         rng(setup.seed, RngCategory::Strategy, static_cast<std::uint64_t>(setup.id.value)) {
     if (!(p.legs.swath > 0.0) || !(p.legs.maxLeg > 0.0) || p.legs.inset < 0.0 || p.edgeOffset < 0.0)
       throw InputError("relay: swath and max_leg must be > 0, inset and edge_offset >= 0");
@@ -88,7 +95,7 @@ struct RelayStrategy::Impl {
     options.bandFraction = p.bandFraction;
     options.dropoffRovers = p.dropoffRovers;
     options.starts = swarmathonStartPoses(n);
-    layout = relayLayout(field, n, options);
+    layout = memo ? memo->relayLayout(*fieldSource, n, options) : relayLayout(field, n, options);
     bandBox = bounds(layout.band.outer);
     initialSearchRovers = static_cast<int>(layout.searchParts.size());
     cursor = sweep::SweepCursor(p.legs.reachTolerance, p.legs.maxRetries);
@@ -135,8 +142,9 @@ struct RelayStrategy::Impl {
   void splitBand() {
     const auto at = std::find(roster.begin(), roster.end(), self);
     if (at == roster.end()) return;
-    const std::vector<Part> parts =
-        swarmplan::splitBand(field, layout.band, static_cast<int>(roster.size()));
+    const int rovers = static_cast<int>(roster.size());
+    const std::vector<Part> parts = memo ? memo->splitBand(*fieldSource, layout.band, rovers)
+                                         : swarmplan::splitBand(field, layout.band, rovers);
     const auto k = static_cast<std::size_t>(at - roster.begin());
     part = k < parts.size() ? parts[k].pieces : std::vector<PolygonWithHoles>{layout.band};
   }

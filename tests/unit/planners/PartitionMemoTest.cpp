@@ -1,6 +1,7 @@
 // PartitionMemo: repartition() once per distinct input, the same plan as computed afresh; any
 // difference in the inputs (one ulp, the sign of a zero, another field object, the method)
-// computes again; the oldest result goes first; a call that throws remembers nothing.
+// computes again; the oldest result goes first; a call that throws remembers nothing. The same
+// for relayLayout() and splitBand().
 
 #include "swarmplan/planners/partition/PartitionMemo.hpp"
 
@@ -11,6 +12,7 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/maps/Geometry.hpp"
 
 namespace swarmplan {
 namespace {
@@ -104,6 +106,56 @@ TEST(PartitionMemo, ACallThatThrowsRemembersNothing) {
     EXPECT_THROW((void)memo.repartition(field, someSwept(), {}, PartitionOptions{}), InputError);
   EXPECT_EQ(memo.computed(), 0u);
   EXPECT_EQ(memo.reused(), 0u);
+}
+
+void expectSameParts(const std::vector<Part>& a, const std::vector<Part>& b) {
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].rover, b[i].rover) << i;
+    EXPECT_EQ(a[i].area, b[i].area) << i;
+    EXPECT_TRUE(a[i].pieces == b[i].pieces) << i;
+  }
+}
+
+TEST(PartitionMemo, RelayLayoutsAndBandSplitsAreTheOnesComputedAfresh) {
+  const Field field = prelim();
+  const RelayLayout afresh = relayLayout(field, 7, RelayOptions{});
+  PartitionMemo memo;
+  for (int k = 0; k < 3; ++k) {
+    const RelayLayout layout = memo.relayLayout(field, 7, RelayOptions{});
+    EXPECT_TRUE(layout.band == afresh.band);
+    expectSameParts(layout.searchParts, afresh.searchParts);
+    expectSameParts(layout.bandParts, afresh.bandParts);
+    EXPECT_EQ(layout.searchRovers, afresh.searchRovers);
+    EXPECT_EQ(layout.dropoffRovers, afresh.dropoffRovers);
+  }
+  EXPECT_EQ(memo.computed(), 1u);
+  EXPECT_EQ(memo.reused(), 2u);
+  // Another swarm size, band share, drop-off team or start poses is another layout.
+  (void)memo.relayLayout(field, 8, RelayOptions{});
+  (void)memo.relayLayout(field, 7, RelayOptions{0.25, 0, {}});
+  (void)memo.relayLayout(field, 7, RelayOptions{1.0 / 3.0, 3, {}});
+  RelayOptions given;
+  given.starts = swarmathonStartPoses(7);
+  (void)memo.relayLayout(field, 7, given);
+  RelayOptions moved = given;
+  moved.starts[2].position.y() = std::nextafter(moved.starts[2].position.y(), 10.0);
+  (void)memo.relayLayout(field, 7, moved);
+  EXPECT_EQ(memo.computed(), 6u);
+  (void)memo.relayLayout(field, 7, given);
+  EXPECT_EQ(memo.reused(), 3u);
+
+  for (int k = 1; k <= 4; ++k) {
+    const std::vector<Part> once = memo.splitBand(field, afresh.band, k);
+    expectSameParts(once, splitBand(field, afresh.band, k));
+    expectSameParts(memo.splitBand(field, afresh.band, k), once);
+  }
+  EXPECT_EQ(memo.computed(), 10u);
+  EXPECT_EQ(memo.reused(), 7u);
+  PolygonWithHoles other = afresh.band;
+  other.outer[0].x() = std::nextafter(other.outer[0].x(), -100.0);
+  (void)memo.splitBand(field, other, 2);
+  EXPECT_EQ(memo.computed(), 11u);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // RelayStrategy without the simulator: the 3- and 6-rover layouts of the seed's figures (and
 // any N), who wants which cube, where cubes are left, the queue with its claims, and the role
-// change of a search rover that finishes.
+// change of a search rover that finishes; a team sharing a run's PartitionMemo plans exactly
+// as rovers planning alone.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 
 #include "swarmplan/maps/Arena.hpp"
 #include "swarmplan/maps/Errors.hpp"
+#include "swarmplan/planners/partition/PartitionMemo.hpp"
 #include "swarmplan/planners/strategies/RelayStrategy.hpp"
 #include "swarmplan/planners/strategies/StrategyRegistry.hpp"
 
@@ -20,7 +22,8 @@ Field arena(const char* preset) {
 }
 
 std::vector<std::unique_ptr<RelayStrategy>> team(const Field& field, int n,
-                                                 const RelayParams& p = {}) {
+                                                 const RelayParams& p = {},
+                                                 std::shared_ptr<PartitionMemo> memo = nullptr) {
   std::vector<std::unique_ptr<RelayStrategy>> out;
   const std::vector<Pose2> starts = swarmathonStartPoses(n);
   for (int i = 0; i < n; ++i) {
@@ -30,6 +33,7 @@ std::vector<std::unique_ptr<RelayStrategy>> team(const Field& field, int n,
     s.seed = 7;
     s.field = &field;
     s.start = starts[static_cast<std::size_t>(i)];
+    s.partitionMemo = memo;
     out.push_back(std::make_unique<RelayStrategy>(s, p));
   }
   return out;
@@ -253,6 +257,41 @@ TEST(RelayStrategy, AFinishedSearchRoverBecomesADropoffRoverAndTheBandIsSplitAga
   EXPECT_NEAR(partArea(*rovers[2]) + partArea(*rovers[static_cast<std::size_t>(s)]), bandArea,
               1e-6 * bandArea);
   EXPECT_NEAR(partArea(*rovers[2]), 0.5 * bandArea, 1e-6 * bandArea);
+}
+
+TEST(RelayStrategy, ATeamSharingAMemoPlansAsRoversAlone) {
+  const Field f = arena("swarmathon-final");
+  const int n = 9;
+  auto memo = std::make_shared<PartitionMemo>();
+  auto shared = team(f, n, {}, memo);
+  auto alone = team(f, n);
+  EXPECT_GE(memo->reused(), static_cast<std::size_t>(n - 1));  // one layout for the team
+  auto expectSame = [&] {
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      EXPECT_EQ(shared[k]->role(), alone[k]->role()) << i;
+      EXPECT_TRUE(shared[k]->part() == alone[k]->part()) << i;
+      EXPECT_TRUE(shared[k]->band() == alone[k]->band()) << i;
+      EXPECT_EQ(shared[k]->dropoffRovers(), alone[k]->dropoffRovers()) << i;
+    }
+  };
+  expectSame();
+  // A search rover finishes and joins the band: every drop-off rover splits it again.
+  int s = -1;
+  for (int i = 0; i < n && s < 0; ++i)
+    if (alone[static_cast<std::size_t>(i)]->role() == RelayStrategy::Role::Search) s = i;
+  ASSERT_GE(s, 0);
+  const std::size_t reusedBefore = memo->reused();
+  for (auto* rovers : {&shared, &alone}) {
+    Vec2 pos = swarmathonStartPoses(n)[static_cast<std::size_t>(s)].position;
+    auto& r = (*rovers)[static_cast<std::size_t>(s)];
+    for (int k = 0; k < 20000 && r->role() == RelayStrategy::Role::Search; ++k)
+      pos = r->nextWaypoint(at(s, pos, k)).waypoint;
+    ASSERT_EQ(r->role(), RelayStrategy::Role::Dropoff);
+    relayAnnouncements(*rovers, s, 20001.0);
+  }
+  expectSame();
+  EXPECT_GT(memo->reused(), reusedBefore);  // the new split was shared
 }
 
 TEST(RelayStrategy, IsRegistered) {
