@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "PathNavigator.hpp"
+#include "swarmplan/maps/RoverIndex.hpp"
 #include "swarmplan/maps/SinCos.hpp"
 #include "swarmplan/swarm/FrameCalibrator.hpp"
 #include "swarmplan/swarm/HomeEstimator.hpp"
@@ -192,10 +193,7 @@ struct BehaviourController::Impl {
     double heard = 0.0;
   };
   std::vector<PeerSighting> peers;  ///< in the order first heard
-  /// peers' index + 1 by id (0: not heard yet), for ids in [0, kPeerSlotIds); a swarm of
-  /// n rovers hears n poses a period, so finding the sender must not cost n as well.
-  std::vector<int> peerSlot;
-  static constexpr int kPeerSlotIds = 1 << 16;
+  RoverIndex peerIndex;             ///< where each id sits in peers
   std::vector<TeamEvent> announcements;
 
   // Search.
@@ -248,30 +246,18 @@ struct BehaviourController::Impl {
     const SearchContext ctx = context();
     for (const Envelope& e : inbox) {
       if (const auto* p = std::get_if<PoseMessage>(&e.message)) {
-        PeerSighting* known = findPeer(e.from);
-        if (known == nullptr) {
+        const int known = peerIndex.find(e.from);
+        if (known < 0) {
+          peerIndex.set(e.from, static_cast<int>(peers.size()));
           peers.push_back(PeerSighting{e.from, p->pose.position, e.sent.seconds});
-          if (e.from.value >= 0 && e.from.value < kPeerSlotIds) {
-            if (peerSlot.size() <= e.from.index()) peerSlot.resize(e.from.index() + 1, 0);
-            peerSlot[e.from.index()] = static_cast<int>(peers.size());
-          }
         } else {
-          known->position = p->pose.position;
-          known->heard = e.sent.seconds;
+          PeerSighting& s = peers[static_cast<std::size_t>(known)];
+          s.position = p->pose.position;
+          s.heard = e.sent.seconds;
         }
       }
       if (const std::optional<TeamEvent> t = toTeamEvent(e)) team.onTeamEvent(ctx, *t);
     }
-  }
-
-  [[nodiscard]] PeerSighting* findPeer(RoverId id) {
-    if (id.value >= 0 && id.value < kPeerSlotIds) {
-      if (id.index() >= peerSlot.size() || peerSlot[id.index()] == 0) return nullptr;
-      return &peers[static_cast<std::size_t>(peerSlot[id.index()] - 1)];
-    }
-    auto it =
-        std::find_if(peers.begin(), peers.end(), [&](const PeerSighting& s) { return s.id == id; });
-    return it == peers.end() ? nullptr : &*it;
   }
 
   /// A sonar hit at `point` near a rover heard recently is that rover.

@@ -129,22 +129,22 @@ void OracleStrategy::onPickup(const SearchContext& /*ctx*/, const Vec2& /*where*
 void OracleStrategy::onTeamEvent(const SearchContext& /*ctx*/, const TeamEvent& event) {
   if (event.from == id_) return;
   if (event.kind == TeamEvent::Kind::PeerPose) {
-    auto it = std::find_if(peers_.begin(), peers_.end(),
-                           [&](const Peer& p) { return p.id == event.from; });
-    if (it == peers_.end()) {
-      peers_.push_back(Peer{event.from, event.point, event.sent.seconds});
+    const Peer peer{event.from, event.point, event.sent.seconds};
+    if (const int at = peerIndex_.find(event.from); at >= 0) {
+      peers_[static_cast<std::size_t>(at)] = peer;
     } else {
-      *it = Peer{event.from, event.point, event.sent.seconds};
+      peerIndex_.set(event.from, static_cast<int>(peers_.size()));
+      peers_.push_back(peer);
     }
     return;
   }
   if (event.kind != TeamEvent::Kind::Claim) return;
-  auto it = std::find_if(claims_.begin(), claims_.end(),
-                         [&](const Claim& c) { return c.by == event.from; });
-  if (it == claims_.end()) {
-    claims_.push_back(Claim{event.from, event.point, event.sent.seconds});
+  const Claim claim{event.from, event.point, event.sent.seconds};
+  if (const int at = claimIndex_.find(event.from); at >= 0) {
+    claims_[static_cast<std::size_t>(at)] = claim;
   } else {
-    *it = Claim{event.from, event.point, event.sent.seconds};
+    claimIndex_.set(event.from, static_cast<int>(claims_.size()));
+    claims_.push_back(claim);
   }
 }
 

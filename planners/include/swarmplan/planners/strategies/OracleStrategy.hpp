@@ -28,6 +28,7 @@
 #include <optional>
 #include <vector>
 
+#include "swarmplan/maps/RoverIndex.hpp"
 #include "swarmplan/planners/strategies/SearchStrategy.hpp"
 
 namespace swarmplan {
@@ -86,8 +87,10 @@ class OracleStrategy final : public SearchStrategy {
   const CubeOracle* oracle_;
   double zoneSide_;
   std::vector<Claim> claims_;  ///< the latest claim of each other rover
+  RoverIndex claimIndex_;      ///< where each rover's claim sits in claims_
   std::vector<Skip> skips_;
   std::vector<Peer> peers_;  ///< the latest broadcast pose of each other rover
+  RoverIndex peerIndex_;     ///< where each rover sits in peers_
   std::optional<Vec2> target_;
   double claimedAt_ = 0.0;
   int attempts_ = 0;
