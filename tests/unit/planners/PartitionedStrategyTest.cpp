@@ -251,6 +251,38 @@ TEST(PartitionedStrategy, ASilentRoverIsDetectedAndItsRestIsSweptByTheOthers) {
   EXPECT_LT(after, before);
 }
 
+TEST(PartitionedStrategy, RoversFallingSilentAtDifferentTimesAreEachDetectedOnTime) {
+  // The silence check skips its scan until the earliest deadline of a rover still heard: each
+  // rover's silence must still be noticed the moment its own deadline passes, whichever rovers
+  // fell silent before or after it, and a rover heard again late is never taken for silent.
+  Swarm s(6);
+  auto always = [](int) { return true; };
+  const double timeout = s.params.peerTimeout;
+  // A re-partition triggered at T is made at the first second >= T + sync_delay.
+  const double firstDue = std::ceil(19.0 + timeout + s.params.syncDelay);
+  const double secondDue = std::ceil(25.0 + timeout + s.params.syncDelay);
+  double t = 0.0;
+  for (; t < 20.0; t += 1.0) s.second(t, always);
+  s.stopped[4] = true;  // last pose at t = 19
+  for (; t < 26.0; t += 1.0) s.second(t, always);
+  s.stopped[1] = true;  // last pose at t = 25
+  for (; t < secondDue + 10.0; t += 1.0) {
+    s.second(t, always);
+    const int expected = t < firstDue ? 1 : t < secondDue ? 2 : 3;
+    EXPECT_EQ(s.rovers[0]->epochCount(), expected) << "at t = " << t;
+  }
+  for (int i : {0, 2, 3, 5}) {
+    const auto& r = *s.rovers[static_cast<std::size_t>(i)];
+    ASSERT_EQ(r.epochCount(), 3) << "rover " << i;
+    EXPECT_DOUBLE_EQ(r.epoch(1).time, 19.0 + timeout) << "rover " << i;
+    EXPECT_FALSE(r.epoch(1).alive[4]);
+    EXPECT_TRUE(r.epoch(1).alive[1]);
+    EXPECT_DOUBLE_EQ(r.epoch(2).time, 25.0 + timeout) << "rover " << i;
+    EXPECT_FALSE(r.epoch(2).alive[1]);
+    for (int j : {0, 2, 3, 5}) EXPECT_TRUE(r.epoch(2).alive[static_cast<std::size_t>(j)]);
+  }
+}
+
 TEST(PartitionedStrategy, AFinishedRoverStartsTheSameRepartitionEverywhere) {
   // Rover 0 moves every second, the others every fourth: rover 0 finishes first.
   Swarm s(3);
