@@ -39,15 +39,58 @@ OracleStrategy::OracleStrategy(const StrategySetup& setup, const OracleParams& p
     throw InputError("oracle: max_leg and claim_radius must be positive");
 }
 
+void OracleStrategy::indexClaims(double now) {
+  // A hair wider than the radius: a claim within it differs from the cube by less than a cell
+  // in each axis, rounding of the divisions included, so it is at most one cell away.
+  claimCell_ = params_.claimRadius * (1.0 + 1e-9) + 1e-12;
+  claimCells_.clear();
+  claimsAnywhere_.clear();
+  for (std::size_t k = 0; k < claims_.size(); ++k) {
+    const Claim& c = claims_[k];
+    if (now - c.at > params_.claimMaxAge) continue;
+    const double x = std::floor(c.point.x() / claimCell_), y = std::floor(c.point.y() / claimCell_);
+    if (!(std::abs(x) < 1e15 && std::abs(y) < 1e15)) {
+      claimsAnywhere_.push_back(static_cast<int>(k));  // never near a cube; kept to be exact
+      continue;
+    }
+    claimCells_.push_back(
+        CellClaim{static_cast<std::int64_t>(x), static_cast<std::int64_t>(y), static_cast<int>(k)});
+  }
+  std::sort(claimCells_.begin(), claimCells_.end(), [](const CellClaim& a, const CellClaim& b) {
+    return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;
+  });
+}
+
 bool OracleStrategy::claimedByOther(const Vec2& cube, double now) const {
   const double r2 = params_.claimRadius * params_.claimRadius;
   const bool mine = target_ && (*target_ - cube).squaredNorm() <= r2;
-  for (const Claim& c : claims_) {
-    if (now - c.at > params_.claimMaxAge) continue;
-    if ((c.point - cube).squaredNorm() > r2) continue;
+  // Whether some fresh claim near the cube holds: the same test for every claim, and a claim
+  // holds or not whatever the others do, so only the claims that can be near are looked at.
+  auto holds = [&](const Claim& c) {
+    if (now - c.at > params_.claimMaxAge) return false;
+    if ((c.point - cube).squaredNorm() > r2) return false;
     if (!mine) return true;
     // Both claimed it: the earlier claim holds, then the lower id.
-    if (c.at < claimedAt_ || (c.at == claimedAt_ && c.by.value < id_.value)) return true;
+    return c.at < claimedAt_ || (c.at == claimedAt_ && c.by.value < id_.value);
+  };
+  for (const int k : claimsAnywhere_)
+    if (holds(claims_[static_cast<std::size_t>(k)])) return true;
+  const double x = std::floor(cube.x() / claimCell_), y = std::floor(cube.y() / claimCell_);
+  if (!(std::abs(x) < 1e15 && std::abs(y) < 1e15)) {
+    for (const CellClaim& e : claimCells_)
+      if (holds(claims_[static_cast<std::size_t>(e.claim)])) return true;
+    return false;
+  }
+  const auto cx = static_cast<std::int64_t>(x), cy = static_cast<std::int64_t>(y);
+  auto before = [](const CellClaim& a, const CellClaim& b) {
+    return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;
+  };
+  for (std::int64_t dx = -1; dx <= 1; ++dx) {
+    // The cells (cx + dx, cy - 1 .. cy + 1) are consecutive in the sort.
+    const auto first = std::lower_bound(claimCells_.begin(), claimCells_.end(),
+                                        CellClaim{cx + dx, cy - 1, 0}, before);
+    for (auto it = first; it != claimCells_.end() && it->cx == cx + dx && it->cy <= cy + 1; ++it)
+      if (holds(claims_[static_cast<std::size_t>(it->claim)])) return true;
   }
   return false;
 }
@@ -73,6 +116,7 @@ SearchProposal OracleStrategy::nextWaypoint(const SearchContext& ctx) {
 
   cubes_.clear();
   oracle_->cubesOutsideZone(cubes_);
+  indexClaims(now);
   // The nearest cube among those no other rover is nearer to, else the nearest one.
   std::optional<Vec2> best, bestShared;
   double bestD2 = std::numeric_limits<double>::infinity(), bestSharedD2 = bestD2;

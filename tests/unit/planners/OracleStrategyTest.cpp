@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "swarmplan/maps/Errors.hpp"
@@ -97,6 +98,65 @@ TEST(OracleStrategy, SkipsCubesOtherRoversClaimedAndTheirLatestClaimReplacesTheO
   EXPECT_EQ(*t.target(), b);
   (void)t.nextWaypoint(at({0.0, 0.0}, 302.0));
   EXPECT_EQ(*t.target(), a);
+}
+
+// Claims are looked up by cell (claim_radius a side): against the plain rule over every claim,
+// with claims scattered round the cubes from inside to beyond the radius, on the cells' edges
+// and exactly at the radius along an axis, fresh and lapsed, from many rovers.
+TEST(OracleStrategy, ChoosesAsTheRuleOverEveryClaimDoesWhereverTheClaimsLie) {
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> coord(3.0, 9.0), unit(0.0, 1.0);
+  OracleParams params;
+  params.nearestRoverFirst = false;  // no peers: only the claims decide
+  const double r = params.claimRadius, r2 = r * r;
+  int claimedChoices = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    FakeOracle oracle;
+    for (int k = 0; k < 30; ++k) {
+      Vec2 c(coord(gen), coord(gen));
+      if (k % 3 == 0) c = Vec2(std::round(c.x() / r) * r, std::round(c.y() / r) * r);  // an edge
+      oracle.cubes.push_back(c);
+    }
+    OracleStrategy s(setupFor(oracle, 0), params, oracle);
+    const double now = 400.0;
+    std::vector<TeamEvent> claims;
+    for (int by = 1; by <= 60; ++by) {
+      const Vec2& near = oracle.cubes[static_cast<std::size_t>(gen() % oracle.cubes.size())];
+      Vec2 p;
+      switch (by % 4) {
+        case 0:  // exactly the radius away along an axis
+          p = near + Vec2(by % 8 == 0 ? r : -r, 0.0);
+          break;
+        default: {
+          const double a = 6.283185307179586 * unit(gen), d = 2.0 * r * unit(gen);
+          p = near + d * Vec2(std::cos(a), std::sin(a));
+        }
+      }
+      const double sent = by % 5 == 0 ? now - params.claimMaxAge - 1.0 : now - 10.0 * unit(gen);
+      claims.push_back(claim(by, p, sent));
+      s.onTeamEvent(at({0, 0}, now), claims.back());
+    }
+    // The rule: the nearest cube with no fresh claim within the radius.
+    const Vec2 from(0.0, 0.0);
+    const Vec2* expected = nullptr;
+    for (const Vec2& c : oracle.cubes) {
+      bool claimed = false;
+      for (const TeamEvent& e : claims)
+        claimed = claimed ||
+                  (now - e.sent.seconds <= params.claimMaxAge && (e.point - c).squaredNorm() <= r2);
+      if (claimed) {
+        ++claimedChoices;
+        continue;
+      }
+      if (expected == nullptr || (c - from).squaredNorm() < (*expected - from).squaredNorm())
+        expected = &c;
+    }
+    (void)s.nextWaypoint(at(from, now));
+    ASSERT_TRUE(expected != nullptr);
+    ASSERT_TRUE(s.target().has_value()) << trial;
+    EXPECT_EQ(*s.target(), *expected) << "trial " << trial;
+  }
+  EXPECT_GT(claimedChoices, 1000);  // the claims did rule cubes out
 }
 
 // Two rovers that claimed the same cube agree on the winner: the earlier claim, and at the same

@@ -25,6 +25,7 @@
 // (the behaviour idles and asks again later) when no unclaimed cube is left.
 // Units: m, s, field frame. Not thread-safe (one instance per rover).
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -78,8 +79,13 @@ class OracleStrategy final : public SearchStrategy {
     Vec2 point;
     double until = 0.0;
   };
-  /// Whether another rover's claim on the cube at `cube` holds against this rover's.
+  /// Whether another rover's claim on the cube at `cube` holds against this rover's. Looks
+  /// only at the claims indexClaims(now) kept near the cube.
   [[nodiscard]] bool claimedByOther(const Vec2& cube, double now) const;
+  /// The claims fresh at `now` by cell (claim_radius a side, a hair more): a claim within
+  /// claim_radius of a cube lies in the cube's cell or one of its eight neighbours. Built once
+  /// per waypoint, so that choosing among c cubes with n rovers' claims costs c + n, not c n.
+  void indexClaims(double now);
   [[nodiscard]] bool skipped(const Vec2& cube, double now) const;
 
   OracleParams params_;
@@ -88,6 +94,13 @@ class OracleStrategy final : public SearchStrategy {
   double zoneSide_;
   std::vector<Claim> claims_;  ///< the latest claim of each other rover
   RoverIndex claimIndex_;      ///< where each rover's claim sits in claims_
+  struct CellClaim {
+    std::int64_t cx = 0, cy = 0;  ///< the claim point's cell
+    int claim = 0;                ///< index into claims_
+  };
+  std::vector<CellClaim> claimCells_;  ///< indexClaims(): sorted by cell
+  std::vector<int> claimsAnywhere_;    ///< indexClaims(): fresh claims at non-finite points
+  double claimCell_ = 1.0;             ///< side of a cell of claimCells_
   std::vector<Skip> skips_;
   std::vector<Peer> peers_;  ///< the latest broadcast pose of each other rover
   RoverIndex peerIndex_;     ///< where each rover sits in peers_
