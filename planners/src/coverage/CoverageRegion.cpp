@@ -117,6 +117,20 @@ std::vector<double> CoverageRegion::boundaryContacts(const Vec2& a, const Vec2& 
   return ts;
 }
 
+bool CoverageRegion::mayContainSegment(const Vec2& a, const Vec2& b) const {
+  // If containsSegment(a, b) holds, the midpoint lies in a sub-segment between boundary
+  // contacts whose midpoint is inside (and then so is all of it, away from the boundary), or
+  // within a tolerance or so of a contact, itself within a tolerance of the boundary.
+  const Vec2 m = 0.5 * (a + b);
+  if (insideEvenOdd(m)) return true;
+  const double margin = 4.0 * tolerance_;
+  bool near = false;
+  forEdgesInBands(m.y() - margin, m.y() + margin, [&](const Segment& s) {
+    if (!near && distanceToSegment(m, s.a, s.b) <= margin) near = true;
+  });
+  return near;
+}
+
 bool CoverageRegion::containsSegment(const Vec2& a, const Vec2& b) const {
   if (!containsPoint(a) || !containsPoint(b)) return false;
   const std::vector<double> ts = boundaryContacts(a, b);

@@ -39,6 +39,10 @@ class CoverageRegion {
   /// Sorted parameters in [0, 1] where ab meets the boundary, with 0 and 1 included: between
   /// two consecutive ones the segment is entirely inside or entirely outside.
   [[nodiscard]] std::vector<double> boundaryContacts(const Vec2& a, const Vec2& b) const;
+  /// Whether the closed segment ab can lie in the region: false only when its midpoint lies
+  /// outside and farther than a few tolerances from the boundary, which containsSegment(a, b)
+  /// never accepts. A cheap test (the edges of the midpoint's bands) before the full one.
+  [[nodiscard]] bool mayContainSegment(const Vec2& a, const Vec2& b) const;
   [[nodiscard]] double distanceToBoundary(const Vec2& p) const;
   /// Sorted, disjoint x-intervals of the line y = const inside the region.
   [[nodiscard]] std::vector<Interval> scanline(double y) const;

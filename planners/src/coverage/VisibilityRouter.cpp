@@ -29,7 +29,8 @@ const std::vector<std::pair<int, double>>& VisibilityRouter::neighbours(std::siz
   if (!expanded_[node]) {
     expanded_[node] = true;
     for (std::size_t j = 0; j < nodes_.size(); ++j)
-      if (j != node && region_.containsSegment(nodes_[node], nodes_[j]))
+      if (j != node && region_.mayContainSegment(nodes_[node], nodes_[j]) &&
+          region_.containsSegment(nodes_[node], nodes_[j]))
         adjacency_[node].emplace_back(static_cast<int>(j), (nodes_[node] - nodes_[j]).norm());
   }
   return adjacency_[node];
@@ -49,7 +50,7 @@ std::optional<std::vector<Vec2>> VisibilityRouter::route(const Vec2& a, const Ve
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
   auto h = [&](std::size_t i) { return (nodes_[i] - b).norm(); };
   for (std::size_t i = 0; i < n; ++i)
-    if (region_.containsSegment(a, nodes_[i])) {
+    if (region_.mayContainSegment(a, nodes_[i]) && region_.containsSegment(a, nodes_[i])) {
       g[i] = (a - nodes_[i]).norm();
       open.emplace(g[i] + h(i), static_cast<int>(i));
     }

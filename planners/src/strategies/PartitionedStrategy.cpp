@@ -70,6 +70,13 @@ struct PartitionedStrategy::Impl {
     Vec2 point{0.0, 0.0};  ///< the waypoint completed
   };
   std::vector<Report> reports;
+  /// Per rover, the indices in `reports` of its reports, in order: a re-partition looks up
+  /// each rover's, which must not cost every rover's (n rovers' reports are n times as many).
+  std::vector<std::vector<int>> reportsBy;
+  void addReport(const Report& rep) {
+    reportsBy[static_cast<std::size_t>(rep.rover)].push_back(static_cast<int>(reports.size()));
+    reports.push_back(rep);
+  }
   std::vector<double> lastPose;  ///< per rover: send time of its latest PeerPose
   std::vector<double> deadAt;    ///< per rover: trigger time of its silence, kNever if alive
   /// At most the earliest silence trigger (lastPose + peer_timeout) of any rover not yet dead:
@@ -109,6 +116,7 @@ struct PartitionedStrategy::Impl {
     keep = sweep::keepOut(field, p.legs.inset, p.zoneClearance);
     cursor = sweep::SweepCursor(p.legs.reachTolerance, p.legs.maxRetries);
     lastPose.assign(static_cast<std::size_t>(n), 0.0);
+    reportsBy.assign(static_cast<std::size_t>(n), {});
     deadAt.assign(static_cast<std::size_t>(n), kNever);
     createEpoch(0.0);
   }
@@ -120,8 +128,9 @@ struct PartitionedStrategy::Impl {
   /// The waypoint of rover r's latest report sent by t, else its start.
   [[nodiscard]] Vec2 positionAt(int r, double t) const {
     const Report* best = nullptr;
-    for (const Report& rep : reports) {
-      if (rep.rover != r || rep.sent > t || rep.epoch >= static_cast<int>(epochs.size())) continue;
+    for (const int k : reportsBy[static_cast<std::size_t>(r)]) {
+      const Report& rep = reports[static_cast<std::size_t>(k)];
+      if (rep.sent > t || rep.epoch >= static_cast<int>(epochs.size())) continue;
       if (best == nullptr ||
           std::tie(rep.sent, rep.epoch, rep.index) > std::tie(best->sent, best->epoch, best->index))
         best = &rep;
@@ -138,9 +147,11 @@ struct PartitionedStrategy::Impl {
     for (std::size_t e = sweepBase; e < epochs.size(); ++e) {
       for (int r = 0; r < n; ++r) {
         std::vector<std::pair<int, Vec2>> done;
-        for (const Report& rep : reports)
-          if (rep.rover == r && rep.epoch == static_cast<int>(e) && rep.sent <= t)
+        for (const int k : reportsBy[static_cast<std::size_t>(r)]) {
+          const Report& rep = reports[static_cast<std::size_t>(k)];
+          if (rep.epoch == static_cast<int>(e) && rep.sent <= t)
             done.emplace_back(rep.index, rep.point);
+        }
         if (done.empty()) continue;
         std::sort(done.begin(), done.end(),
                   [](const auto& a, const auto& b) { return a.first < b.first; });
@@ -281,7 +292,7 @@ struct PartitionedStrategy::Impl {
     e.kind = TeamEvent::Kind::Claim;
     e.value = cursorEpoch * kEpochStride + index;
     e.point = cursor.path()[static_cast<std::size_t>(index)];
-    reports.push_back(Report{self, cursorEpoch, index, now, e.point});
+    addReport(Report{self, cursorEpoch, index, now, e.point});
     outbox.push_back(e);
   }
 };
@@ -337,9 +348,8 @@ void PartitionedStrategy::onTeamEvent(const SearchContext& ctx, const TeamEvent&
         break;
       case TeamEvent::Kind::Claim:
         if (event.value >= 0)
-          m.reports.push_back(Impl::Report{from, event.value / kEpochStride,
-                                           event.value % kEpochStride, event.sent.seconds,
-                                           event.point});
+          m.addReport(Impl::Report{from, event.value / kEpochStride, event.value % kEpochStride,
+                                   event.sent.seconds, event.point});
         break;
       case TeamEvent::Kind::PartDone:
         m.candidates.push_back(
