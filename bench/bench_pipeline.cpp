@@ -9,6 +9,9 @@
 //     N = 1000: a 100 m arena, 4,000 uniform cubes, 3 minutes.
 //   BM_SimPipelineThreads/rovers:N/threads:T: the same with --threads T, timed by the wall
 //   clock (a gain from threads is one of the wall's), the CPU column every thread's time.
+//   BM_SimPipelineStrategy/K: 300 rovers of the K-th built-in strategy (its name is the
+//   label), a 60 m arena, 1,000 uniform cubes, 2 minutes: the strategies that listen to the
+//   swarm hear n^2 messages a pose period, and nothing of theirs may cost n more on top.
 //   Counters: rover_steps_per_s (rovers x ticks per second), x_real_time, collected (of
 //   the last iteration's summary.json) and obstacle_cells (the shared map's at the end).
 //
@@ -22,6 +25,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -72,18 +76,17 @@ void runCli(const std::vector<std::string>& args) {
   std::cout.rdbuf(saved);
 }
 
-void runPipeline(benchmark::State& state, int rovers, int threads) {
-  const PipelineCase c = pipelineCase(rovers);
+void runPipeline(benchmark::State& state, const PipelineCase& c, const std::string& strategy,
+                 int threads) {
   const fs::path out =
       fs::temp_directory_path() / ("swarmplan-bench-pipeline-" + std::to_string(c.rovers));
   std::vector<std::string> args{"sim"};
   args.insert(args.end(), c.world.begin(), c.world.end());
   for (const std::string& a :
-       {std::string("--strategy"), std::string("random-walk"), std::string("--noise"),
-        std::string("swarmathon"), std::string("--rovers"), std::to_string(c.rovers),
-        std::string("--minutes"), std::to_string(c.minutes), std::string("--seed"),
-        std::string("1"), std::string("--threads"), std::to_string(threads), std::string("--out"),
-        out.string()})
+       {std::string("--strategy"), strategy, std::string("--noise"), std::string("swarmathon"),
+        std::string("--rovers"), std::to_string(c.rovers), std::string("--minutes"),
+        std::to_string(c.minutes), std::string("--seed"), std::string("1"),
+        std::string("--threads"), std::to_string(threads), std::string("--out"), out.string()})
     args.push_back(a);
   for (auto _ : state) runCli(args);
 
@@ -101,10 +104,23 @@ void runPipeline(benchmark::State& state, int rovers, int threads) {
 }
 
 void BM_SimPipeline(benchmark::State& state) {
-  runPipeline(state, static_cast<int>(state.range(0)), 1);
+  runPipeline(state, pipelineCase(static_cast<int>(state.range(0))), "random-walk", 1);
 }
 void BM_SimPipelineThreads(benchmark::State& state) {
-  runPipeline(state, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+  runPipeline(state, pipelineCase(static_cast<int>(state.range(0))), "random-walk",
+              static_cast<int>(state.range(1)));
+}
+constexpr const char* kStrategies[] = {"random-walk", "smss",   "ddsa",        "anthill",
+                                       "cpfa",        "oracle", "partitioned", "relay"};
+void BM_SimPipelineStrategy(benchmark::State& state) {
+  const std::string strategy = kStrategies[state.range(0)];
+  state.SetLabel(strategy);
+  runPipeline(state,
+              {300,
+               2.0,
+               {"--scenario", "swarmathon-final", "--distribution", "uniform", "--param",
+                "arena.side=60", "--param", "cubes.count=1000"}},
+              strategy, 1);
 }
 BENCHMARK(BM_SimPipeline)
     ->Arg(3)
@@ -125,6 +141,10 @@ BENCHMARK(BM_SimPipelineThreads)
     ->Iterations(1)
     ->UseRealTime()
     ->MeasureProcessCPUTime();
+BENCHMARK(BM_SimPipelineStrategy)
+    ->DenseRange(0, static_cast<int>(std::size(kStrategies)) - 1)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace swarmplan
