@@ -11,10 +11,10 @@ ROVERS=${1:-1000}
 MINUTES=${2:-1}
 shift $(($# < 2 ? $# : 2))
 STRATEGIES=("$@")
-[ ${#STRATEGIES[@]} -gt 0 ] ||
-  STRATEGIES=(random-walk smss ddsa anthill cpfa oracle partitioned relay)
 BIN=build/apps/swarmplan
 [ -x "$BIN" ] || { echo "bench/strategies_1000.sh: build first (./scripts/build)" >&2; exit 2; }
+# Every registered strategy unless some are named (as bench/sweep_1000.sh lists them).
+[ ${#STRATEGIES[@]} -gt 0 ] || mapfile -t STRATEGIES < <("$BIN" strategies | awk '/^[a-z]/{print $1}')
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -50,7 +50,9 @@ void OracleStrategy::indexClaims(double now) {
     if (now - c.at > params_.claimMaxAge) continue;
     const double x = std::floor(c.point.x() / claimCell_), y = std::floor(c.point.y() / claimCell_);
     if (!(std::abs(x) < 1e15 && std::abs(y) < 1e15)) {
-      claimsAnywhere_.push_back(static_cast<int>(k));  // never near a cube; kept to be exact
+      // A NaN point passes the distance test below (a comparison with NaN is false), so such
+      // a claim is tested against every cube, as the plain rule would.
+      claimsAnywhere_.push_back(static_cast<int>(k));
       continue;
     }
     claimCells_.push_back(
@@ -61,13 +63,13 @@ void OracleStrategy::indexClaims(double now) {
   });
 }
 
-bool OracleStrategy::claimedByOther(const Vec2& cube, double now) const {
+bool OracleStrategy::claimedByOther(const Vec2& cube) const {
   const double r2 = params_.claimRadius * params_.claimRadius;
   const bool mine = target_ && (*target_ - cube).squaredNorm() <= r2;
-  // Whether some fresh claim near the cube holds: the same test for every claim, and a claim
-  // holds or not whatever the others do, so only the claims that can be near are looked at.
+  // Whether some fresh claim near the cube holds (indexClaims() kept only the fresh ones): the
+  // same test for every claim, and a claim holds or not whatever the others do, so only the
+  // claims that can be near are looked at.
   auto holds = [&](const Claim& c) {
-    if (now - c.at > params_.claimMaxAge) return false;
     if ((c.point - cube).squaredNorm() > r2) return false;
     if (!mine) return true;
     // Both claimed it: the earlier claim holds, then the lower id.
@@ -123,7 +125,7 @@ SearchProposal OracleStrategy::nextWaypoint(const SearchContext& ctx) {
   for (const Vec2& c : cubes_) {
     const double d2 = (c - from).squaredNorm();
     if (d2 >= bestSharedD2 && d2 >= bestD2) continue;
-    if (skipped(c, now) || claimedByOther(c, now)) continue;
+    if (skipped(c, now) || claimedByOther(c)) continue;
     // A searching rover turns away from the zone in view, so it cannot fetch these.
     if (distanceToSquare(c, c, ctx.home, zoneSide_) < params_.zoneMargin) continue;
     bool mine = true;

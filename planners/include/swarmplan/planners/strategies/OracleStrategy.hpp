@@ -79,9 +79,9 @@ class OracleStrategy final : public SearchStrategy {
     Vec2 point;
     double until = 0.0;
   };
-  /// Whether another rover's claim on the cube at `cube` holds against this rover's. Looks
-  /// only at the claims indexClaims(now) kept near the cube.
-  [[nodiscard]] bool claimedByOther(const Vec2& cube, double now) const;
+  /// Whether another rover's claim on the cube at `cube` holds against this rover's, among the
+  /// claims the last indexClaims(now) kept (the fresh ones), looking only near the cube.
+  [[nodiscard]] bool claimedByOther(const Vec2& cube) const;
   /// The claims fresh at `now` by cell (claim_radius a side, a hair more): a claim within
   /// claim_radius of a cube lies in the cube's cell or one of its eight neighbours. Built once
   /// per waypoint, so that choosing among c cubes with n rovers' claims costs c + n, not c n.
