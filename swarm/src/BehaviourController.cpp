@@ -40,10 +40,21 @@ std::string_view toString(BehaviourState s) {
 
 namespace {
 
+/// A pose with the sine and cosine of its yaw worked out once, for many points.
+struct PoseFrame {
+  PoseFrame() = default;
+  explicit PoseFrame(const Pose2& pose) : position(pose.position), sc(sinCos(pose.yaw)) {}
+  [[nodiscard]] Vec2 toField(const Vec2& relative) const {
+    const double s = sc.sin, c = sc.cos;
+    return position +
+           Vec2(c * relative.x() - s * relative.y(), s * relative.x() + c * relative.y());
+  }
+  Vec2 position{0.0, 0.0};
+  SinCos sc{0.0, 1.0};
+};
+
 Vec2 toField(const Pose2& pose, const Vec2& relative) {
-  const auto [s, c] = sinCos(pose.yaw);
-  return pose.position +
-         Vec2(c * relative.x() - s * relative.y(), s * relative.x() + c * relative.y());
+  return PoseFrame(pose).toField(relative);
 }
 Vec2 toRover(const Pose2& pose, const Vec2& field) {
   const Vec2 d = field - pose.position;
@@ -325,12 +336,14 @@ struct BehaviourController::Impl {
     if (zoneSeen && !homeFrozen) home.update(viewer, frame.tags);
     // Where the zone tags of this frame lie (field frame, placed from the pose at capture, so
     // the odometry since then is compensated): the drive-in aims at what the camera sees.
+    // (A frame without tags needs no sine and cosine.)
+    const PoseFrame viewerFrame = frame.tags.empty() ? PoseFrame() : PoseFrame(viewer);
     if (zoneSeen) {
       Vec2 sum{0.0, 0.0};
       int n = 0;
       for (const TagDetection& t : frame.tags) {
         if (t.kind != TagKind::Zone) continue;
-        sum += toField(viewer, t.relative);
+        sum += viewerFrame.toField(t.relative);
         ++n;
       }
       zoneTagsViewer = viewer;
@@ -341,7 +354,7 @@ struct BehaviourController::Impl {
     const SearchContext ctx = context();
     for (const TagDetection& t : frame.tags) {
       if (t.kind != TagKind::Cube) continue;
-      const Vec2 where = toField(viewer, t.relative);
+      const Vec2 where = viewerFrame.toField(t.relative);
       if (home.contains(where)) continue;  // already collected
       events.onCubeSeen(ctx, where);
       if (!routing.wantsCube(ctx, where)) continue;

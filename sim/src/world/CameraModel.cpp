@@ -9,6 +9,12 @@
 
 namespace swarmplan::detail {
 
+namespace {
+/// m: a tag this far outside the footprint's box may still pass the rover-frame test by
+/// rounding, so it is tested; anything farther is not in view.
+constexpr double kBoxPad = 1e-6;
+}  // namespace
+
 CameraModel::CameraModel(const CameraParams& params, const CollectionZone& zone, int rovers,
                          double cubeSize)
     : params_(params), zoneCentre_(zone.centre), cubeSize_(cubeSize) {
@@ -101,17 +107,32 @@ CameraCapture CameraModel::capture(int rover, double t, const Vec2& position, co
     hi = hi.cwiseMax(c);
   }
   const RoverFrame frame(position, fwd);
+  // frame.toLocal(p) and inFootprint() of it, the same products and tests, with the lateral
+  // coordinate worked out only for points within range ahead (most candidates are not).
+  const double nearRange = cp.nearRange, farRange = cp.farRange;
+  auto inView = [&](const Vec2& p, Vec2& rel) {
+    const Vec2 d = p - frame.origin;
+    const double x = frame.c * d.x() + frame.s * d.y();
+    if (!(x >= nearRange && x <= farRange)) return false;
+    const double y = -frame.s * d.x() + frame.c * d.y();
+    if (!(std::abs(y) <= x * tanHalf)) return false;
+    rel = Vec2(x, y);
+    return true;
+  };
+  Vec2 rel;
   cubes.forEachOnGround(lo, hi, [&](int c) {
-    const Vec2 rel = frame.toLocal(cubes.position(c));
-    if (inFootprint(rel, cp.nearRange, cp.farRange, tanHalf) && detected())
+    if (inView(cubes.position(c), rel) && detected())
       f.tags.push_back(TagDetection{TagKind::Cube, rel});
   });
-  // Zone tags: skip the loop unless the footprint can reach the zone.
+  // Zone tags: skip the loop unless the footprint can reach the zone, and a tag outside the
+  // footprint's box (padded against rounding: the test in the rover frame decides) at once.
   if ((position - zoneCentre_).squaredNorm() <= zoneReach_ * zoneReach_) {
+    const Vec2 pad(kBoxPad, kBoxPad);
+    const Vec2 boxLo = lo - pad, boxHi = hi + pad;
     for (const Vec2& tag : zoneTags_) {
-      const Vec2 rel = frame.toLocal(tag);
-      if (inFootprint(rel, cp.nearRange, cp.farRange, tanHalf) && detected())
-        f.tags.push_back(TagDetection{TagKind::Zone, rel});
+      if (tag.x() < boxLo.x() || tag.x() > boxHi.x() || tag.y() < boxLo.y() || tag.y() > boxHi.y())
+        continue;
+      if (inView(tag, rel) && detected()) f.tags.push_back(TagDetection{TagKind::Zone, rel});
     }
   }
   return CameraCapture{rover, {corners[0], corners[1], corners[3], corners[2]}};
