@@ -120,9 +120,8 @@ CameraCapture CameraModel::capture(int rover, double t, const Vec2& position, co
     return true;
   };
   Vec2 rel;
-  cubes.forEachOnGround(lo, hi, [&](int c) {
-    if (inView(cubes.position(c), rel) && detected())
-      f.tags.push_back(TagDetection{TagKind::Cube, rel});
+  cubes.forEachOnGround(lo, hi, [&](int, const Vec2& at) {
+    if (inView(at, rel) && detected()) f.tags.push_back(TagDetection{TagKind::Cube, rel});
   });
   // Zone tags: skip the loop unless the footprint can reach the zone, and a tag outside the
   // footprint's box (padded against rounding: the test in the rover frame decides) at once.
@@ -158,8 +157,8 @@ void CameraModel::capturePinhole(CameraFrame& f, const Vec2& position, const Vec
     return rel.x() >= pinholeLo_.x() && rel.x() <= pinholeHi_.x() && rel.y() >= pinholeLo_.y() &&
            rel.y() <= pinholeHi_.y();
   };
-  cubes.forEachOnGround(lo, hi, [&](int c) {
-    const Vec2 rel = frame.toLocal(cubes.position(c));
+  cubes.forEachOnGround(lo, hi, [&](int, const Vec2& at) {
+    const Vec2 rel = frame.toLocal(at);
     if (!candidate(rel)) return;
     if (pinhole_->seesUprightTag(rel, 0.5 * cubeSize_, cp.cubeTagSize) && detected())
       f.tags.push_back(TagDetection{TagKind::Cube, rel});

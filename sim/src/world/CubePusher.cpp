@@ -35,8 +35,8 @@ void CubePusher::push(const std::vector<RoverTruth>& truth, const std::vector<Po
     const RoverFrame frame(pose.position, headings[static_cast<std::size_t>(i)]);
     // Only cubes under the body are candidates; the test is cheap, the push is not.
     cubes.forEachOnGround(p - Vec2(halfDiagonal, halfDiagonal),
-                          p + Vec2(halfDiagonal, halfDiagonal), [&](int c) {
-                            const Vec2 rel = frame.toLocal(cubes.position(c));
+                          p + Vec2(halfDiagonal, halfDiagonal), [&](int c, const Vec2& at) {
+                            const Vec2 rel = frame.toLocal(at);
                             if (std::abs(rel.x()) < hl && std::abs(rel.y()) < hw)
                               scratch_.push_back(c);
                           });

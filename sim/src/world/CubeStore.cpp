@@ -53,8 +53,8 @@ void CubeStore::pickUp(int c, int rover, const Vec2& at) {
 
 bool CubeStore::clearOfOthers(int c, const Vec2& p, double s) const {
   bool clear = true;
-  bins_.forEach(p - Vec2(s, s), p + Vec2(s, s), [&](int other) {
-    if (clear && other != c && (cubes_[other].position - p).squaredNorm() < s * s) clear = false;
+  bins_.forEach(p - Vec2(s, s), p + Vec2(s, s), [&](int other, const Vec2& at) {
+    if (clear && other != c && (at - p).squaredNorm() < s * s) clear = false;
   });
   return clear;
 }

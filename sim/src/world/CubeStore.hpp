@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include "../LinkedBins.hpp"
+#include "../PackedBins.hpp"
 #include "swarmplan/maps/Field.hpp"
 #include "swarmplan/sim/WorldState.hpp"
 
@@ -32,8 +32,8 @@ class CubeStore {
   void moveCarried(int c, const Vec2& at) { cubes_[c].position = at; }
   /// True when no other cube on the ground has its centre nearer than `size` to p.
   [[nodiscard]] bool clearOfOthers(int c, const Vec2& p, double size) const;
-  /// Calls f(index) for every cube on the ground binned in a cell overlapping [lo, hi], in the
-  /// bins' deterministic order. f must not move cubes.
+  /// Calls f(index, position) for every cube on the ground binned in a cell overlapping
+  /// [lo, hi], in the bins' deterministic order. f must not move cubes.
   template <class F>
   void forEachOnGround(const Vec2& lo, const Vec2& hi, F&& f) const {
     bins_.forEach(lo, hi, f);
@@ -42,7 +42,7 @@ class CubeStore {
  private:
   const Field* field_ = nullptr;
   std::vector<CubeTruth> cubes_;
-  LinkedBins bins_;
+  PackedBins bins_;
   int collected_ = 0;
   int carried_ = 0;
 };

@@ -61,8 +61,8 @@ void GripperModel::decideGrab(int i, RoverTruth& rt, const Vec2& g, CubeStore& c
   const double reach = graspRadius_;
   int nearest = -1;
   double bestD2 = reach * reach;
-  cubes.forEachOnGround(g - Vec2(reach, reach), g + Vec2(reach, reach), [&](int c) {
-    const double d2 = (cubes.position(c) - g).squaredNorm();
+  cubes.forEachOnGround(g - Vec2(reach, reach), g + Vec2(reach, reach), [&](int c, const Vec2& at) {
+    const double d2 = (at - g).squaredNorm();
     if (d2 <= bestD2) {
       bestD2 = d2;
       nearest = c;
