@@ -43,11 +43,6 @@ EdgeFit fitEdge(const std::array<Vec2, kMaxTags>& pts, std::size_t n, int axis, 
 HomeEstimator::HomeEstimator(const HomeEstimatorOptions& options, const Vec2& initial)
     : options_(options), estimate_(initial) {}
 
-bool HomeEstimator::contains(const Vec2& p, double margin) const {
-  const double h = 0.5 * options_.zoneSide + margin;
-  return std::abs(p.x() - estimate_.x()) <= h && std::abs(p.y() - estimate_.y()) <= h;
-}
-
 bool HomeEstimator::update(const Pose2& viewer, std::span<const TagDetection> tags) {
   std::array<Vec2, kMaxTags> pts;
   std::size_t n = 0;

@@ -17,6 +17,7 @@
 // from the viewer's estimated pose at capture, so the estimate is only as good as that pose.
 // Allocation-free; not thread-safe.
 
+#include <cmath>
 #include <span>
 
 #include "swarmplan/maps/Geometry.hpp"
@@ -36,7 +37,10 @@ class HomeEstimator {
 
   [[nodiscard]] const Vec2& estimate() const { return estimate_; }
   /// True when `p` lies within the estimated zone square grown by `margin` on each side.
-  [[nodiscard]] bool contains(const Vec2& p, double margin = 0.0) const;
+  [[nodiscard]] bool contains(const Vec2& p, double margin = 0.0) const {
+    const double h = 0.5 * options_.zoneSide + margin;
+    return std::abs(p.x() - estimate_.x()) <= h && std::abs(p.y() - estimate_.y()) <= h;
+  }
   /// Folds in the zone tags among `tags` seen from `viewer`; returns false when there were none.
   bool update(const Pose2& viewer, std::span<const TagDetection> tags);
   [[nodiscard]] int updates() const { return updates_; }
