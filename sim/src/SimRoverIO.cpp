@@ -5,16 +5,21 @@ namespace swarmplan {
 SimRoverIO::SimRoverIO(RoverId id, int swarmSize, SimBus* bus)
     : id_(id), swarmSize_(swarmSize), bus_(bus) {}
 
-std::span<const Envelope> SimRoverIO::inbox() const {
+Inbox SimRoverIO::inbox() const {
   if (inboxPending_) {
     inboxPending_ = false;
     inbox_.clear();
+    runs_.clear();
     if (bus_ != nullptr) {
       flushDiscard();
-      bus_->collect(id_, inboxTime_, inbox_, inboxSequenceLimit_);
+      // Without loss, views of the bus's log; with loss, a copy of what survived.
+      if (!bus_->collectRuns(id_, inboxTime_, runs_, inboxSequenceLimit_)) {
+        bus_->collect(id_, inboxTime_, inbox_, inboxSequenceLimit_);
+        runs_.emplace_back(inbox_);
+      }
     }
   }
-  return inbox_;
+  return Inbox(std::span<const Inbox::Run>(runs_));
 }
 
 void SimRoverIO::flushDiscard() const {
@@ -34,6 +39,7 @@ void SimRoverIO::beginInbox(SimTime now) {
     if (++discardOwed_ >= kDiscardEvery) flushDiscard();
   }
   inbox_.clear();
+  runs_.clear();
   inboxSequenceLimit_ = bus_ != nullptr ? bus_->published() : 0;
   inboxPending_ = true;
   inboxTime_ = now;

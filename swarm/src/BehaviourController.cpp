@@ -253,7 +253,7 @@ struct BehaviourController::Impl {
     return SearchContext{id, swarmSize, now, pose.pose(), home.estimate(), environment.map};
   }
 
-  void hear(std::span<const Envelope> inbox) {
+  void hear(const Inbox& inbox) {
     const SearchContext ctx = context();
     for (const Envelope& e : inbox) {
       if (const auto* p = std::get_if<PoseMessage>(&e.message)) {

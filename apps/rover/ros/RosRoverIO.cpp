@@ -135,8 +135,8 @@ const CameraFrame& RosRoverIO::camera() const {
 GripperState RosRoverIO::gripper() const {
   return impl_->gripper;
 }
-std::span<const Envelope> RosRoverIO::inbox() const {
-  return impl_->inbox;
+Inbox RosRoverIO::inbox() const {
+  return Inbox::Run(impl_->inbox);
 }
 const std::string& RosRoverIO::name() const {
   return impl_->config.name;

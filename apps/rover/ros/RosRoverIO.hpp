@@ -54,7 +54,7 @@ class RosRoverIO final : public RoverIO {
   [[nodiscard]] const SonarReadings& sonar() const override;
   [[nodiscard]] const CameraFrame& camera() const override;
   [[nodiscard]] GripperState gripper() const override;
-  [[nodiscard]] std::span<const Envelope> inbox() const override;
+  [[nodiscard]] Inbox inbox() const override;
   void drive(const VelocityCommand& command) override;
   void grip(GripperCommand command) override;
   void broadcast(const Message& message) override;

@@ -1,10 +1,12 @@
-// SimBus: delivery rules (never to the sender, latency, order), loss statistics, and
-// message passing between controllers through the World.
+// SimBus: delivery rules (never to the sender, latency, order), loss statistics, the views of
+// collectRuns() against the copies of collect(), and message passing between controllers
+// through the World.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "WorldTestSupport.hpp"
 #include "swarmplan/maps/Errors.hpp"
@@ -116,6 +118,96 @@ TEST(Bus, ControllersHearEachOtherThroughTheWorldOneTickLater) {
   EXPECT_NEAR(heard[0].first, 1.3, 1e-9);
   EXPECT_EQ(heard[0].second.from, RoverId{0});
   EXPECT_TRUE(std::holds_alternative<PickupMessage>(heard[0].second.message));
+}
+
+std::vector<Envelope> flatten(const std::vector<std::span<const Envelope>>& runs) {
+  std::vector<Envelope> out;
+  for (const Inbox::Run& r : runs) out.insert(out.end(), r.begin(), r.end());
+  return out;
+}
+bool sameEnvelopes(const std::vector<Envelope>& a, const std::vector<Envelope>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (a[i].from != b[i].from || a[i].sent.seconds != b[i].sent.seconds || xOf(a[i]) != xOf(b[i]))
+      return false;
+  return true;
+}
+
+// Two buses fed the same publishes, one read by collect() and one by collectRuns(), rovers in
+// a random order each tick, some skipping ticks (discard), a listener reading every tick, and
+// now and then a publish out of time order: every read gives the same envelopes in the same
+// order, and a view still holds them after its rover published (publishes wait outside the
+// log until the next read).
+TEST(Bus, ViewsOfTheLogHoldWhatCopiesHold) {
+  constexpr int kRovers = 7;
+  for (const double latency : {0.0, 0.25}) {
+    BusParams params;
+    params.latency = latency;
+    SimBus copied(params, 3, kRovers), viewed(params, 3, kRovers);
+    const RoverId listenerA = copied.addListener(), listenerB = viewed.addListener();
+    ASSERT_EQ(listenerA, listenerB);
+    Rng rng(11);
+    std::vector<int> order(kRovers);
+    for (int i = 0; i < kRovers; ++i) order[static_cast<std::size_t>(i)] = i;
+    int reads = 0, multiRun = 0;
+    std::vector<std::span<const Envelope>> held;
+    std::vector<Envelope> heldExpected;
+    for (int tick = 0; tick < 400; ++tick) {
+      const SimTime now{0.1 * tick};
+      const std::uint64_t limit = viewed.published();
+      ASSERT_EQ(copied.published(), limit);
+      for (std::size_t i = order.size(); i > 1; --i)
+        std::swap(order[i - 1], order[static_cast<std::size_t>(rng.below(i))]);
+      for (const int r : order) {
+        const RoverId id{r};
+        if (rng.bernoulli(0.2)) {  // does not look at its inbox this tick
+          copied.discard(id, now, limit);
+          viewed.discard(id, now, limit);
+        } else {
+          std::vector<Envelope> expected;
+          copied.collect(id, now, expected, limit);
+          std::vector<std::span<const Envelope>> runs;
+          ASSERT_TRUE(viewed.collectRuns(id, now, runs, limit));
+          ASSERT_TRUE(sameEnvelopes(flatten(runs), expected)) << "tick " << tick << " rover " << r;
+          ++reads;
+          multiRun += static_cast<int>(runs.size() > 1);
+          held = std::move(runs);
+          heldExpected = std::move(expected);
+        }
+        // Each rover broadcasts a few messages, sometimes stamped a tick early (out of order).
+        const int count = static_cast<int>(rng.below(4));
+        for (int k = 0; k < count; ++k) {
+          const SimTime sent{rng.bernoulli(0.05) && tick > 0 ? now.seconds - 0.1 : now.seconds};
+          const Message m = visited(static_cast<double>(tick * 100 + r * 10 + k));
+          copied.publish(id, sent, m);
+          viewed.publish(id, sent, m);
+        }
+        // The rover's view still holds after its own broadcasts (read again, as a controller
+        // may, later in its step); the next rover's read may move the log.
+        ASSERT_TRUE(sameEnvelopes(flatten(held), heldExpected)) << "tick " << tick;
+        held.clear();
+        heldExpected.clear();
+      }
+      std::vector<Envelope> a, b;
+      copied.collect(listenerA, now, a);
+      viewed.collect(listenerB, now, b);
+      ASSERT_TRUE(sameEnvelopes(a, b)) << "listener, tick " << tick;
+      ASSERT_EQ(copied.pending(), viewed.pending());
+    }
+    EXPECT_GT(reads, 2000);
+    EXPECT_GT(multiRun, 100) << "own messages split the views";
+  }
+}
+
+TEST(Bus, CollectRunsLeavesLossyDeliveryToCollect) {
+  BusParams params;
+  params.lossProbability = 0.5;
+  SimBus bus(params, 1, 2);
+  bus.publish(RoverId{0}, SimTime{0.0}, visited(1));
+  std::vector<std::span<const Envelope>> runs;
+  EXPECT_FALSE(bus.collectRuns(RoverId{1}, SimTime{1.0}, runs, UINT64_MAX));
+  EXPECT_TRUE(runs.empty());
+  EXPECT_EQ(bus.pending(), 1u) << "nothing was read";
 }
 
 }  // namespace

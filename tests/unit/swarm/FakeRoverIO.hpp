@@ -58,9 +58,9 @@ class FakeRoverIO final : public RoverIO {
   const SonarReadings& sonar() const override { return sonar_; }
   const CameraFrame& camera() const override { return camera_; }
   GripperState gripper() const override { return gripper_; }
-  std::span<const Envelope> inbox() const override {
+  Inbox inbox() const override {
     ++inboxReads;
-    return inboxMessages;
+    return Inbox::Run(inboxMessages);
   }
   void drive(const VelocityCommand& c) override {
     command = c;

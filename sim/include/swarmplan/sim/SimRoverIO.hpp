@@ -26,8 +26,9 @@ class SimRoverIO final : public RoverIO {
   [[nodiscard]] const CameraFrame& camera() const override { return camera_; }
   [[nodiscard]] GripperState gripper() const override { return gripper_; }
   /// Collected from the bus on first use in a tick: a controller that never reads its inbox
-  /// costs the bus nothing, so broadcasts stay cheap in large swarms.
-  [[nodiscard]] std::span<const Envelope> inbox() const override;
+  /// costs the bus nothing, so broadcasts stay cheap in large swarms. Without loss it views
+  /// the bus's log (no copy); valid until another rover or listener reads the bus.
+  [[nodiscard]] Inbox inbox() const override;
   void drive(const VelocityCommand& command) override { command_ = command; }
   void grip(GripperCommand command) override { gripCommand_ = command; }
   void broadcast(const Message& message) override;
@@ -59,8 +60,9 @@ class SimRoverIO final : public RoverIO {
   SonarReadings sonar_;
   CameraFrame camera_;
   GripperState gripper_ = GripperState::Open;
-  mutable std::vector<Envelope> inbox_;
-  mutable bool inboxPending_ = false;  ///< the tick's messages are still on the bus
+  mutable std::vector<Envelope> inbox_;   ///< the copy, with loss
+  mutable std::vector<Inbox::Run> runs_;  ///< what inbox() hands out
+  mutable bool inboxPending_ = false;     ///< the tick's messages are still on the bus
   SimTime inboxTime_;
   std::uint64_t inboxSequenceLimit_ = 0;  ///< messages published this tick wait for the next
   /// Unread ticks are discarded from the bus in batches: one discard up to the last of them.

@@ -13,6 +13,7 @@
 #include "swarmplan/maps/Geometry.hpp"
 #include "swarmplan/maps/RoverId.hpp"
 #include "swarmplan/maps/SimTime.hpp"
+#include "swarmplan/swarm/Inbox.hpp"
 #include "swarmplan/swarm/Messages.hpp"
 
 namespace swarmplan {
@@ -91,8 +92,10 @@ class RoverIO {
   /// The latest camera frame that has arrived.
   [[nodiscard]] virtual const CameraFrame& camera() const = 0;
   [[nodiscard]] virtual GripperState gripper() const = 0;
-  /// Messages from other rovers delivered since the last tick.
-  [[nodiscard]] virtual std::span<const Envelope> inbox() const = 0;
+  /// Messages from other rovers delivered since the last tick, in delivery order. Valid during
+  /// this control step, until the rover reads its inbox again in a later one (an
+  /// implementation may view storage it shares with other rovers).
+  [[nodiscard]] virtual Inbox inbox() const = 0;
 
   virtual void drive(const VelocityCommand& command) = 0;
   virtual void grip(GripperCommand command) = 0;
