@@ -62,20 +62,21 @@ struct PartitionedStrategy::Impl {
   std::vector<Epoch> epochs;
   std::size_t sweepBase = 0;  ///< epochs before this are forgotten (a fresh sweep)
 
+  /// A waypoint completed, as its rover reported it: 32 bytes, since every rover keeps every
+  /// report it hears (n rovers' reports, n times over).
   struct Report {
-    int rover = 0;
+    double sent = 0.0;
+    double x = 0.0, y = 0.0;  ///< the waypoint
     int epoch = 0;
     int index = 0;
-    double sent = 0.0;
-    Vec2 point{0.0, 0.0};  ///< the waypoint completed
+    [[nodiscard]] Vec2 point() const { return {x, y}; }
   };
-  std::vector<Report> reports;
-  /// Per rover, the indices in `reports` of its reports, in order: a re-partition looks up
-  /// each rover's, which must not cost every rover's (n rovers' reports are n times as many).
-  std::vector<std::vector<int>> reportsBy;
-  void addReport(const Report& rep) {
-    reportsBy[static_cast<std::size_t>(rep.rover)].push_back(static_cast<int>(reports.size()));
-    reports.push_back(rep);
+  /// Per rover, its reports in the order heard: a re-partition looks up each rover's, which
+  /// must not cost every rover's.
+  std::vector<std::vector<Report>> reportsBy;
+  void addReport(int rover, int epoch, int index, double sent, const Vec2& point) {
+    reportsBy[static_cast<std::size_t>(rover)].push_back(
+        Report{sent, point.x(), point.y(), epoch, index});
   }
   std::vector<double> lastPose;  ///< per rover: send time of its latest PeerPose
   std::vector<double> deadAt;    ///< per rover: trigger time of its silence, kNever if alive
@@ -128,14 +129,13 @@ struct PartitionedStrategy::Impl {
   /// The waypoint of rover r's latest report sent by t, else its start.
   [[nodiscard]] Vec2 positionAt(int r, double t) const {
     const Report* best = nullptr;
-    for (const int k : reportsBy[static_cast<std::size_t>(r)]) {
-      const Report& rep = reports[static_cast<std::size_t>(k)];
+    for (const Report& rep : reportsBy[static_cast<std::size_t>(r)]) {
       if (rep.sent > t || rep.epoch >= static_cast<int>(epochs.size())) continue;
       if (best == nullptr ||
           std::tie(rep.sent, rep.epoch, rep.index) > std::tie(best->sent, best->epoch, best->index))
         best = &rep;
     }
-    if (best != nullptr) return best->point;
+    if (best != nullptr) return best->point();
     return starts[static_cast<std::size_t>(r)].position;
   }
 
@@ -147,10 +147,9 @@ struct PartitionedStrategy::Impl {
     for (std::size_t e = sweepBase; e < epochs.size(); ++e) {
       for (int r = 0; r < n; ++r) {
         std::vector<std::pair<int, Vec2>> done;
-        for (const int k : reportsBy[static_cast<std::size_t>(r)]) {
-          const Report& rep = reports[static_cast<std::size_t>(k)];
+        for (const Report& rep : reportsBy[static_cast<std::size_t>(r)]) {
           if (rep.epoch == static_cast<int>(e) && rep.sent <= t)
-            done.emplace_back(rep.index, rep.point);
+            done.emplace_back(rep.index, rep.point());
         }
         if (done.empty()) continue;
         std::sort(done.begin(), done.end(),
@@ -292,7 +291,7 @@ struct PartitionedStrategy::Impl {
     e.kind = TeamEvent::Kind::Claim;
     e.value = cursorEpoch * kEpochStride + index;
     e.point = cursor.path()[static_cast<std::size_t>(index)];
-    addReport(Report{self, cursorEpoch, index, now, e.point});
+    addReport(self, cursorEpoch, index, now, e.point);
     outbox.push_back(e);
   }
 };
@@ -348,8 +347,8 @@ void PartitionedStrategy::onTeamEvent(const SearchContext& ctx, const TeamEvent&
         break;
       case TeamEvent::Kind::Claim:
         if (event.value >= 0)
-          m.addReport(Impl::Report{from, event.value / kEpochStride, event.value % kEpochStride,
-                                   event.sent.seconds, event.point});
+          m.addReport(from, event.value / kEpochStride, event.value % kEpochStride,
+                      event.sent.seconds, event.point);
         break;
       case TeamEvent::Kind::PartDone:
         m.candidates.push_back(
