@@ -51,13 +51,6 @@ struct SonarCone {
   return best;
 }
 
-/// True when `relative` (rover frame, x forward) lies on the camera's ground footprint.
-[[nodiscard]] inline bool inFootprint(const Vec2& relative, double nearRange, double farRange,
-                                      double tanHalfFov) {
-  return relative.x() >= nearRange && relative.x() <= farRange &&
-         std::abs(relative.y()) <= relative.x() * tanHalfFov;
-}
-
 /// GPS drift per axis: an Ornstein-Uhlenbeck process with stationary std. deviation `sigma`
 /// and correlation time `tau` (s), sampled exactly over any interval.
 struct GpsDrift {

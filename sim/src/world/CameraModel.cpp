@@ -107,8 +107,9 @@ CameraCapture CameraModel::capture(int rover, double t, const Vec2& position, co
     hi = hi.cwiseMax(c);
   }
   const RoverFrame frame(position, fwd);
-  // frame.toLocal(p) and inFootprint() of it, the same products and tests, with the lateral
-  // coordinate worked out only for points within range ahead (most candidates are not).
+  // In view: on the ground footprint, in the rover frame (frame.toLocal(p) = (x, y), x ahead)
+  // nearRange <= x <= farRange and |y| <= x tan(fov / 2); y is worked out only for points
+  // within range ahead (most candidates are not).
   const double nearRange = cp.nearRange, farRange = cp.farRange;
   auto inView = [&](const Vec2& p, Vec2& rel) {
     const Vec2 d = p - frame.origin;
