@@ -4,7 +4,7 @@
 // envelopes gives one run (an Inbox converts from a span); the simulator's bus gives views
 // of its shared log, split where the rover's own messages lie, so that a broadcast heard by N
 // rovers is not copied N times. A value type of a few words that refers to storage it does not
-// own: it is valid until the rover's next tick (RoverIO::inbox() says when exactly).
+// own: valid until the end of the control step that read it (RoverIO::inbox()).
 
 #include <cstddef>
 #include <iterator>

@@ -92,9 +92,9 @@ class RoverIO {
   /// The latest camera frame that has arrived.
   [[nodiscard]] virtual const CameraFrame& camera() const = 0;
   [[nodiscard]] virtual GripperState gripper() const = 0;
-  /// Messages from other rovers delivered since the last tick, in delivery order. Valid during
-  /// this control step, until the rover reads its inbox again in a later one (an
-  /// implementation may view storage it shares with other rovers).
+  /// Messages from other rovers delivered since the last tick, in delivery order. Valid until
+  /// the end of this control step, not beyond: an implementation may view storage it shares
+  /// with other rovers (the simulator's bus).
   [[nodiscard]] virtual Inbox inbox() const = 0;
 
   virtual void drive(const VelocityCommand& command) = 0;
