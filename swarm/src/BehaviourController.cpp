@@ -198,10 +198,10 @@ struct BehaviourController::Impl {
   double nextPoseBroadcast = -std::numeric_limits<double>::infinity();
 
   // The swarm, heard when listening.
+  /// 24 bytes: a listening rover updates one for every pose message it hears.
   struct PeerSighting {
-    RoverId id;
-    Vec2 position{0.0, 0.0};
-    double heard = 0.0;
+    double x = 0.0, y = 0.0;  ///< where it said it was
+    double heard = 0.0;       ///< when it said so
   };
   std::vector<PeerSighting> peers;  ///< in the order first heard
   RoverIndex peerIndex;             ///< where each id sits in peers
@@ -260,10 +260,11 @@ struct BehaviourController::Impl {
         const int known = peerIndex.find(e.from);
         if (known < 0) {
           peerIndex.set(e.from, static_cast<int>(peers.size()));
-          peers.push_back(PeerSighting{e.from, p->pose.position, e.sent.seconds});
+          peers.push_back(PeerSighting{p->pose.position.x(), p->pose.position.y(), e.sent.seconds});
         } else {
           PeerSighting& s = peers[static_cast<std::size_t>(known)];
-          s.position = p->pose.position;
+          s.x = p->pose.position.x();
+          s.y = p->pose.position.y();
           s.heard = e.sent.seconds;
         }
       }
@@ -276,7 +277,7 @@ struct BehaviourController::Impl {
     const double r2 = params.avoidance.peerRadius * params.avoidance.peerRadius;
     for (const PeerSighting& s : peers)
       if (now.seconds - s.heard <= params.avoidance.peerPoseMaxAge &&
-          (s.position - point).squaredNorm() <= r2)
+          (Vec2(s.x, s.y) - point).squaredNorm() <= r2)
         return true;
     return false;
   }
