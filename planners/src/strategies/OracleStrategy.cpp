@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "swarmplan/maps/Errors.hpp"
 #include "swarmplan/planners/strategies/ZoneDetour.hpp"
@@ -39,6 +41,20 @@ OracleStrategy::OracleStrategy(const StrategySetup& setup, const OracleParams& p
     throw InputError("oracle: max_leg and claim_radius must be positive");
 }
 
+namespace {
+/// The cell of `p` on a grid of cells `side` wide, or nothing for a point that is not finite or
+/// too far out for the cell's integer (such points are tested against every cube).
+std::optional<std::pair<std::int64_t, std::int64_t>> claimCellOf(const Vec2& p, double side) {
+  const double x = std::floor(p.x() / side), y = std::floor(p.y() / side);
+  if (!(std::abs(x) < 1e15 && std::abs(y) < 1e15)) return std::nullopt;
+  return std::pair{static_cast<std::int64_t>(x), static_cast<std::int64_t>(y)};
+}
+/// The order of OracleStrategy's claimCells_: by column, then by row.
+constexpr auto kByCell = [](const auto& a, const auto& b) {
+  return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;
+};
+}  // namespace
+
 void OracleStrategy::indexClaims(double now) {
   // A hair wider than the radius: a claim within it differs from the cube by less than a cell
   // in each axis, rounding of the divisions included, so it is at most one cell away.
@@ -48,19 +64,16 @@ void OracleStrategy::indexClaims(double now) {
   for (std::size_t k = 0; k < claims_.size(); ++k) {
     const Claim& c = claims_[k];
     if (now - c.at > params_.claimMaxAge) continue;
-    const double x = std::floor(c.point.x() / claimCell_), y = std::floor(c.point.y() / claimCell_);
-    if (!(std::abs(x) < 1e15 && std::abs(y) < 1e15)) {
+    const auto cell = claimCellOf(c.point, claimCell_);
+    if (!cell) {
       // A NaN point passes the distance test below (a comparison with NaN is false), so such
       // a claim is tested against every cube, as the plain rule would.
       claimsAnywhere_.push_back(static_cast<int>(k));
       continue;
     }
-    claimCells_.push_back(
-        CellClaim{static_cast<std::int64_t>(x), static_cast<std::int64_t>(y), static_cast<int>(k)});
+    claimCells_.push_back(CellClaim{cell->first, cell->second, static_cast<int>(k)});
   }
-  std::sort(claimCells_.begin(), claimCells_.end(), [](const CellClaim& a, const CellClaim& b) {
-    return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;
-  });
+  std::sort(claimCells_.begin(), claimCells_.end(), kByCell);
 }
 
 bool OracleStrategy::claimedByOther(const Vec2& cube) const {
@@ -77,20 +90,17 @@ bool OracleStrategy::claimedByOther(const Vec2& cube) const {
   };
   for (const int k : claimsAnywhere_)
     if (holds(claims_[static_cast<std::size_t>(k)])) return true;
-  const double x = std::floor(cube.x() / claimCell_), y = std::floor(cube.y() / claimCell_);
-  if (!(std::abs(x) < 1e15 && std::abs(y) < 1e15)) {
+  const auto cell = claimCellOf(cube, claimCell_);
+  if (!cell) {
     for (const CellClaim& e : claimCells_)
       if (holds(claims_[static_cast<std::size_t>(e.claim)])) return true;
     return false;
   }
-  const auto cx = static_cast<std::int64_t>(x), cy = static_cast<std::int64_t>(y);
-  auto before = [](const CellClaim& a, const CellClaim& b) {
-    return a.cx != b.cx ? a.cx < b.cx : a.cy < b.cy;
-  };
+  const auto [cx, cy] = *cell;
   for (std::int64_t dx = -1; dx <= 1; ++dx) {
     // The cells (cx + dx, cy - 1 .. cy + 1) are consecutive in the sort.
     const auto first = std::lower_bound(claimCells_.begin(), claimCells_.end(),
-                                        CellClaim{cx + dx, cy - 1, 0}, before);
+                                        CellClaim{cx + dx, cy - 1, 0}, kByCell);
     for (auto it = first; it != claimCells_.end() && it->cx == cx + dx && it->cy <= cy + 1; ++it)
       if (holds(claims_[static_cast<std::size_t>(it->claim)])) return true;
   }
