@@ -77,7 +77,7 @@ class SimBus final : public Bus {
   std::vector<Envelope> envelopes_;
   std::vector<Record> incoming_;       ///< published since the last read, in publish order
   std::size_t head_ = 0;               ///< the log's [0, head_) has been read by every rover
-  std::uint64_t base_ = 0;             ///< absolute index of log_[0]
+  std::uint64_t base_ = 0;             ///< absolute index of the log's first message
   std::vector<std::uint64_t> cursor_;  ///< per rover: absolute index of the next unread record
   std::vector<Rng> lossRng_;
   std::uint64_t sequence_ = 0;
